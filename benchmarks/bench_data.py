@@ -18,7 +18,7 @@ from lgc_jax import data
 def main() -> None:
     p = common.parser(__doc__.splitlines()[0])
     p.add_argument("--data-dir", default=None, help="data root (default: lgc_jax.data.find_data_dir)")
-    args = p.parse_args()
+    args = common.parse(p)
     root = data.find_data_dir(args.data_dir)
     files = sorted(root.glob("euroc/*.npz")) + sorted(root.glob("tumvi/*.npz"))
     figures = {"npz_files": len(files)}

@@ -1,6 +1,6 @@
 """Inference speed: correcting a whole 30,000-sample sequence with the jit-compiled model (eval mode).
 
-Run: ``python -m benchmarks.bench_inference [--json PATH] [--tune-malloc] [--variant causal]``.
+Run: ``python -m benchmarks.bench_inference [--json PATH] [--default-malloc] [--variant causal] [--profile N]``.
 
 Prints the compile time, the median time of a compiled call, the number of parameters, the achieved
 GFLOP/s of the convolutions (``model.forward_flops``) beside a large matrix product's GFLOP/s measured
@@ -36,10 +36,19 @@ against 0.45 s on one device: each op ran about twice as slowly); one reduction 
 cheaper); ``jax.nn.gelu(approximate=False)`` (erfc-based, slower than erf); XLA flags
 ``--xla_cpu_prefer_vector_width=512`` and ``--xla_cpu_enable_fast_math`` (no change).
 
-Where the time goes now: XLA's CPU backend runs the tall-skinny dots and the elementwise fusions on
-one thread, so the second core only takes independent ops; exact GELU is ~27 % of inference (an
-identity in its place gives 17 ms), partly because XLA fuses each GELU into the 7 shifted slices
-of the next depthwise convolution and evaluates erf once per tap. Large XLA buffers are mmapped and
+Where the time goes now (``--profile 12`` prints the slowest ops): XLA's CPU backend runs the
+tall-skinny dots and the elementwise fusions on one thread, so the second core only takes independent
+ops; exact GELU is ~27 % of inference (an identity in its place gives 17 ms), because XLA fuses the
+GELU that ends each DSC block into the 7 shifted slices of the next block's depthwise convolution and
+evaluates erf once per tap: the three fusions ``multiply_bitcast_fusion.1-3`` (depthwise of DSC 2-4)
+are ~40 % of the profile. Measured on block 3's output (1 x 30,096 x 64, dilation 16): 1x1 conv + GELU
++ depthwise in one jit 6.9 ms, the same as two jits (GELU materialised) 1.6 + 0.7 ms. Nothing tried
+keeps XLA from fusing it inside one program: ``lax.optimization_barrier`` (dropped), a GELU that ends in
+a division (XLA's "expensive producer" rule does not fire for slices), the depthwise as a loop over
+time chunks (8.2 ms), ``--xla_cpu_experimental_ynn_fusion_type=DOT,ELTWISE`` (dot and GELU in one
+YNNPACK fusion: 29 ms); ``...=INDIVIDUAL_CONVOLUTION`` does not take grouped convolutions. Splitting the
+whole model into one jit per DSC block (so each block's GELU is materialised) did not pay either: 55-61 ms
+against 53-54 ms in one jit, on a loaded machine. Large XLA buffers are mmapped and
 page-faulted on every call by default glibc malloc: ``--tune-malloc`` (``common.tune_malloc``) keeps
 them in the heap, ~25 % faster inference when the machine is loaded, ~1 % on the training step.
 """
@@ -62,9 +71,7 @@ def main() -> None:
     p = common.parser(__doc__.splitlines()[0])
     p.add_argument("--length", type=int, default=30_000, help="samples in the sequence")
     p.add_argument("--variant", default="faithful", choices=model.VARIANTS)
-    p.add_argument("--tune-malloc", action="store_true", help="keep large blocks in glibc's heap (common.tune_malloc)")
-    args = p.parse_args()
-    malloc_tuned = common.tune_malloc() if args.tune_malloc else False
+    args = common.parse(p)
 
     cfg = model.ModelConfig(variant=args.variant)
     params, state = model.init(cfg, jax.random.key(0), EUROC_MEAN, EUROC_STD)
@@ -92,10 +99,13 @@ def main() -> None:
             "matmul_gflops": common.matmul_gflops(),
             "xla_temp_mib": temp_bytes / 2**20,
             "peak_rss_mib": common.peak_rss_mib(),
-            "malloc_tuned": malloc_tuned,
+            "malloc_tuned": args.malloc_tuned,
         },
         args.json,
     )
+    if args.profile:
+        hlo_text = correct.lower(params, state, imu_1xTx6).compile().as_text()
+        common.print_profile(common.profile_ops(lambda: correct(params, state, imu_1xTx6), hlo_text, top=args.profile))
 
 
 if __name__ == "__main__":

@@ -38,7 +38,7 @@ def numpy_loop(rates_Tx3: np.ndarray, dt_T: np.ndarray, rot0: np.ndarray) -> np.
 
 
 def main() -> None:
-    args = common.parser(__doc__.splitlines()[0]).parse_args()
+    args = common.parse(common.parser(__doc__.splitlines()[0]))
     jax.config.update("jax_enable_x64", True)
     rng = np.random.default_rng(0)
     rates = np.cumsum(rng.normal(size=(T, 3)) * 0.006, axis=0) + rng.normal(size=(T, 3)) * 0.05

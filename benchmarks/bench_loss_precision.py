@@ -37,7 +37,7 @@ WINDOW = 16_000
 
 
 def main() -> None:
-    args = common.parser(__doc__.splitlines()[0]).parse_args()
+    args = common.parse(common.parser(__doc__.splitlines()[0]))
     jax.config.update("jax_enable_x64", True)
     seqs = data.load_sequences("euroc", "train")
     batch = data.sample_train_batch(data.train_source(seqs, WINDOW), jax.random.PRNGKey(0), WINDOW)

@@ -44,7 +44,7 @@ def main() -> None:
     p.add_argument("--variant", default="faithful", choices=model.VARIANTS)
     p.add_argument("--chunk", type=int, default=200, help="samples per step (default: 200, one second)")
     p.add_argument("--chunks", type=int, default=300, help="timed steps (median reported)")
-    args = p.parse_args()
+    args = common.parse(p)
 
     cfg = model.ModelConfig(variant=args.variant)
     streamer = stream.Streamer(cfg, *model.init(cfg, jax.random.key(0), EUROC_MEAN, EUROC_STD))

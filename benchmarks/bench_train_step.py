@@ -19,7 +19,10 @@ tall-skinny products on one thread, not by arithmetic.
 from __future__ import annotations
 
 import argparse
+import atexit
+import shutil
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -35,6 +38,11 @@ def main() -> None:
     runtime.configure(devices=devices, x64=True)
     import jax
 
+    cache_dir = tempfile.mkdtemp(prefix="lgc_jax_bench_cache_")  # empty: the first compile is cold
+    atexit.register(shutil.rmtree, cache_dir, ignore_errors=True)
+    jax.config.update("jax_compilation_cache_dir", cache_dir)
+    jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.0)
+
     from benchmarks import common
     from lgc_jax import config as config_lib
     from lgc_jax import data, model, train
@@ -42,7 +50,7 @@ def main() -> None:
     p = common.parser(__doc__.splitlines()[0])
     p.add_argument("--devices", type=int, default=1, help="CPU devices to shard the 6 windows over")
     p.add_argument("--data-dir", default=None)
-    args = p.parse_args()
+    args = common.parse(p)
 
     cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / "euroc.yaml")
     seqs = data.load_sequences("euroc", "train", args.data_dir)
@@ -53,10 +61,16 @@ def main() -> None:
     batch = data.sample_train_batch(source, jax.random.PRNGKey(0), cfg.data.window, cfg.data.max_offset)
     key = jax.random.PRNGKey(1)
 
-    start = time.perf_counter()
-    state, metrics = step(cfg, state, batch, key)
-    common.block(metrics)
-    compile_s = time.perf_counter() - start
+    def compile_and_run(state):
+        start = time.perf_counter()
+        state, metrics = step(cfg, state, batch, key)
+        common.block(metrics)
+        return state, time.perf_counter() - start
+
+    state, compile_s = compile_and_run(state)
+    jax.clear_caches()  # a new process: the step comes back from the on-disk cache
+    step = jax.jit(train.train_step, static_argnums=0, donate_argnums=1)
+    state, compile_cached_s = compile_and_run(state)
 
     times = []
     for _ in range(args.repeats + 1):  # the first call after compiling is a warm-up
@@ -77,13 +91,24 @@ def main() -> None:
             "train_step_max_s": times[-1],
             "runs": len(times),
             "compile_s": compile_s,
+            "compile_cached_s": compile_cached_s,
             "projected_4000_epochs_min": 4000 * median / 60,
             "achieved_gflops": flops / median / 1e9,
             "matmul_gflops": common.matmul_gflops(),
             "peak_rss_mib": common.peak_rss_mib(),
+            "malloc_tuned": args.malloc_tuned,
         },
         args.json,
     )
+    if args.profile:
+        hlo_text = step.lower(cfg, state, batch, key).compile().as_text()
+        carried = {"state": state}
+
+        def call():
+            carried["state"], metrics = step(cfg, carried["state"], batch, key)
+            return metrics
+
+        common.print_profile(common.profile_ops(call, hlo_text, top=args.profile))
 
 
 if __name__ == "__main__":

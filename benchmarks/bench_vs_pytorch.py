@@ -67,7 +67,7 @@ def copy_weights(net, params: dict, model_state: dict) -> None:
 
 
 def main() -> None:
-    args = common.parser(__doc__.splitlines()[0]).parse_args()
+    args = common.parse(common.parser(__doc__.splitlines()[0]))
     import torch
 
     from benchmarks.torch_peer import TorchLGCNet, torch_loss
@@ -144,6 +144,7 @@ def main() -> None:
             "jax_train_compile_s": jax_compile,
             "torch_version": torch.__version__,
             "peak_rss_mib": common.peak_rss_mib(),
+            "malloc_tuned": args.malloc_tuned,
         },
         args.json,
     )

@@ -7,11 +7,15 @@ machines these run on are shared and noisy.
 from __future__ import annotations
 
 import argparse
-import ctypes
+import collections
+import glob
+import gzip
 import json
 import platform
+import re
 import resource
 import statistics
+import tempfile
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -53,19 +57,41 @@ def matmul_gflops(n: int = 2048, repeats: int = 5) -> float:
     return 2.0 * n**3 / stats["median_s"] / 1e9
 
 
-def tune_malloc(mmap_threshold: int = 1 << 30) -> bool:
-    """Makes glibc serve blocks below ``mmap_threshold`` from its heap and keep freed memory.
+def profile_ops(call: Callable[[], object], hlo_text: str, runs: int = 3, top: int = 25) -> list[dict]:
+    """Where a compiled call spends its time: the ``top`` XLA ops by wall time per call.
 
-    By default glibc maps every block over 32 MiB afresh and unmaps it on free, so each of XLA's large
-    CPU buffers is page-faulted again on every call (measured here: 8.7 ms instead of 2.0 ms for one
-    elementwise op on 49 MB). Call it first thing in the process; returns False without glibc.
+    Traces ``runs`` calls of ``call()`` (an already compiled function) with the JAX profiler and joins the
+    trace events with ``hlo_text``, its optimised HLO (``jitted.lower(...).compile().as_text()``), for
+    each op's result shape and the jaxpr op it came from. An op's event spans its execution on the
+    calling thread; work that Eigen hands to its own threads is under-counted.
     """
-    try:
-        libc = ctypes.CDLL("libc.so.6")
-    except OSError:
-        return False
-    m_trim_threshold, m_mmap_threshold = -1, -3  # from glibc's malloc.h
-    return bool(libc.mallopt(m_mmap_threshold, mmap_threshold)) and bool(libc.mallopt(m_trim_threshold, 2**31 - 1))
+    described = {}
+    for m in re.finditer(r"^\s*(?:ROOT )?%?([\w.\-]+) = (\S+?)(?:\{[^ ]*\})? [\w-]+\(.*$", hlo_text, re.MULTILINE):
+        op_name = re.search(r'op_name="([^"]+)"', m[0])
+        described[m[1]] = (m[2], op_name[1] if op_name else "")
+    with tempfile.TemporaryDirectory() as trace_dir:
+        with jax.profiler.trace(trace_dir, create_perfetto_trace=True):
+            for _ in range(runs):
+                block(call())
+        (path,) = glob.glob(f"{trace_dir}/**/*.trace.json.gz", recursive=True)
+        with gzip.open(path) as f:
+            events = json.load(f)["traceEvents"]
+    total_us, calls = collections.Counter(), collections.Counter()
+    for e in events:
+        if e.get("ph") == "X" and e["name"] in described:
+            total_us[e["name"]] += e["dur"]
+            calls[e["name"]] += 1
+    return [
+        {"op": name, "ms": us / runs / 1e3, "calls": calls[name] // runs, "shape": described[name][0],
+         "from": described[name][1].removeprefix("jit(")}
+        for name, us in total_us.most_common(top)
+    ]  # fmt: skip
+
+
+def print_profile(rows: list[dict]) -> None:
+    print(f"{'ms/call':>8} {'calls':>5}  {'op':<34} {'shape':<22} from")
+    for r in rows:
+        print(f"{r['ms']:8.2f} {r['calls']:5d}  {r['op']:<34} {r['shape']:<22} {r['from'][:60]}")
 
 
 def peak_rss_mib() -> float:
@@ -87,7 +113,21 @@ def parser(description: str) -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(description=description)
     p.add_argument("--json", type=Path, default=None, help="also write the figures to this JSON file")
     p.add_argument("--repeats", type=int, default=7, help="timed runs after warm-up (median reported)")
+    p.add_argument("--profile", type=int, default=0, metavar="N", help="also print the N slowest XLA ops of a call")
+    p.add_argument(
+        "--default-malloc", action="store_true",
+        help="leave glibc's malloc as it is (default: lgc_jax.runtime.tune_malloc, as the lgc-jax commands do)",
+    )  # fmt: skip
     return p
+
+
+def parse(p: argparse.ArgumentParser) -> argparse.Namespace:
+    """Parses the command line and tunes malloc unless ``--default-malloc``: call before any large allocation."""
+    from lgc_jax import runtime
+
+    args = p.parse_args()
+    args.malloc_tuned = False if args.default_malloc else runtime.tune_malloc()
+    return args
 
 
 def report(figures: dict, json_path: Path | None) -> None:

@@ -40,6 +40,7 @@ def main(argv: list[str] | None = None) -> int:
         parser().error("--export needs --run")
     from lgc_jax import runtime
 
+    runtime.tune_malloc()  # before JAX allocates: see its docstring
     runtime.configure(devices=1, x64=True)
     from lgc_jax import evaluate, pretrained, runs
     from lgc_jax.config import ConfigError

@@ -25,7 +25,8 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     from lgc_jax import runtime
 
-    runtime.configure(devices=1, x64=True)
+    runtime.tune_malloc()  # before JAX allocates: see its docstring
+    runtime.configure(devices=1, x64=True, compilation_cache=True)
     from lgc_jax import config as config_lib
     from lgc_jax import reproduce
 

@@ -64,7 +64,8 @@ def train_main(dataset: str | None, argv: list[str] | None = None) -> int:
     args = train_parser(dataset).parse_args(argv)
     from lgc_jax import runtime
 
-    runtime.configure(devices=args.devices, x64=True)
+    runtime.tune_malloc()  # before JAX allocates: see its docstring
+    runtime.configure(devices=args.devices, x64=True, compilation_cache=True)
     from lgc_jax import config as config_lib
     from lgc_jax import train
     from lgc_jax.data import DataError, DataNotFoundError
@@ -170,6 +171,7 @@ def correct_main(argv: list[str] | None = None) -> int:
         return _error(e)
     from lgc_jax import runtime
 
+    runtime.tune_malloc()  # before JAX allocates: see its docstring
     runtime.configure(devices=1, x64=True)  # float64 for the integration
     import numpy as np
 

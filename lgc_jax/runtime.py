@@ -1,16 +1,36 @@
 """Process-wide JAX settings that must be made before JAX starts its backend.
 
 ``configure(devices=N)`` splits the host CPU into N XLA devices (``jax_num_cpu_devices``), so the same
-sharded code runs on one device or several; ``x64=True`` makes float64 available (the loss uses it).
+sharded code runs on one device or several; ``x64=True`` makes float64 available (the loss uses it);
+``compilation_cache=True`` keeps compiled programs on disk, so a second training run (or a resumed one)
+with the same config skips the ~6 s compile of its step; ``tune_malloc()`` keeps XLA's large buffers in
+glibc's heap instead of mapping them afresh on every call.
 """
 
 from __future__ import annotations
 
+import ctypes
+import os
+from pathlib import Path
+
 import jax
 
+CACHE_ENV = "LGC_JAX_COMPILATION_CACHE"  # a folder, or "" to turn the cache off
 
-def configure(devices: int | None = None, x64: bool = True) -> None:
-    """Sets the number of CPU devices and float64 support; call before any JAX computation."""
+
+def compilation_cache_dir() -> Path | None:
+    """``$LGC_JAX_COMPILATION_CACHE`` if set (None when empty), else ``~/.cache/lgc_jax/xla``."""
+    value = os.environ.get(CACHE_ENV)
+    if value is None:
+        return Path.home() / ".cache" / "lgc_jax" / "xla"
+    return Path(value).expanduser() if value else None
+
+
+def configure(devices: int | None = None, x64: bool = True, compilation_cache: bool = False) -> None:
+    """Sets the number of CPU devices, float64 support and the on-disk compilation cache.
+
+    Call before any JAX computation.
+    """
     if devices is not None:
         try:
             jax.config.update("jax_num_cpu_devices", int(devices))
@@ -21,3 +41,24 @@ def configure(devices: int | None = None, x64: bool = True) -> None:
                     "call lgc_jax.runtime.configure() before any JAX computation"
                 ) from e
     jax.config.update("jax_enable_x64", x64)
+    cache = compilation_cache_dir() if compilation_cache else None
+    if cache is not None:
+        jax.config.update("jax_compilation_cache_dir", str(cache))
+        jax.config.update("jax_persistent_cache_min_compile_time_secs", 1.0)  # only the big programs
+
+
+def tune_malloc(mmap_threshold: int = 1 << 30) -> bool:
+    """Makes glibc serve blocks below ``mmap_threshold`` from its heap and keep freed memory.
+
+    By default glibc maps every block over 32 MiB afresh and unmaps it on free, so each of XLA's large
+    CPU buffers is page-faulted again on every call: measured on this project's 2-core VM, inference on
+    30,000 samples 19.5 ms tuned against 40 ms untuned (``benchmarks/bench_inference.py``). The freed
+    memory stays with the process (up to 2 GiB) rather than going back to the system. Call it first
+    thing in the process; returns False where the C library is not glibc.
+    """
+    try:
+        libc = ctypes.CDLL("libc.so.6")
+    except OSError:
+        return False
+    m_trim_threshold, m_mmap_threshold = -1, -3  # from glibc's malloc.h
+    return bool(libc.mallopt(m_mmap_threshold, mmap_threshold)) and bool(libc.mallopt(m_trim_threshold, 2**31 - 1))

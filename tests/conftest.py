@@ -5,6 +5,9 @@
 * ``data_dir``: the folder holding the real EuRoC / TUM-VI npz files. It is ``$LGC_JAX_DATA`` when
   set, else ``../shared/data`` beside the repository. A test that needs it is skipped when it is
   absent, except under CI (``$CI`` set), where a missing data folder fails the test.
+
+The tests keep nothing on disk outside their temporary folders: the on-disk compilation cache that
+the training command turns on is off here (``$LGC_JAX_COMPILATION_CACHE`` empty).
 """
 
 import os
@@ -14,6 +17,7 @@ import jax
 import pytest
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
+os.environ["LGC_JAX_COMPILATION_CACHE"] = ""
 
 
 @pytest.fixture

@@ -7,6 +7,7 @@ import os
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import jax
 import jax.numpy as jnp
@@ -14,7 +15,7 @@ import numpy as np
 import optax
 import pytest
 
-from lgc_jax import data, runs, train
+from lgc_jax import data, runs, runtime, train
 from lgc_jax.checkpoint import Checkpoints
 from lgc_jax.config import DataConfig, ExperimentConfig, OptimConfig, TrainConfig
 
@@ -166,7 +167,7 @@ ONE_STEP = textwrap.dedent(
 
 def test_one_step_on_one_and_two_devices_agree(tmp_path, data_dir):
     results = {}
-    env = dict(os.environ, PYTHONPATH=str(runs.Path(__file__).resolve().parents[1]))
+    env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[1]))
     for n in (1, 2):
         out = tmp_path / f"{n}.npz"
         subprocess.run([sys.executable, "-c", ONE_STEP, str(n), str(out), str(data_dir)], check=True, env=env, timeout=300)
@@ -178,3 +179,12 @@ def test_one_step_on_one_and_two_devices_agree(tmp_path, data_dir):
     # reduction order (an all-reduce on 2 devices) moves the update; bound it at 1e-3 of the step size lr.
     for key in results[1]:
         np.testing.assert_allclose(results[2][key], results[1][key], rtol=1e-5, atol=1e-3 * TINY.optim.lr, err_msg=key)
+
+
+def test_compilation_cache_folder_follows_the_environment(monkeypatch, tmp_path):
+    monkeypatch.setenv(runtime.CACHE_ENV, str(tmp_path / "xla"))
+    assert runtime.compilation_cache_dir() == tmp_path / "xla"
+    monkeypatch.setenv(runtime.CACHE_ENV, "")
+    assert runtime.compilation_cache_dir() is None
+    monkeypatch.delenv(runtime.CACHE_ENV)
+    assert runtime.compilation_cache_dir() == Path.home() / ".cache" / "lgc_jax" / "xla"
