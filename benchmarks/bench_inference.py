@@ -1,6 +1,6 @@
 """Inference speed: correcting a whole 30,000-sample sequence with the jit-compiled model (eval mode).
 
-Run: ``python -m benchmarks.bench_inference [--json PATH] [--default-malloc] [--variant causal] [--profile N]``.
+Run: ``python -m benchmarks.bench_inference [--json PATH] [--allocator A] [--variant causal] [--profile N]``.
 
 Prints the compile time, the median time of a compiled call, the number of parameters, the achieved
 GFLOP/s of the convolutions (``model.forward_flops``) beside a large matrix product's GFLOP/s measured
@@ -24,7 +24,7 @@ without dropout, 0.470 s with):
     + dropout mask from an integer hash                   -            threefry bits cost 50-100 ms
                                                                          per 12 M-element mask
     this model, quiet machine                            infer  25 ms   step 0.45 s, compile 3 s
-    this model, --tune-malloc, other jobs on one core    infer  32 ms   (45 ms without)
+    this model, tuned heap, other jobs on one core      infer  32 ms   (45 ms without)
 
 What did not help: ``lax.optimization_barrier`` (XLA's CPU pipeline drops it before fusion);
 saving GELU'(y) and the normalised input for the backward pass instead of recomputing them (XLA
@@ -49,8 +49,10 @@ time chunks (8.2 ms), ``--xla_cpu_experimental_ynn_fusion_type=DOT,ELTWISE`` (do
 YNNPACK fusion: 29 ms); ``...=INDIVIDUAL_CONVOLUTION`` does not take grouped convolutions. Splitting the
 whole model into one jit per DSC block (so each block's GELU is materialised) did not pay either: 55-61 ms
 against 53-54 ms in one jit, on a loaded machine. Large XLA buffers are mmapped and
-page-faulted on every call by default glibc malloc: ``--tune-malloc`` (``common.tune_malloc``) keeps
-them in the heap, ~25 % faster inference when the machine is loaded, ~1 % on the training step.
+page-faulted on every call by glibc's malloc as it is; the tuned heap (``lgc_jax.runtime.tune_malloc``,
+the default here and in ``lgc-jax correct`` / ``experiments.evaluate``) keeps them: quiet machine,
+medians of 15, 19.5 ms against 39.8-40.8 ms (``--allocator default``); with transparent huge pages
+(``--allocator hugepages``, what training uses) 26 ms, with both 90 ms.
 """
 
 from __future__ import annotations
@@ -71,7 +73,7 @@ def main() -> None:
     p = common.parser(__doc__.splitlines()[0])
     p.add_argument("--length", type=int, default=30_000, help="samples in the sequence")
     p.add_argument("--variant", default="faithful", choices=model.VARIANTS)
-    args = common.parse(p)
+    args = common.parse(p, allocator="tuned")
 
     cfg = model.ModelConfig(variant=args.variant)
     params, state = model.init(cfg, jax.random.key(0), EUROC_MEAN, EUROC_STD)
@@ -99,7 +101,7 @@ def main() -> None:
             "matmul_gflops": common.matmul_gflops(),
             "xla_temp_mib": temp_bytes / 2**20,
             "peak_rss_mib": common.peak_rss_mib(),
-            "malloc_tuned": args.malloc_tuned,
+            "allocator": args.allocator,
         },
         args.json,
     )

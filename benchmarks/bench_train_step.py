@@ -1,6 +1,6 @@
 """Training speed: one full training step on 6 EuRoC windows of 16,000 samples.
 
-Run: ``python -m benchmarks.bench_train_step [--devices N] [--json PATH]``.
+Run: ``python -m benchmarks.bench_train_step [--devices N] [--json PATH] [--allocator A] [--profile N]``.
 
 The step is the library's own (``lgc_jax.train.train_step``, jit-compiled, state donated): augmentation,
 forward in train mode (batch statistics, dropout), the two-scale loss in float64, backward, Adam update.
@@ -8,12 +8,24 @@ Prints the compile time, the median step time, the projected wall time of the pa
 GFLOP/s (forward + backward ~ 3x ``model.forward_flops``) beside a large matrix product's GFLOP/s measured in
 the same run, and peak memory. ``--devices 2`` shards the 6 windows over 2 CPU devices (``jax_num_cpu_devices``).
 
+By default it runs as training does, with transparent huge pages (``lgc_jax.runtime.use_transparent_hugepages``,
+which restarts the process); ``--allocator default`` / ``tuned`` measure glibc's malloc as it is / with its heap
+tuned. ``--profile N`` prints the N slowest XLA ops of one step.
+
 Findings (see ``bench_inference.py`` for the model's formulation): sharding the windows over 2 CPU devices
 on 2 cores did not help (each op ran about twice as slowly, 0.46-0.52 s against 0.45 s); the float64 loss
-costs ~15 ms of the step (``bench_loss_precision.py``). Quiet 2-core machine: 0.487 s a step (min 0.483, max
-0.496), compile 6.4 s, 35.5 GFLOP/s against 345 GFLOP/s for a 2048^2 matrix product, peak RSS 1.8 GiB: the
-step is bound by memory traffic of [6, 16510, C] activations and by XLA running its elementwise fusions and
-tall-skinny products on one thread, not by arithmetic.
+costs ~15 ms of the step (``bench_loss_precision.py``). The allocator matters more than anything tried in
+the model since: XLA's 735 MiB of temporaries are page-faulted afresh on every step. Medians of 10 steps,
+quiet 2-core VM, one process each (glibc 2.36, THP ``madvise``): glibc as it is 0.550 s; tuned heap
+(``runtime.tune_malloc``) 0.539-0.551 s, the blocks come from per-thread arenas that cannot hold them;
+tuned heap + ``glibc.malloc.arena_max=1`` 0.486 s (compile 7.7 -> 11.2 s); ``arena_max=1`` alone
+0.619 s; transparent huge pages (``glibc.malloc.hugetlb=1``) 0.443 s, with the tuned heap 0.441 s, with
+``arena_max=1`` 0.508 s. Huge pages it is. Profile (``--profile 20``, glibc as it is, 0.56 s step):
+the 1x1 products of the LKA and DSC 4 layers (forward, input and weight gradients) ~120 ms, BatchNorm +
+GELU + dropout forward and backward of the 128-channel layers ~100 ms, the LKA's zero padding ~30 ms,
+the kernel-gradient chunk loop ~60 ms; the 128 x 3 output layer's weight gradient 10 ms (not on YNNPACK).
+The step is bound by memory traffic of [6, 16510, C] activations and by XLA running its elementwise
+fusions on one thread, not by arithmetic: 31 GFLOP/s against 286 GFLOP/s for a 2048^2 matrix product.
 """
 
 from __future__ import annotations
@@ -50,7 +62,7 @@ def main() -> None:
     p = common.parser(__doc__.splitlines()[0])
     p.add_argument("--devices", type=int, default=1, help="CPU devices to shard the 6 windows over")
     p.add_argument("--data-dir", default=None)
-    args = common.parse(p)
+    args = common.parse(p, allocator="hugepages")
 
     cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / "euroc.yaml")
     seqs = data.load_sequences("euroc", "train", args.data_dir)
@@ -96,7 +108,7 @@ def main() -> None:
             "achieved_gflops": flops / median / 1e9,
             "matmul_gflops": common.matmul_gflops(),
             "peak_rss_mib": common.peak_rss_mib(),
-            "malloc_tuned": args.malloc_tuned,
+            "allocator": args.allocator,
         },
         args.json,
     )

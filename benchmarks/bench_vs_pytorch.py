@@ -1,6 +1,7 @@
 """JAX against the PyTorch original on this CPU, side by side in one run and with the same threads.
 
-Run: ``pip install torch==2.13.0`` (the CPU build), then ``python -m benchmarks.bench_vs_pytorch [--json PATH]``.
+Run: ``pip install torch==2.13.0`` (the CPU build), then
+``python -m benchmarks.bench_vs_pytorch [--json PATH] [--allocator default|tuned|hugepages]``.
 
 ``benchmarks/torch_peer.py`` builds the same network from ``torch.nn`` layers as the original does (Conv1d with
 groups, BatchNorm1d, GELU, ReplicationPad1d) and its loss with batched 3x3 products in float64. Our JAX weights
@@ -10,13 +11,24 @@ with torch using as many threads as JAX's CPU client (all cores):
 * inference on a 30,000-sample sequence (eval mode).
 Medians of several runs after warm-up, and the ratios JAX / PyTorch (targets: <= 0.25 and <= 0.33).
 
-Measured on the 2-core CPU machine with nothing else running (torch 2.13.0+cpu, 2 threads, medians of 7):
-JAX 0.486 s vs PyTorch 0.925 s a training step (ratio 0.53), 25.7 ms vs 44.5 ms to correct 30,000 samples
-(ratio 0.58); outputs agree to 2.4e-7 rad/s. This peer is faster than the ~1.6 s / ~63 ms quoted in issue 7
-for "the same network written with PyTorch's layers" (that code's loss and bookkeeping are not reproduced
-here, only the network and a float64 loss). With other jobs on the machine PyTorch slows far more than JAX
-(seen: 10.6 s and 676 ms against 2.7 s and 66 ms), so ratios from a loaded machine flatter JAX: quote only
-quiet runs.
+Both run in one process, so under the same allocator: ``--allocator default`` (glibc as it is, what the
+original code gets; the default here), ``tuned`` or ``hugepages`` (see ``lgc_jax/runtime.py``). Measured on
+the 2-core CPU machine with nothing else running (torch 2.13.0+cpu, 2 threads, medians of 7; outputs agree
+to 2.4e-7 rad/s), JAX / PyTorch, training step and inference:
+
+    glibc as it is             0.534 s / 1.038 s (0.51)    36.3 ms / 62.5 ms (0.58)
+    tuned heap                 0.551 s / 0.701 s (0.79)    20.6 ms / 31.6 ms (0.65)
+    transparent huge pages     0.441 s / 0.913 s (0.48)    26.1 ms / 43.9 ms (0.59)
+    both                       0.454 s / 0.698 s (0.65)    90 ms   / 30.9 ms (2.9)
+
+PyTorch gains more from the tuned heap than JAX does (its step allocates and frees each activation),
+so the like-for-like ratios stay at 0.48-0.79 for the step and 0.58-0.65 for inference: the targets
+(0.25 and 0.33) are missed. What the lgc-jax commands get (huge pages for training, the tuned heap for
+inference) against the original code with glibc as it is: 0.44 s against 1.04 s (0.42), 20.6 ms against
+62.5 ms (0.33). This peer is faster than the ~1.6 s / ~63 ms quoted in issue 7 for "the same network
+written with PyTorch's layers" (that code's loss and bookkeeping are not reproduced here, only the
+network and a float64 loss). With other jobs on the machine PyTorch slows far more than JAX (seen: 10.6 s
+and 676 ms against 2.7 s and 66 ms), so ratios from a loaded machine flatter JAX: quote only quiet runs.
 """
 
 from __future__ import annotations
@@ -67,7 +79,7 @@ def copy_weights(net, params: dict, model_state: dict) -> None:
 
 
 def main() -> None:
-    args = common.parse(common.parser(__doc__.splitlines()[0]))
+    args = common.parse(common.parser(__doc__.splitlines()[0]), allocator="default")
     import torch
 
     from benchmarks.torch_peer import TorchLGCNet, torch_loss
@@ -144,7 +156,7 @@ def main() -> None:
             "jax_train_compile_s": jax_compile,
             "torch_version": torch.__version__,
             "peak_rss_mib": common.peak_rss_mib(),
-            "malloc_tuned": args.malloc_tuned,
+            "allocator": args.allocator,
         },
         args.json,
     )

@@ -11,6 +11,7 @@ import collections
 import glob
 import gzip
 import json
+import os
 import platform
 import re
 import resource
@@ -105,7 +106,7 @@ def machine() -> dict:
         "processor": platform.processor() or platform.machine(),
         "jax": jax.__version__,
         "devices": [str(d) for d in jax.devices()],
-        "cpu_count": __import__("os").cpu_count(),
+        "cpu_count": os.cpu_count(),
     }
 
 
@@ -115,18 +116,32 @@ def parser(description: str) -> argparse.ArgumentParser:
     p.add_argument("--repeats", type=int, default=7, help="timed runs after warm-up (median reported)")
     p.add_argument("--profile", type=int, default=0, metavar="N", help="also print the N slowest XLA ops of a call")
     p.add_argument(
-        "--default-malloc", action="store_true",
-        help="leave glibc's malloc as it is (default: lgc_jax.runtime.tune_malloc, as the lgc-jax commands do)",
+        "--allocator", choices=ALLOCATORS, default=None,
+        help="glibc's malloc as it is, tuned heap (lgc_jax.runtime.tune_malloc) or transparent huge pages "
+        "(lgc_jax.runtime.use_transparent_hugepages); default: what the lgc_jax entry point for this task uses",
     )  # fmt: skip
     return p
 
 
-def parse(p: argparse.ArgumentParser) -> argparse.Namespace:
-    """Parses the command line and tunes malloc unless ``--default-malloc``: call before any large allocation."""
+ALLOCATORS = ("default", "tuned", "hugepages")
+
+
+def parse(p: argparse.ArgumentParser, allocator: str = "tuned") -> argparse.Namespace:
+    """Parses the command line and sets up the allocator (``--allocator``, else ``allocator``).
+
+    Call first thing in ``main``: "hugepages" restarts the process (glibc reads that setting at start-up)
+    and "tuned" must come before any large allocation.
+    """
     from lgc_jax import runtime
 
     args = p.parse_args()
-    args.malloc_tuned = False if args.default_malloc else runtime.tune_malloc()
+    args.allocator = args.allocator or allocator
+    if args.allocator == "hugepages":
+        runtime.use_transparent_hugepages()
+        if runtime.HUGETLB_TUNABLE not in os.environ.get("GLIBC_TUNABLES", ""):
+            args.allocator = "default"  # this machine cannot have them (see use_transparent_hugepages)
+    elif args.allocator == "tuned" and not runtime.tune_malloc():
+        args.allocator = "default"
     return args
 
 

@@ -25,7 +25,6 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     from lgc_jax import runtime
 
-    runtime.tune_malloc()  # before JAX allocates: see its docstring
     runtime.configure(devices=1, x64=True, compilation_cache=True)
     from lgc_jax import config as config_lib
     from lgc_jax import reproduce
@@ -39,4 +38,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
+    from lgc_jax import runtime
+
+    runtime.use_transparent_hugepages()  # 20 % faster training steps: see lgc_jax/runtime.py
     sys.exit(main())

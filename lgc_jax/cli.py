@@ -64,7 +64,6 @@ def train_main(dataset: str | None, argv: list[str] | None = None) -> int:
     args = train_parser(dataset).parse_args(argv)
     from lgc_jax import runtime
 
-    runtime.tune_malloc()  # before JAX allocates: see its docstring
     runtime.configure(devices=args.devices, x64=True, compilation_cache=True)
     from lgc_jax import config as config_lib
     from lgc_jax import train
@@ -255,6 +254,10 @@ def parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     """The ``lgc-jax`` console script; returns the exit code."""
+    if argv is None and sys.argv[1:2] == ["train"]:
+        from lgc_jax import runtime
+
+        runtime.use_transparent_hugepages()  # 20 % faster steps: see lgc_jax/runtime.py
     argv = sys.argv[1:] if argv is None else list(argv)
     if argv and argv[0] in COMMANDS:
         # Each command parses its own options (and --help), so they are not repeated here.

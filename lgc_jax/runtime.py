@@ -3,17 +3,23 @@
 ``configure(devices=N)`` splits the host CPU into N XLA devices (``jax_num_cpu_devices``), so the same
 sharded code runs on one device or several; ``x64=True`` makes float64 available (the loss uses it);
 ``compilation_cache=True`` keeps compiled programs on disk, so a second training run (or a resumed one)
-with the same config skips the ~6 s compile of its step; ``tune_malloc()`` keeps XLA's large buffers in
-glibc's heap instead of mapping them afresh on every call.
+with the same config skips the ~6 s compile of its step.
+
+Two process-wide allocator settings, each measured where it helps (2-core VM, glibc 2.36, THP in
+``madvise`` mode; ``benchmarks/bench_train_step.py``, ``bench_inference.py``):
+* ``use_transparent_hugepages()`` (training): the training step, 0.53-0.55 s with 4 KiB pages, takes
+  0.44 s when glibc backs XLA's 735 MiB of temporaries with transparent huge pages.
+* ``tune_malloc()`` (inference): correcting 30,000 samples, 36-40 ms by default, takes 20 ms when XLA's
+  large buffers stay in glibc's heap instead of being mapped afresh on every call. The two do not
+  combine: with both, inference took 90 ms.
 """
 
 from __future__ import annotations
 
 import ctypes
 import os
+import sys
 from pathlib import Path
-
-import jax
 
 CACHE_ENV = "LGC_JAX_COMPILATION_CACHE"  # a folder, or "" to turn the cache off
 
@@ -31,6 +37,8 @@ def configure(devices: int | None = None, x64: bool = True, compilation_cache: b
 
     Call before any JAX computation.
     """
+    import jax
+
     if devices is not None:
         try:
             jax.config.update("jax_num_cpu_devices", int(devices))
@@ -62,3 +70,32 @@ def tune_malloc(mmap_threshold: int = 1 << 30) -> bool:
         return False
     m_trim_threshold, m_mmap_threshold = -1, -3  # from glibc's malloc.h
     return bool(libc.mallopt(m_mmap_threshold, mmap_threshold)) and bool(libc.mallopt(m_trim_threshold, 2**31 - 1))
+
+
+HUGEPAGES_ENV = "LGC_JAX_HUGEPAGES"  # "0": leave the pages alone
+HUGETLB_TUNABLE = "glibc.malloc.hugetlb"
+
+
+def use_transparent_hugepages() -> None:
+    """Restarts this process with glibc asking the kernel for transparent huge pages, where that helps.
+
+    glibc reads its tunables only at start-up, so this sets ``GLIBC_TUNABLES=glibc.malloc.hugetlb=1`` and
+    re-executes the same command line (nothing has run yet when an entry point calls it first). It does
+    nothing when the tunable is already set (as after the restart), when ``$LGC_JAX_HUGEPAGES`` is "0",
+    off Linux, with a glibc older than 2.35, or when the kernel's THP mode is not ``madvise`` ("always"
+    needs no help, "never" allows none).
+    """
+    tunables = os.environ.get("GLIBC_TUNABLES", "")
+    if os.environ.get(HUGEPAGES_ENV) == "0" or HUGETLB_TUNABLE in tunables or not sys.platform.startswith("linux"):
+        return
+    try:
+        thp_mode = Path("/sys/kernel/mm/transparent_hugepage/enabled").read_text()
+        libc, version = os.confstr("CS_GNU_LIBC_VERSION").split()
+    except (OSError, ValueError, AttributeError):
+        return
+    if "[madvise]" not in thp_mode or libc != "glibc" or tuple(map(int, version.split(".")[:2])) < (2, 35):
+        return
+    os.environ["GLIBC_TUNABLES"] = ":".join(filter(None, [tunables, f"{HUGETLB_TUNABLE}=1"]))
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os.execv(sys.executable, [sys.executable, *sys.orig_argv[1:]])

@@ -20,6 +20,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import os
 import subprocess
 import sys
 import time
@@ -211,6 +212,7 @@ def _write_run_files(cfg: ExperimentConfig, run_dir: Path, mean: np.ndarray, std
         "git_commit": _git_commit(),
         "jax": jax.__version__,
         "python": sys.version.split()[0],
+        "glibc_tunables": os.environ.get("GLIBC_TUNABLES", ""),  # huge pages or not: see lgc_jax/runtime.py
         "started": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
     }
     (run_dir / runs.RUN_INFO).write_text(json.dumps(info, indent=1))
