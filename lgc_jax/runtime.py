@@ -76,6 +76,18 @@ HUGEPAGES_ENV = "LGC_JAX_HUGEPAGES"  # "0": leave the pages alone
 HUGETLB_TUNABLE = "glibc.malloc.hugetlb"
 
 
+def hugepages_on_request() -> bool:
+    """True on Linux with glibc >= 2.35 (which has the tunable) and the kernel's THP mode ``madvise``."""
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        thp_mode = Path("/sys/kernel/mm/transparent_hugepage/enabled").read_text()
+        libc, version = os.confstr("CS_GNU_LIBC_VERSION").split()
+    except (OSError, ValueError, AttributeError):
+        return False
+    return "[madvise]" in thp_mode and libc == "glibc" and tuple(map(int, version.split(".")[:2])) >= (2, 35)
+
+
 def use_transparent_hugepages() -> None:
     """Restarts this process with glibc asking the kernel for transparent huge pages, where that helps.
 
@@ -86,14 +98,7 @@ def use_transparent_hugepages() -> None:
     needs no help, "never" allows none).
     """
     tunables = os.environ.get("GLIBC_TUNABLES", "")
-    if os.environ.get(HUGEPAGES_ENV) == "0" or HUGETLB_TUNABLE in tunables or not sys.platform.startswith("linux"):
-        return
-    try:
-        thp_mode = Path("/sys/kernel/mm/transparent_hugepage/enabled").read_text()
-        libc, version = os.confstr("CS_GNU_LIBC_VERSION").split()
-    except (OSError, ValueError, AttributeError):
-        return
-    if "[madvise]" not in thp_mode or libc != "glibc" or tuple(map(int, version.split(".")[:2])) < (2, 35):
+    if os.environ.get(HUGEPAGES_ENV) == "0" or HUGETLB_TUNABLE in tunables or not hugepages_on_request():
         return
     os.environ["GLIBC_TUNABLES"] = ":".join(filter(None, [tunables, f"{HUGETLB_TUNABLE}=1"]))
     sys.stdout.flush()

@@ -190,15 +190,6 @@ def test_compilation_cache_folder_follows_the_environment(monkeypatch, tmp_path)
     assert runtime.compilation_cache_dir() == Path.home() / ".cache" / "lgc_jax" / "xla"
 
 
-def _thp_possible() -> bool:
-    try:
-        mode = Path("/sys/kernel/mm/transparent_hugepage/enabled").read_text()
-        libc, version = os.confstr("CS_GNU_LIBC_VERSION").split()
-    except (OSError, ValueError, AttributeError):
-        return False
-    return "[madvise]" in mode and libc == "glibc" and tuple(map(int, version.split(".")[:2])) >= (2, 35)
-
-
 @pytest.mark.parametrize("opt_out", [False, True])
 def test_training_restarts_itself_once_with_transparent_hugepages(opt_out):
     code = textwrap.dedent("""
@@ -213,7 +204,7 @@ def test_training_restarts_itself_once_with_transparent_hugepages(opt_out):
         env[runtime.HUGEPAGES_ENV] = "0"
     proc = subprocess.run([sys.executable, "-c", code, "arg"], env=env, capture_output=True, text=True, timeout=60, check=False)
     assert proc.returncode == 0, proc.stderr
-    restarted = _thp_possible() and not opt_out
+    restarted = runtime.hugepages_on_request() and not opt_out
     lines = proc.stdout.splitlines()
     assert lines.count("start") == (2 if restarted else 1)  # restarted once, with the same arguments, no loop
     want = f"{runtime.HUGETLB_TUNABLE}=1" if restarted else ""
