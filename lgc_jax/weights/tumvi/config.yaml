@@ -30,7 +30,7 @@ optim:
   period_mult: 2
 train:
   epochs: 2000
-  seed: 0
+  seed: 1
   val_every: 600
   checkpoint_every: 200
   log_every: 10
