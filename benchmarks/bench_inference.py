@@ -64,9 +64,6 @@ import numpy as np
 from benchmarks import common
 from lgc_jax import model
 
-# EuRoC's published normalisation factors (SPEC.md section 2): realistic input scales.
-EUROC_MEAN = np.array([0.01734, 0.02799, 0.07248, 9.2166, -0.004154, -3.2857], np.float32)
-EUROC_STD = np.array([0.3047, 0.2667, 0.2077, 1.3101, 0.6130, 0.9021], np.float32)
 
 
 def main() -> None:
@@ -76,9 +73,9 @@ def main() -> None:
     args = common.parse(p, allocator="tuned")
 
     cfg = model.ModelConfig(variant=args.variant)
-    params, state = model.init(cfg, jax.random.key(0), EUROC_MEAN, EUROC_STD)
+    params, state = model.init(cfg, jax.random.key(0), common.EUROC_MEAN, common.EUROC_STD)
     noise = np.asarray(jax.random.normal(jax.random.key(1), (1, args.length, 6)))
-    imu_1xTx6 = jnp.asarray(EUROC_MEAN + EUROC_STD * noise, jnp.float32)
+    imu_1xTx6 = jnp.asarray(common.EUROC_MEAN + common.EUROC_STD * noise, jnp.float32)
 
     correct = jax.jit(lambda params, state, imu: model.apply(cfg, params, state, imu, train=False)[0])
     compile_s = common.time_compile(lambda: correct(params, state, imu_1xTx6))

@@ -33,9 +33,6 @@ import numpy as np  # noqa: E402
 from benchmarks import common  # noqa: E402
 from lgc_jax import model, stream  # noqa: E402
 
-# EuRoC's published normalisation factors (SPEC.md section 2): realistic input scales.
-EUROC_MEAN = np.array([0.01734, 0.02799, 0.07248, 9.2166, -0.004154, -3.2857], np.float32)
-EUROC_STD = np.array([0.3047, 0.2667, 0.2077, 1.3101, 0.6130, 0.9021], np.float32)
 RATE_HZ = 200.0
 
 
@@ -47,10 +44,10 @@ def main() -> None:
     args = common.parse(p)
 
     cfg = model.ModelConfig(variant=args.variant)
-    streamer = stream.Streamer(cfg, *model.init(cfg, jax.random.key(0), EUROC_MEAN, EUROC_STD))
+    streamer = stream.Streamer(cfg, *model.init(cfg, jax.random.key(0), common.EUROC_MEAN, common.EUROC_STD))
     warmup = 10
     noise = np.random.default_rng(0).standard_normal(((warmup + args.chunks) * args.chunk, 6))
-    imu = (EUROC_MEAN + EUROC_STD * noise).astype(np.float32).reshape(-1, args.chunk, 6)
+    imu = (common.EUROC_MEAN + common.EUROC_STD * noise).astype(np.float32).reshape(-1, args.chunk, 6)
 
     state = streamer.init()
     compile_s = common.time_compile(lambda: streamer.step(state, imu[0]))

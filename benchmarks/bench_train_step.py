@@ -35,7 +35,6 @@ import atexit
 import shutil
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 CONFIGS = Path(__file__).resolve().parents[1] / "experiments" / "configs"
@@ -72,26 +71,17 @@ def main() -> None:
     step = jax.jit(train.train_step, static_argnums=0, donate_argnums=1)
     batch = data.sample_train_batch(source, jax.random.PRNGKey(0), cfg.data.window, cfg.data.max_offset)
     key = jax.random.PRNGKey(1)
+    carried = {"state": state}  # donated on every call: each step takes the state the last one returned
 
-    def compile_and_run(state):
-        start = time.perf_counter()
-        state, metrics = step(cfg, state, batch, key)
-        common.block(metrics)
-        return state, time.perf_counter() - start
+    def run_step():
+        carried["state"], metrics = step(cfg, carried["state"], batch, key)
+        return metrics
 
-    state, compile_s = compile_and_run(state)
-    jax.clear_caches()  # a new process: the step comes back from the on-disk cache
-    step = jax.jit(train.train_step, static_argnums=0, donate_argnums=1)
-    state, compile_cached_s = compile_and_run(state)
-
-    times = []
-    for _ in range(args.repeats + 1):  # the first call after compiling is a warm-up
-        start = time.perf_counter()
-        state, metrics = step(cfg, state, batch, key)
-        common.block(metrics)
-        times.append(time.perf_counter() - start)
-    times = sorted(times[1:])
-    median = times[len(times) // 2]
+    compile_s = common.time_compile(run_step)
+    jax.clear_caches()  # as in a new process: the step comes back from the on-disk cache
+    compile_cached_s = common.time_compile(run_step)
+    stats = common.time_call(run_step, repeats=args.repeats)
+    median = stats["median_s"]
     flops = 3 * model.forward_flops(cfg.model, len(seqs), cfg.data.window)
     common.report(
         {
@@ -99,9 +89,9 @@ def main() -> None:
             "windows": len(seqs),
             "window": cfg.data.window,
             "train_step_s": median,
-            "train_step_min_s": times[0],
-            "train_step_max_s": times[-1],
-            "runs": len(times),
+            "train_step_min_s": stats["min_s"],
+            "train_step_max_s": stats["max_s"],
+            "runs": stats["runs"],
             "compile_s": compile_s,
             "compile_cached_s": compile_cached_s,
             "projected_4000_epochs_min": 4000 * median / 60,
@@ -113,14 +103,8 @@ def main() -> None:
         args.json,
     )
     if args.profile:
-        hlo_text = step.lower(cfg, state, batch, key).compile().as_text()
-        carried = {"state": state}
-
-        def call():
-            carried["state"], metrics = step(cfg, carried["state"], batch, key)
-            return metrics
-
-        common.print_profile(common.profile_ops(call, hlo_text, top=args.profile))
+        hlo_text = step.lower(cfg, carried["state"], batch, key).compile().as_text()
+        common.print_profile(common.profile_ops(run_step, hlo_text, top=args.profile))
 
 
 if __name__ == "__main__":

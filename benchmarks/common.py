@@ -25,6 +25,10 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+# EuRoC's published normalisation factors (SPEC.md section 2): realistic input scales for synthetic IMU data.
+EUROC_MEAN = np.array([0.01734, 0.02799, 0.07248, 9.2166, -0.004154, -3.2857], np.float32)
+EUROC_STD = np.array([0.3047, 0.2667, 0.2077, 1.3101, 0.6130, 0.9021], np.float32)
+
 
 def block(x):
     """Waits for every array in a pytree (JAX dispatch is asynchronous)."""
