@@ -1,8 +1,11 @@
 """Train K seeds with the paper's settings (reusing finished runs), score them, and write the AOE table as mean
 and spread over seeds beside the paper's numbers.
 
-    python -m experiments.reproduce --dataset euroc|tumvi --seeds K [--runs runs] [--out reports/<dataset>]
-        [--data-dir D] [--epochs E]
+    python -m experiments.reproduce --dataset euroc|tumvi --seeds K [--recipe faithful|beyond] [--runs runs]
+        [--out reports/<dataset>[-<recipe>]] [--data-dir D] [--epochs E] [--bias | --no-bias]
+
+--recipe beyond trains experiments/configs/<dataset>_beyond.yaml into runs/<dataset>-beyond-seed<k> and, by
+default, scores every seed and the seed ensemble followed by the bias estimator (online and offline rows).
 """
 
 from __future__ import annotations
@@ -21,7 +24,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--runs", type=Path, default=Path("runs"), help="where the runs <dataset>-seed<k> live")
     p.add_argument("--out", type=Path, default=None, help="report folder (default: reports/<dataset>)")
     p.add_argument("--data-dir", type=Path, default=None)
-    p.add_argument("--epochs", type=int, default=None, help="override train.epochs (default: the paper's)")
+    p.add_argument("--epochs", type=int, default=None, help="override train.epochs (default: the recipe's)")
+    p.add_argument("--recipe", choices=("faithful", "beyond"), default="faithful")
+    p.add_argument("--bias", action=argparse.BooleanOptionalAction, default=None,
+                   help="also score the bias-estimator rows (default: with --recipe beyond)")
     args = p.parse_args(argv)
     from lgc_jax import runtime
 
@@ -30,9 +36,11 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import reproduce
 
     overrides = {"train": {"epochs": args.epochs}} if args.epochs else None
-    cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / f"{args.dataset}.yaml", overrides)
-    out = args.out or Path("reports") / args.dataset
-    reproduce.reproduce(cfg, list(range(args.seeds)), args.runs, out, args.data_dir)
+    name = args.dataset if args.recipe == "faithful" else f"{args.dataset}_{args.recipe}"
+    cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / f"{name}.yaml", overrides)
+    out = args.out or Path("reports") / name.replace("_", "-")
+    with_bias = args.recipe != "faithful" if args.bias is None else args.bias
+    reproduce.reproduce(cfg, list(range(args.seeds)), args.runs, out, args.data_dir, recipe=args.recipe, with_bias=with_bias)
     print((out / "reproduce.md").read_text())
     return 0
 

@@ -22,6 +22,12 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 CONFIGS = REPO / "experiments" / "configs"
 DATASETS = ("euroc", "tumvi")
+RECIPES = ("faithful", "beyond")
+
+
+def recipe_config(dataset: str, recipe: str) -> Path:
+    """``experiments/configs/<dataset>.yaml`` (faithful) or ``<dataset>_<recipe>.yaml``."""
+    return CONFIGS / (f"{dataset}.yaml" if recipe == "faithful" else f"{dataset}_{recipe}.yaml")
 
 
 def _error(e: BaseException) -> int:
@@ -44,8 +50,8 @@ def train_parser(dataset: str | None) -> argparse.ArgumentParser:
     if dataset is None:
         p.add_argument("dataset", choices=DATASETS, help="the dataset to train on")
     p.add_argument(
-        "--config", type=Path, default=CONFIGS / f"{dataset}.yaml" if dataset else None,
-        help=f"experiment YAML (default: {'%(default)s' if dataset else 'experiments/configs/<dataset>.yaml'})",
+        "--config", type=Path, default=None,
+        help="experiment YAML (default: the --recipe's, experiments/configs/<dataset>[_<recipe>].yaml)",
     )  # fmt: skip
     p.add_argument("--data-dir", type=Path, default=None, help="folder holding <dataset>/<sequence>.npz (default: $LGC_JAX_DATA, ./data, ~/.cache/lgc_jax/data, ../shared/data)")
     p.add_argument("--out", type=Path, default=None, help=f"run directory (default: runs/{dataset or '<dataset>'}[-<VARIANT>]-seed<SEED>)")
@@ -54,6 +60,11 @@ def train_parser(dataset: str | None) -> argparse.ArgumentParser:
     p.add_argument(
         "--variant", choices=("faithful", "causal", "no_lka", "calibration"), default=None,
         help="override model.variant: causal attention, the paper's ablation without LKA, or the A w + b baseline",
+    )  # fmt: skip
+    p.add_argument(
+        "--recipe", choices=RECIPES, default="faithful",
+        help="faithful: the paper's settings (experiments/configs/<dataset>.yaml); beyond: the recipe trained to be "
+        "followed by the bias estimator (<dataset>_beyond.yaml, issue #12); ignored with --config",
     )  # fmt: skip
     p.add_argument("--devices", type=int, default=1, help="CPU devices to shard the windows over (default: 1)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its latest checkpoint")
@@ -77,10 +88,11 @@ def train_main(dataset: str | None, argv: list[str] | None = None) -> int:
     if args.seed is not None:
         overrides["train"]["seed"] = args.seed
     try:
-        config_path = args.config or CONFIGS / f"{dataset or args.dataset}.yaml"
+        config_path = args.config or recipe_config(dataset or args.dataset, args.recipe)
         cfg = config_lib.load(config_lib.ExperimentConfig, config_path, overrides)
         variant = "" if cfg.model.variant == "faithful" else f"-{cfg.model.variant}"
-        out = args.out or Path("runs") / f"{cfg.data.dataset}{variant}-seed{cfg.train.seed}"
+        recipe = "" if args.config or args.recipe == "faithful" else f"-{args.recipe}"
+        out = args.out or Path("runs") / f"{cfg.data.dataset}{recipe}{variant}-seed{cfg.train.seed}"
         result = train.train(cfg, out, data_dir=args.data_dir, resume=args.resume)
     except (config_lib.ConfigError, DataError, DataNotFoundError, FileExistsError, FileNotFoundError, ValueError) as e:
         print(f"error: {e}", file=sys.stderr)  # may be several lines: a missing data folder says how to get it

@@ -31,7 +31,10 @@ def from_dict(cls, mapping, where: str = "config"):
         raise ConfigError(f"{where}: unknown key(s) {unknown}; allowed: {sorted(fields)}")
     hints = typing.get_type_hints(cls)
     values = {name: _coerce(hints[name], value, f"{where}.{name}") for name, value in mapping.items()}
-    return cls(**values)
+    try:
+        return cls(**values)
+    except ValueError as e:  # a dataclass's own check (__post_init__): say where
+        raise ConfigError(f"{where}: {e}") from None
 
 
 def _coerce(hint, value, where: str):
@@ -75,6 +78,11 @@ def _coerce(hint, value, where: str):
             raise ConfigError(f"{where}: expected a string, got {value!r}")
         return value
     raise ConfigError(f"{where}: unsupported field type {hint!r}")
+
+
+def _check_choice(field: str, value: str, choices: tuple[str, ...]) -> None:
+    if value not in choices:
+        raise ValueError(f"{field} must be one of {choices}, got {value!r}")
 
 
 def load(cls, path: str | Path, overrides: dict | None = None):
@@ -130,6 +138,7 @@ class DataConfig:
     window: int = 16_000  # samples per training window
     max_offset: int = 32  # windows start at a random offset in [0, max_offset)
     val_start: int = 16_032  # validation: from this sample to the end of each training sequence
+    windows_per_sequence: int = 1  # windows drawn from each training sequence per batch, each at its own offset
 
 
 @dataclasses.dataclass(frozen=True)
@@ -152,6 +161,15 @@ class OptimConfig:
     lr_floor: float = 1e-3
     restart_period: int = 600  # epochs of the first cosine period
     period_mult: int = 2  # each period is this many times longer than the previous
+    # "all": L2 on every weight (the reference). "no_bn_inputs": not on the kernels that feed a BatchNorm,
+    # whose scale the loss cannot see (L2 shrinks them until the running statistics collapse, issue #12).
+    decay_mask: str = "all"
+    ema_decay: float = 0.0  # > 0: validate and keep an exponential moving average of the weights
+
+    def __post_init__(self):
+        _check_choice("decay_mask", self.decay_mask, ("all", "no_bn_inputs"))
+        if not 0.0 <= self.ema_decay < 1.0:
+            raise ValueError(f"ema_decay must be in [0, 1), got {self.ema_decay}")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -161,7 +179,13 @@ class TrainConfig:
     val_every: int = 600  # validate (and keep the best weights) every this many epochs, and at the end
     checkpoint_every: int = 200  # periodic checkpoints of the whole state (also at every validation)
     log_every: int = 10  # terminal progress line every this many epochs
+    # The validation figure that chooses the kept weights: "loss" (the training loss, the paper's),
+    # "aoe" (AOE of the integrated validation segments, deg) or "aoe_debiased" (the same after removing each
+    # segment's best constant bias: what the network adds when a bias estimator follows it).
+    select_on: str = "loss"
 
+    def __post_init__(self):
+        _check_choice("select_on", self.select_on, ("loss", "aoe", "aoe_debiased"))
 
 
 @dataclasses.dataclass(frozen=True)

@@ -26,7 +26,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from lgc_jax import data, integrate, metrics, model, plots, so3, trajectory
+from lgc_jax import bias, data, integrate, metrics, model, plots, so3, trajectory
 from lgc_jax.data import Sequence
 from lgc_jax.data.windows import MULTIPLE
 from lgc_jax.runs import Weights
@@ -121,6 +121,46 @@ def network(model_config: model.ModelConfig, weights: Weights) -> Method:
 
     return rates
 
+
+def with_online_bias(method: Method, estimator: bias.BiasEstimator) -> Method:
+    """``method`` followed by the causal bias filter (``bias.OnlineFilter``): an online method when ``method`` is."""
+
+    def rates(seq: Sequence) -> np.ndarray:
+        return estimator.online_rates(method(seq), seq.acc[:-1].astype(np.float64), np.diff(seq.t))
+
+    return rates
+
+
+def with_offline_bias(method: Method, estimator: bias.BiasEstimator) -> Method:
+    """``method`` less one constant bias fitted on the whole sequence (``bias.offline_bias``): offline."""
+
+    def rates(seq: Sequence) -> np.ndarray:
+        return estimator.offline_rates(method(seq), seq.acc.astype(np.float64), np.diff(seq.t))
+
+    return rates
+
+
+def ensemble(methods: typing.Sequence[Method]) -> Method:
+    """The mean corrected rate of several methods (a seed ensemble of networks)."""
+
+    def rates(seq: Sequence) -> np.ndarray:
+        return np.mean([m(seq) for m in methods], axis=0)
+
+    return rates
+
+
+def oracle_constant_bias(seq: Sequence) -> np.ndarray:
+    """``[N, 3]`` the raw gyro less the best constant bias *fitted to this sequence's own ground truth*.
+
+    Not a method (it uses the test ground truth): the bound any constant-bias estimator can reach.
+    """
+    ref = reference(seq)
+    with jax.enable_x64(True):
+        b = _best_bias(jnp.asarray(seq.gyro[:-1], jnp.float64), jnp.asarray(np.diff(seq.t)), jnp.asarray(ref.rots), ref.valid)
+    return seq.gyro[:-1].astype(np.float64) - np.asarray(b)
+
+
+_best_bias = jax.jit(bias.best_constant_bias)
 
 BASELINES: dict[str, Method] = {"raw": raw_gyro, "static_bias": static_bias}
 BASELINE_SOURCES = {
@@ -263,14 +303,16 @@ def markdown(table: dict, dataset: str, sources: Mapping[str, str]) -> str:
         lines += ["", "Our averages are over the sequences above only; the paper's are over its whole test split."]
     distances = list(table[methods[0]]["average"]["roe_deg"])
     lines += ["", "## Average over the sequences (deg)", ""]
-    header = ["method", "AOE", "yaw RMS"] + [f"ROE {d} m" for d in distances]
+    header = ["method", "mode", "AOE", "yaw RMS"] + [f"ROE {d} m" for d in distances]
     lines += ["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
-    for m in methods:
+    for m in sorted(methods, key=lambda m: ("online", "offline", "bound").index(mode(m))):
         avg = table[m]["average"]
-        cells = [_fmt(avg["aoe_deg"]), _fmt(avg["yaw_rms_deg"])] + [_fmt(avg["roe_deg"][d]) for d in distances]
+        cells = [mode(m), _fmt(avg["aoe_deg"]), _fmt(avg["yaw_rms_deg"])] + [_fmt(avg["roe_deg"][d]) for d in distances]
         lines.append("| " + " | ".join([f"`{m}`"] + cells) + " |")
     lines += [
         "",
+        "Mode: online = causal (at most the faithful model's 11 samples of delay), offline = uses the whole log, "
+        "bound = uses the test ground truth (not a method). "
         "AOE: RMS over gt_valid samples of the angle of R_gt^T R_hat, integrating from the ground-truth first "
         "attitude. Yaw RMS: RMS of the heading error, the yaw about world z of R_hat R_gt^T. ROE d m: mean angle of "
         "(R_gt,i^T R_gt,j)^T (R_hat,i^T R_hat,j) over pairs starting at every sample i, j the first sample "
@@ -356,10 +398,49 @@ def evaluate_to_dir(
     sources: Mapping[str, str],
     sequences: typing.Sequence[str] | None = None,
     data_dir: str | Path | None = None,
+    priors: Mapping[str, tuple[float, float, float]] | None = None,
+    with_bias: bool = True,
 ) -> dict:
     """The baselines and every ``models`` entry (name -> (config, weights)) on the test split of ``dataset``
-    (or ``sequences``), written by ``write_report``. ``sources`` says where each model came from."""
+    (or ``sequences``), written by ``write_report``. ``sources`` says where each model came from.
+
+    With ``with_bias``, every input (the raw gyro and each model) is also followed by the dataset's bias
+    estimator (``lgc_jax/configs/bias_<dataset>.yaml``) in both forms, rows ``<input>+online`` and
+    ``<input>+offline``; a model's estimator starts from its own prior (``priors[name]``, else its mean best
+    constant bias over the training sequences), and the ``oracle_bias`` row bounds them all.
+    """
+    from lgc_jax import tuning  # imports this module
+
     seqs = data.load_sequences(dataset, list(sequences) if sequences else "test", data_dir)
-    methods = BASELINES | {name: network(cfg, weights) for name, (cfg, weights) in models.items()}
+    inputs = {name: network(cfg, weights) for name, (cfg, weights) in models.items()}
+    methods, sources = dict(BASELINES) | inputs, BASELINE_SOURCES | dict(sources)
+    if with_bias:
+        base = tuning.load_estimator(dataset)
+        train_windows = None
+        estimators = {"raw": base}
+        for name, rates_of in inputs.items():
+            if priors and name in priors:
+                prior = priors[name]
+            else:
+                train_windows = train_windows or [evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
+                prior = tuning.training_prior(rates_of, train_windows)
+            estimators[name] = dataclasses.replace(base, prior=tuple(prior))
+        for name, estimator in estimators.items():
+            methods[f"{name}+online"] = with_online_bias(methods[name], estimator)
+            methods[f"{name}+offline"] = with_offline_bias(methods[name], estimator)
+            sources[f"{name}+online"] = f"`{name}` followed by the causal bias filter (lgc_jax.bias.OnlineFilter)"
+            sources[f"{name}+offline"] = f"`{name}` less one constant bias fitted on the whole sequence (offline)"
+        methods["oracle_bias"] = oracle_constant_bias
+        sources["oracle_bias"] = "not a method: the raw gyro less the best constant fitted to the test ground truth"
     results = evaluate(methods, seqs)
-    return write_report(results, out_dir, dataset, BASELINE_SOURCES | dict(sources))
+    return write_report(results, out_dir, dataset, sources)
+
+
+def mode(method: str) -> str:
+    """How a method's row may be used: "online" (causal, at most the faithful model's 11-sample delay),
+    "offline" (the whole log) or "bound" (uses the test ground truth)."""
+    if method == "oracle_bias":
+        return "bound"
+    if method.endswith("+offline") or method == "static_bias":
+        return "offline"
+    return "online"

@@ -8,6 +8,12 @@ block counts only where ``gt_valid`` holds over all of it (both scales, all comp
 the 32-sample yaw only).
 
     L = sum logcosh(r^(16)) + 1/2 sum logcosh(r^(32))      (sums over components, blocks and windows)
+
+Beyond the paper (issue #12, each off by default): ``long_horizons`` adds the same residuals over blocks of
+hundreds to thousands of samples (``long_weight`` each), which see the slow errors that decide the absolute
+attitude; ``debias`` removes from each window's rates, before the loss, the constant offset that best fits
+the ground truth there (the mean of ``w_tilde - w_gt`` over valid samples), so that the loss is blind to a
+constant bias: what a network is trained for when a long-memory bias estimator (``lgc_jax.bias``) follows it.
 """
 
 from __future__ import annotations
@@ -26,6 +32,9 @@ class LossConfig:
     skip_blocks: int = 5  # blocks dropped at the start of each window, at each scale
     second_scale_weight: float = 0.5
     dtype: str = "float64"  # products and logs; see benchmarks/bench_loss_precision.py for float32
+    long_horizons: tuple[int, ...] = ()  # extra block sizes (samples), each ``block`` times a power of two
+    long_weight: float = 1.0  # weight of each long horizon's sum
+    debias: bool = False  # remove each window's best constant offset first (the loss ignores a constant bias)
 
 
 def logcosh(x: jax.Array) -> jax.Array:
@@ -48,18 +57,6 @@ def _block_mask(valid_BxTp1: jax.Array, k: int, skip: int) -> jax.Array:
     return inner & ends & (jnp.arange(n_blocks) >= skip)
 
 
-def residuals(
-    rates_BxTx3: jax.Array, dt_BxT: jax.Array, q_gt_wxyz_BxTp1x4: jax.Array, k: int
-) -> tuple[jax.Array, jax.Array]:
-    """Residuals ``[B, T // k, 3]`` at scales ``k`` and ``2k``: ``(r_k, r_2k)`` in the rates' dtype."""
-    omega_k = integrate.block_increments(rates_BxTx3, dt_BxT, k)
-    rots_gt = so3.quat_to_matrix_wxyz(q_gt_wxyz_BxTp1x4)
-    r_k = so3.log(so3.relative(omega_k, integrate.relative_increments(rots_gt, k)))
-    omega_2k = integrate.block_products(omega_k, 2)
-    r_2k = so3.log(so3.relative(omega_2k, integrate.relative_increments(rots_gt, 2 * k)))
-    return r_k, r_2k
-
-
 def increment_loss(
     rates_BxTx3: jax.Array,
     dt_BxT: jax.Array,
@@ -77,11 +74,42 @@ def increment_loss(
     """
     dtype = jnp.dtype(config.dtype)
     k = config.block
-    r_k, r_2k = residuals(
-        rates_BxTx3.astype(dtype), dt_BxT.astype(dtype), q_gt_wxyz_BxTp1x4.astype(dtype), k
-    )
-    mask_k = _block_mask(valid_BxTp1, k, config.skip_blocks)
-    mask_2k = _block_mask(valid_BxTp1, 2 * k, config.skip_blocks)
-    loss_k = jnp.sum(jnp.where(mask_k[..., None], logcosh(r_k), 0.0))
-    loss_2k = jnp.sum(jnp.where(mask_2k[..., None], logcosh(r_2k), 0.0))
-    return loss_k + config.second_scale_weight * loss_2k
+    rates, dt, q_gt = rates_BxTx3.astype(dtype), dt_BxT.astype(dtype), q_gt_wxyz_BxTp1x4.astype(dtype)
+    if config.debias:
+        rates = rates - window_offsets(rates, dt, q_gt, valid_BxTp1)[:, None, :]
+    omega_k = integrate.block_increments(rates, dt, k)  # [B, T // k, 3, 3]
+    rots_gt = so3.quat_to_matrix_wxyz(q_gt)
+    # The paper's two scales drop their first skip_blocks blocks each; a long block is dropped when it
+    # starts inside those first skip_blocks * k samples.
+    scales = [(k, 1.0, config.skip_blocks), (2 * k, config.second_scale_weight, config.skip_blocks)]
+    scales += [(h, config.long_weight, -(-config.skip_blocks * k // h)) for h in config.long_horizons]
+    total = 0.0
+    for h, weight, skip in scales:
+        r = horizon_residuals(omega_k, rots_gt, k, h)
+        mask = _block_mask(valid_BxTp1[:, : r.shape[1] * h + 1], h, skip)
+        total = total + weight * jnp.sum(jnp.where(mask[..., None], logcosh(r), 0.0))
+    return total
+
+
+def horizon_residuals(omega_k_BxJx3x3: jax.Array, rots_gt_BxTp1x3x3: jax.Array, k: int, h: int) -> jax.Array:
+    """``[B, J_h, 3]`` residuals over blocks of ``h`` samples (``h / k`` a power of two), from the ``k``-blocks
+    ``Omega^(k)``; the samples after the last whole block are left out (any window length works)."""
+    per = h // k
+    if per * k != h or per & (per - 1):
+        raise ValueError(f"loss horizon {h} must be the block size {k} times a power of two")
+    j_h = omega_k_BxJx3x3.shape[1] // per
+    omega_h = integrate.block_products(omega_k_BxJx3x3[:, : j_h * per], per)
+    gt_h = integrate.relative_increments(rots_gt_BxTp1x3x3[:, : j_h * h + 1], h)
+    return so3.log(so3.relative(omega_h, gt_h))
+
+
+def window_offsets(rates_BxTx3, dt_BxT, q_gt_wxyz_BxTp1x4, valid_BxTp1) -> jax.Array:
+    """``[B, 3]`` mean of ``rates - w_gt`` over the samples whose both ends have valid ground truth, with
+    ``w_gt = log(R_n^T R_{n+1}) / dt_n`` (0 where ``dt_n = 0``: padding)."""
+    rots = so3.quat_to_matrix_wxyz(q_gt_wxyz_BxTp1x4)
+    steps = so3.log(so3.relative(rots[:, :-1], rots[:, 1:]))
+    positive = dt_BxT > 0
+    w_gt = steps / jnp.where(positive, dt_BxT, 1.0)[..., None]
+    use = (valid_BxTp1[:, :-1] & valid_BxTp1[:, 1:] & positive)[..., None]
+    count = jnp.maximum(use.sum(axis=1), 1)
+    return jnp.where(use, rates_BxTx3 - w_gt, 0.0).sum(axis=1) / count

@@ -20,8 +20,9 @@ from lgc_jax.config import ExperimentConfig
 PAPER_METHOD = "LGC-Net"
 
 
-def run_dir_of(runs_root: str | Path, dataset: str, seed: int) -> Path:
-    return Path(runs_root) / f"{dataset}-seed{seed}"
+def run_dir_of(runs_root: str | Path, dataset: str, seed: int, recipe: str = "faithful") -> Path:
+    """``<runs_root>/<dataset>-seed<k>`` (the paper's recipe) or ``<dataset>-<recipe>-seed<k>``."""
+    return Path(runs_root) / (f"{dataset}-seed{seed}" if recipe == "faithful" else f"{dataset}-{recipe}-seed{seed}")
 
 
 def is_finished(run_dir: Path, epochs: int) -> bool:
@@ -31,12 +32,14 @@ def is_finished(run_dir: Path, epochs: int) -> bool:
     return any(m.get("epoch") == epochs and "val_loss" in m for m in runs.read_metrics(run_dir))
 
 
-def train_seeds(cfg: ExperimentConfig, seeds: typing.Iterable[int], runs_root, data_dir=None, quiet=False) -> list[Path]:
+def train_seeds(
+    cfg: ExperimentConfig, seeds: typing.Iterable[int], runs_root, data_dir=None, quiet=False, recipe: str = "faithful"
+) -> list[Path]:
     """Trains (or reuses, or resumes) one run per seed; returns their directories."""
     dirs = []
     for seed in seeds:
         seed_cfg = dataclasses.replace(cfg, train=dataclasses.replace(cfg.train, seed=seed))
-        run_dir = run_dir_of(runs_root, cfg.data.dataset, seed)
+        run_dir = run_dir_of(runs_root, cfg.data.dataset, seed, recipe)
         if not is_finished(run_dir, cfg.train.epochs):
             train.train(seed_cfg, run_dir, data_dir, resume=run_dir.exists(), quiet=quiet)
         dirs.append(run_dir)
@@ -55,30 +58,45 @@ def seed_statistics(aoe_by_seed: typing.Sequence[dict[str, float]]) -> dict[str,
 
 
 def reproduce(
-    cfg: ExperimentConfig, seeds: typing.Sequence[int], runs_root, out_dir, data_dir=None, quiet=False
+    cfg: ExperimentConfig, seeds: typing.Sequence[int], runs_root, out_dir, data_dir=None, quiet=False,
+    recipe: str = "faithful", with_bias: bool = False,
 ) -> dict:
     """Trains the seeds, scores each run's best weights and the baselines on the test split, writes
-    ``out_dir/reproduce.json`` and ``reproduce.md``; returns the JSON table."""
+    ``out_dir/reproduce.json`` and ``reproduce.md``; returns the JSON table.
+
+    With ``with_bias`` every seed (and the seed ensemble, the mean of their corrections) is also scored
+    followed by the bias estimator, online and offline, beside the estimator on the raw gyro and the oracle.
+    """
     dataset = cfg.data.dataset
-    run_dirs = train_seeds(cfg, seeds, runs_root, data_dir, quiet)
+    run_dirs = train_seeds(cfg, seeds, runs_root, data_dir, quiet, recipe)
     seqs = data.load_sequences(dataset, list(cfg.data.test) or "test", data_dir)
-    methods = dict(evaluate.BASELINES)
+    nets = {}
     for seed, run_dir in zip(seeds, run_dirs):
         run_cfg, weights = runs.load_best_weights(run_dir)
-        methods[f"seed{seed}"] = evaluate.network(run_cfg.model, weights)
+        nets[f"seed{seed}"] = evaluate.network(run_cfg.model, weights)
+    nets["ensemble"] = evaluate.ensemble(list(nets.values()))
+    methods = dict(evaluate.BASELINES) | nets
+    learned = {"lgc_net": [f"seed{s}" for s in seeds]}
+    if with_bias:
+        methods |= bias_methods(nets, dataset, data_dir)
+        learned |= {f"lgc_net+{form}": [f"seed{s}+{form}" for s in seeds] for form in FORMS}
     table = evaluate.summary(evaluate.evaluate(methods, seqs), dataset)
     aoe = {m: {s: v["aoe_deg"] for s, v in table[m].items()} for m in methods}
     result = {
         "dataset": dataset,
+        "recipe": recipe,
         "seeds": list(seeds),
         "epochs": cfg.train.epochs,
+        "select_on": cfg.train.select_on,
         "runs": [str(d) for d in run_dirs],
-        "best_epochs": [_best(d) for d in run_dirs],
-        "lgc_net": seed_statistics([aoe[f"seed{s}"] for s in seeds]),
-        "baselines": {m: aoe[m] for m in evaluate.BASELINES},
+        "best_epochs": [_best(d, cfg.train.select_on) for d in run_dirs],
+        "rows": {row: seed_statistics([aoe[m] for m in members]) for row, members in learned.items()},
+        "single": {m: aoe[m] for m in methods if m in evaluate.BASELINES or not m.startswith("seed")},
         "paper": evaluate.PAPER_AOE_DEG[dataset][PAPER_METHOD],
         "full": table,
     }
+    result["lgc_net"] = result["rows"]["lgc_net"]
+    result["baselines"] = {m: aoe[m] for m in evaluate.BASELINES}
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     (out / "reproduce.json").write_text(json.dumps(evaluate._json_safe(result), indent=1))
@@ -86,10 +104,35 @@ def reproduce(
     return result
 
 
-def _best(run_dir: Path) -> dict:
-    vals = [m for m in runs.read_metrics(run_dir) if "val_loss" in m]
-    best = min(vals, key=lambda m: m["val_loss"])
-    return {"epoch": best["epoch"], "val_loss": best["val_loss"]}
+FORMS = ("online", "offline")
+
+
+def bias_methods(nets: dict, dataset: str, data_dir=None) -> dict:
+    """``<name>+online`` / ``<name>+offline`` for the raw gyro and every network (each with its own training
+    prior), and the oracle bound."""
+    from lgc_jax import tuning
+
+    base = tuning.load_estimator(dataset)
+    windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
+    inputs = {"raw": (evaluate.raw_gyro, base)}
+    for name, rates_of in nets.items():
+        inputs[name] = (rates_of, dataclasses.replace(base, prior=tuning.training_prior(rates_of, windows)))
+    methods = {"oracle_bias": evaluate.oracle_constant_bias}
+    for name, (rates_of, estimator) in inputs.items():
+        methods[f"{name}+online"] = evaluate.with_online_bias(rates_of, estimator)
+        methods[f"{name}+offline"] = evaluate.with_offline_bias(rates_of, estimator)
+    return methods
+
+
+VALIDATION_KEY = {"loss": "val_loss", "aoe": "val_aoe", "aoe_debiased": "val_aoe_debiased"}
+
+
+def _best(run_dir: Path, select_on: str = "loss") -> dict:
+    """The validation record that chose the kept weights (the lowest of the selection figure)."""
+    key = VALIDATION_KEY[select_on]
+    vals = [m for m in runs.read_metrics(run_dir) if key in m]
+    best = min(vals, key=lambda m: m[key])
+    return {"epoch": best["epoch"], key: best[key]}
 
 
 def _cell(v) -> str:
@@ -98,8 +141,9 @@ def _cell(v) -> str:
 
 def markdown(result: dict) -> str:
     seeds = result["seeds"]
+    recipe = result.get("recipe", "faithful")
     lines = [
-        f"# LGC-Net on {result['dataset']}: {len(seeds)} seeds x {result['epochs']} epochs",
+        f"# LGC-Net on {result['dataset']}, recipe {recipe}: {len(seeds)} seeds x {result['epochs']} epochs",
         "",
         "AOE (deg) of the best-validation weights of each seed; mean +- sample std over seeds (SPEC.md section 5).",
         "",
@@ -113,6 +157,20 @@ def markdown(result: dict) -> str:
         cells += [_cell(result["baselines"]["raw"][seq]), _cell(result["baselines"]["static_bias"][seq])]
         cells.append(_cell(result["paper"].get(seq)))
         lines.append(f"| {seq} | " + " | ".join(cells) + " |")
-    best = ", ".join(f"seed {s}: epoch {b['epoch']}" for s, b in zip(seeds, result["best_epochs"]))
+    key = VALIDATION_KEY[result.get("select_on", "loss")]
+    best = ", ".join(f"seed {s}: epoch {b['epoch']} ({key} {b[key]:.4g})" for s, b in zip(seeds, result["best_epochs"]))
     lines += ["", f"Best validation epochs: {best}.", ""]
+    lines += ["## Every row", "", *rows_table(result), ""]
     return "\n".join(lines)
+
+
+def rows_table(result: dict) -> list[str]:
+    """Markdown lines: one row per method (learned rows mean +- std over seeds), with its mode."""
+    seqs = list(result["lgc_net"])
+    lines = ["| method | mode | " + " | ".join(seqs) + " |", "|" + " --- |" * (len(seqs) + 2)]
+    entries = [(row, {q: f"{st[q]['mean']:.2f} +- {st[q]['std']:.2f}" for q in seqs}) for row, st in result["rows"].items()]
+    entries += [(m, {q: _cell(v.get(q)) for q in seqs}) for m, v in result["single"].items()]
+    order = ("online", "offline", "bound")
+    for name, cells in sorted(entries, key=lambda e: order.index(evaluate.mode(e[0]))):
+        lines.append(f"| `{name}` | {evaluate.mode(name)} | " + " | ".join(cells[q] for q in seqs) + " |")
+    return lines

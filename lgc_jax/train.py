@@ -35,7 +35,7 @@ from jax.sharding import NamedSharding
 from jax.sharding import PartitionSpec as P
 
 from lgc_jax import config as config_lib
-from lgc_jax import data, losses, model, runs
+from lgc_jax import data, integrate, losses, metrics, model, runs, so3
 from lgc_jax.checkpoint import Checkpoints
 from lgc_jax.config import ExperimentConfig
 from lgc_jax.runs import Weights
@@ -45,6 +45,7 @@ class TrainState(typing.NamedTuple):
     params: dict
     model_state: dict  # BatchNorm running statistics and the input normalisation
     opt_state: typing.Any
+    ema_params: dict  # the moving average of params (OptimConfig.ema_decay); params itself when off
     epoch: jax.Array  # optimiser steps done
     rng: jax.Array  # the run's base key (raw uint32[2]); per-epoch keys are fold_in(rng, epoch)
     best_val_loss: jax.Array  # lowest validation loss so far (inf before the first validation)
@@ -80,10 +81,26 @@ def lr_schedule(optim: config_lib.OptimConfig) -> optax.Schedule:
     return schedule
 
 
+def decay_mask(params: dict, which: str) -> dict:
+    """The pytree of bools saying which weights L2 decays (``OptimConfig.decay_mask``).
+
+    ``"no_bn_inputs"`` spares the depthwise and pointwise kernels of the DSC blocks: each feeds a BatchNorm,
+    which undoes their scale, so decay only shrinks them (and with them the activations the running
+    statistics must follow) without changing the loss.
+    """
+
+    def decayed(path, _):
+        keys = [getattr(k, "key", None) for k in path]
+        feeds_norm = keys[0] == "blocks" and keys[-2] in ("depthwise", "pointwise") and keys[-1] == "kernel"
+        return which == "all" or not feeds_norm
+
+    return jax.tree_util.tree_map_with_path(decayed, params)
+
+
 def optimizer(optim: config_lib.OptimConfig) -> optax.GradientTransformation:
     """Adam with L2 weight decay added to the gradient before the moments (PyTorch ``Adam(weight_decay=)``)."""
     return optax.chain(
-        optax.add_decayed_weights(optim.weight_decay),
+        optax.add_decayed_weights(optim.weight_decay, mask=lambda p: decay_mask(p, optim.decay_mask)),
         optax.scale_by_adam(b1=0.9, b2=0.999, eps=1e-8),
         optax.scale_by_learning_rate(lr_schedule(optim)),
     )
@@ -99,6 +116,7 @@ def init_state(cfg: ExperimentConfig, imu_mean_6, imu_std_6) -> TrainState:
         params=params,
         model_state=model_state,
         opt_state=optimizer(cfg.optim).init(params),
+        ema_params=jax.tree.map(jnp.copy, params),  # its own buffers: the step donates both
         epoch=jnp.array(0, jnp.int32),
         rng=rng,
         best_val_loss=jnp.array(jnp.inf, jnp.float32),
@@ -124,26 +142,43 @@ def train_step(cfg: ExperimentConfig, state: TrainState, batch: data.Batch, key:
 
     (loss, model_state), grads = jax.value_and_grad(loss_fn, has_aux=True)(state.params)
     updates, opt_state = optimizer(cfg.optim).update(grads, state.opt_state, state.params)
+    params = optax.apply_updates(state.params, updates)
+    decay = cfg.optim.ema_decay
+    ema = jax.tree.map(lambda e, p: decay * e + (1 - decay) * p, state.ema_params, params)  # decay 0: a copy
     new_state = state._replace(
-        params=optax.apply_updates(state.params, updates),
+        params=params,
         model_state=model_state,
         opt_state=opt_state,
+        ema_params=ema,
         epoch=state.epoch + 1,
     )
     metrics = {"loss": loss, "lr": lr_schedule(cfg.optim)(state.epoch), "grad_norm": optax.tree.norm(grads)}
     return new_state, metrics
 
 
-def eval_loss(cfg: ExperimentConfig, params: dict, model_state: dict, batch: data.Batch) -> jax.Array:
-    """The training loss of ``batch`` in eval mode (running statistics, no dropout, no augmentation)."""
+def validation_metrics(cfg: ExperimentConfig, params: dict, model_state: dict, batch: data.Batch) -> dict:
+    """On ``batch`` in eval mode (running statistics, no dropout, no augmentation): the training loss, and the
+    AOE (deg, mean over windows) of the attitude integrated from each window's first ground truth, as is and
+    after removing each window's best constant bias (``losses.window_offsets``): ``TrainConfig.select_on``."""
     rates, _ = model.apply(cfg.model, params, model_state, batch.imu, train=False)
-    return losses.increment_loss(rates, batch.dt, batch.q_gt_wxyz, batch.valid, cfg.loss)
+    offsets = losses.window_offsets(rates, batch.dt, batch.q_gt_wxyz, batch.valid)
+    rots_gt = so3.quat_to_matrix_wxyz(batch.q_gt_wxyz)
+
+    def aoe(rates_BxTx3):
+        rots = integrate.integrate(rates_BxTx3, batch.dt, rots_gt[:, 0])
+        return jax.vmap(metrics.aoe_deg)(rots, rots_gt, batch.valid).mean()
+
+    return {
+        "loss": losses.increment_loss(rates, batch.dt, batch.q_gt_wxyz, batch.valid, cfg.loss),
+        "aoe": aoe(rates),
+        "aoe_debiased": aoe(rates - offsets[:, None, :]),
+    }
 
 
 # Compiled once per process and config (the config is a static, hashable argument); the state is donated.
 _train_step_jit = jax.jit(train_step, static_argnums=0, donate_argnums=1)
-_eval_loss_jit = jax.jit(eval_loss, static_argnums=0)
-_sample_jit = jax.jit(data.sample_train_batch, static_argnames=("window", "max_offset"))
+_validation_jit = jax.jit(validation_metrics, static_argnums=0)
+_sample_jit = jax.jit(data.sample_train_batch, static_argnames=("window", "max_offset", "per_sequence"))
 
 
 def _step_config(cfg: ExperimentConfig) -> ExperimentConfig:
@@ -250,7 +285,7 @@ class Progress:
         text = f"epoch {epoch:5d}/{self.total}  loss {loss:10.4f}  lr {lr:.2e}  {step_s * 1e3:5.0f} ms/epoch"
         text += f"  left {int(left // 60):3d}m{int(left % 60):02d}s"
         if val is not None:
-            text += f"  val_loss {val:.4f}"
+            text += f"  val {val:.4f}"
         end = "\r" if self.tty and val is None else "\n"
         print(text.ljust(100), end=end, file=self.stream, flush=True)
 
@@ -275,7 +310,7 @@ def train(
     dc = cfg.data
     train_seqs = data.load_sequences(dc.dataset, list(dc.train) or "train", data_dir)
     mean, std = data.normalisation(train_seqs)
-    place = Placement.over_devices(len(train_seqs))
+    place = Placement.over_devices(len(train_seqs) * dc.windows_per_sequence)
     source = place.put_batch(data.train_source(train_seqs, dc.window, dc.max_offset))
     val_batch = place.put_batch(data.validation_batch(train_seqs, dc.val_start))
 
@@ -303,14 +338,17 @@ def train(
     step_cfg = _step_config(cfg)
 
     def validate(state: TrainState) -> TrainState:
-        val = float(_eval_loss_jit(step_cfg, state.params, state.model_state, val_batch))
+        weights = Weights(state.ema_params, state.model_state)  # ema_params is params when EMA is off
+        val = {k: float(v) for k, v in _validation_jit(step_cfg, *weights, val_batch).items()}
+        chosen = val[cfg.train.select_on]
         epoch = int(state.epoch)
-        if val < float(state.best_val_loss):  # strictly lower (SPEC.md section 4)
+        if chosen < float(state.best_val_loss):  # strictly lower (SPEC.md section 4)
             # Placed like the rest of the state: a differently placed scalar would recompile the step.
-            state = place.put_replicated(state._replace(best_val_loss=jnp.float32(val), best_epoch=jnp.int32(epoch)))
-            best.save(epoch, Weights(state.params, state.model_state))
-        log.write(json.dumps({"epoch": epoch, "val_loss": val, "best_val_loss": float(state.best_val_loss)}) + "\n")
-        progress.show(epoch, loss, float(lr_schedule(cfg.optim)(epoch)), np.median(step_times or [0.0]), val)
+            state = place.put_replicated(state._replace(best_val_loss=jnp.float32(chosen), best_epoch=jnp.int32(epoch)))
+            best.save(epoch, weights)
+        record = {"epoch": epoch, "val_loss": val["loss"], "val_aoe": val["aoe"], "val_aoe_debiased": val["aoe_debiased"]}
+        log.write(json.dumps(record | {"best_val": float(state.best_val_loss), "select_on": cfg.train.select_on}) + "\n")
+        progress.show(epoch, loss, float(lr_schedule(cfg.optim)(epoch)), np.median(step_times or [0.0]), chosen)
         return state
 
     if start_epoch == 0:
@@ -319,7 +357,7 @@ def train(
     for epoch in range(start_epoch + 1, cfg.train.epochs + 1):
         k_window, k_step = epoch_keys(state.rng, epoch)
         t0 = time.perf_counter()
-        batch = _sample_jit(source, k_window, window=dc.window, max_offset=dc.max_offset)
+        batch = _sample_jit(source, k_window, window=dc.window, max_offset=dc.max_offset, per_sequence=dc.windows_per_sequence)
         state, m = _train_step_jit(step_cfg, state, batch, k_step)
         loss, lr = float(m["loss"]), float(m["lr"])  # waits for the step
         step_times.append(time.perf_counter() - t0)

@@ -92,7 +92,7 @@ def test_tiny_training_run_end_to_end(tiny_run):
     # Training helps: the validation loss goes down from the untrained model's.
     assert vals[-1]["val_loss"] < vals[0]["val_loss"]
     assert result.best_val_loss == pytest.approx(min(v["val_loss"] for v in vals), rel=1e-6)  # stored in float32
-    assert vals[-1]["best_val_loss"] == pytest.approx(result.best_val_loss)
+    assert vals[-1]["best_val"] == pytest.approx(result.best_val_loss)
     info = json.loads((run_dir / runs.RUN_INFO).read_text())
     assert info["seed"] == 3 and info["git_commit"]
     assert runs.read_config(run_dir) == TINY
@@ -100,7 +100,7 @@ def test_tiny_training_run_end_to_end(tiny_run):
     cfg, weights = runs.load_best_weights(run_dir)
     seqs = data.load_sequences("euroc", list(TINY.data.train))
     with jax.enable_x64(True):
-        val = train.eval_loss(cfg, weights.params, weights.model_state, data.validation_batch(seqs, TINY.data.val_start))
+        val = train.validation_metrics(cfg, weights.params, weights.model_state, data.validation_batch(seqs, TINY.data.val_start))["loss"]
     assert float(val) == pytest.approx(result.best_val_loss, rel=1e-5)
 
 

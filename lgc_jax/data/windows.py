@@ -64,17 +64,23 @@ def train_source(seqs: typing.Sequence[Sequence], window: int = TRAIN_WINDOW, ma
     )
 
 
-def train_offsets(key: jax.Array, n_seqs: int, max_offset: int = MAX_OFFSET) -> jax.Array:
-    """[S] int32 window starts, uniform in [0, max_offset); what sample_train_batch draws."""
-    return jax.random.randint(key, (n_seqs,), 0, max_offset)
+def train_offsets(key: jax.Array, n_windows: int, max_offset: int = MAX_OFFSET) -> jax.Array:
+    """[B] int32 window starts, uniform in [0, max_offset); what sample_train_batch draws."""
+    return jax.random.randint(key, (n_windows,), 0, max_offset)
 
 
-def sample_train_batch(source: TrainSource, key: jax.Array, window: int = TRAIN_WINDOW, max_offset: int = MAX_OFFSET):
-    """One window per sequence at a random start: Batch with B = S, N = ``window``.
+def sample_train_batch(
+    source: TrainSource, key: jax.Array, window: int = TRAIN_WINDOW, max_offset: int = MAX_OFFSET, per_sequence: int = 1
+):
+    """``per_sequence`` windows of each sequence, each at its own random start: Batch with B = S * per_sequence
+    (sequence-major), N = ``window``.
 
-    Pure and jit-able (``window`` and ``max_offset`` static).
+    Pure and jit-able (``window``, ``max_offset`` and ``per_sequence`` static). With ``per_sequence = 1`` the
+    draws are those of the paper's one window per sequence.
     """
-    offsets = train_offsets(key, source.imu.shape[0], max_offset)
+    offsets = train_offsets(key, source.imu.shape[0] * per_sequence, max_offset)
+    if per_sequence > 1:
+        source = jax.tree.map(lambda a: jnp.repeat(a, per_sequence, axis=0), source)
 
     def one(imu, dt, q, valid, o):
         cut = lambda a, n: jax.lax.dynamic_slice_in_dim(a, o, n, axis=0)  # noqa: E731

@@ -1,0 +1,41 @@
+"""Choose the bias estimator's prior and settings on the training sequences of a dataset, and write them.
+
+    python -m experiments.tune_bias --dataset euroc|tumvi [--weights NAME | --run RUN] [--out YAML]
+        [--report MD] [--data-dir D] [--sweeps 2]
+
+Without --weights / --run the input is the raw gyro and the result is lgc_jax/configs/bias_<dataset>.yaml,
+what the ``raw+online`` / ``raw+offline`` rows and the networks' estimators start from.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m experiments.tune_bias", description=__doc__.splitlines()[0])
+    p.add_argument("--dataset", choices=("euroc", "tumvi"), required=True)
+    source = p.add_mutually_exclusive_group()
+    source.add_argument("--weights", default=None, help="a shipped model (its output is the input)")
+    source.add_argument("--run", type=Path, default=None, help="a training run directory (its best weights)")
+    p.add_argument("--out", type=Path, default=None, help="YAML to write (default: lgc_jax/configs/bias_<dataset>.yaml)")
+    p.add_argument("--report", type=Path, default=None, help="search trace (default: reports/bias/<dataset>.md)")
+    p.add_argument("--data-dir", type=Path, default=None)
+    p.add_argument("--sweeps", type=int, default=2)
+    args = p.parse_args(argv)
+    from lgc_jax import runtime
+
+    runtime.configure(devices=1, x64=True)
+    from lgc_jax import tuning
+
+    out = args.out or tuning.default_config_path(args.dataset)
+    report = args.report or Path("reports") / "bias" / f"{args.dataset}.md"
+    tuning.tune_and_write(args.dataset, out, report, args.weights, args.run, args.data_dir, args.sweeps)
+    print(f"wrote {out} and {report}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

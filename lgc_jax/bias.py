@@ -1,0 +1,364 @@
+"""Long-memory gyro bias estimation from the IMU alone: gravity for the tilt, rest for all three axes.
+
+The error left after any short-window correction (LGC-Net sees 2.55 s) is a per-sequence gyro bias of a few
+tenths of a mrad/s (issue #12: a perfect constant bias per test sequence scores 0.88 deg on EuRoC). A bias
+``b`` tilts the integrated attitude, and the world-frame specific force ``R(t) a(t)`` averaged over seconds
+is gravity ``(0, 0, g)`` (the platform's accelerations average out: their mean is ``Delta v / T``), so the
+drift of that average away from the vertical measures the horizontal part of ``b``. The vertical part
+(heading drift) is seen by gravity only as far as the body tilts; rest (zero true rate) sees all three.
+
+Two forms, both pure JAX functions of the IMU, neither uses ground truth nor the initial attitude (the
+initial tilt is estimated from the accelerometer; the heading does not matter for gravity):
+
+* ``offline_bias``: the whole log at once; one constant bias (and the initial tilt) by Gauss-Newton
+  through ``integrate.integrate`` on the gravity residuals of ``window``-sample means, the mean gyro over
+  detected rest, and a prior.
+* ``OnlineFilter``: causal, recursive, constant memory: an error-state Kalman filter on ``[tilt, bias]``
+  propagated per sample and updated every ``block`` samples with the block's mean world-frame specific
+  force (gravity) and, when the block is at rest, its mean gyro. ``step`` takes chunks of any size; chunks
+  give exactly the batch output (one ``lax.scan`` over samples either way).
+
+Both take a ``prior`` bias (rad/s, per axis): the mean bias of the training sequences, or zero when the
+input is already corrected by a network that learned that mean.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import typing
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from lgc_jax import integrate, so3
+
+GRAVITY = 9.80665  # m/s^2, only the scale of the acceleration gates
+# d(horizontal world specific force / g) / d(world tilt error): f_hat = (I - [dtheta]x) g e_z gives
+# f_x / g = -dtheta_y, f_y / g = dtheta_x.
+_TILT_JACOBIAN_2x3 = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0]])
+
+
+def tilt_from_acc(acc_3: jax.Array) -> jax.Array:
+    """``[3, 3]`` the smallest rotation taking the body-frame specific force ``acc_3`` to world ``+z``.
+
+    At rest this is the attitude up to heading (the heading of the result is arbitrary but fixed).
+    """
+    f = acc_3 / jnp.linalg.norm(acc_3)
+    axis = jnp.cross(f, jnp.array([0.0, 0.0, 1.0], f.dtype))
+    sin, cos = jnp.linalg.norm(axis), f[2]
+    # exp(axis / |axis| * atan2(sin, cos)); so3.exp is safe at zero, and axis * atan2/sin is too (double-where).
+    safe = sin > 1e-12
+    scale = jnp.where(safe, jnp.arctan2(sin, cos) / jnp.where(safe, sin, 1.0), 1.0)
+    return so3.exp(axis * scale)
+
+
+# --- rest ---------------------------------------------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class RestConfig:
+    """A block of samples is at rest when its gyro hardly varies, its gyro mean is near the expected bias,
+    and its specific force is gravity alone (rotor vibration passes: it averages out within a block)."""
+
+    block: int = 100  # samples per decision (0.5 s at 200 Hz)
+    gyro_std: float = 0.02  # rad/s: largest per-axis standard deviation of the gyro samples in a block
+    acc_std: float = 0.3  # m/s^2: largest per-axis standard deviation of the accelerometer samples
+    acc_norm: float = 0.1  # m/s^2: largest | |mean acc| - g |
+    bias_range: float = 0.005  # rad/s: largest per-axis distance of the mean gyro from the expected bias
+
+
+def rest_blocks(config: RestConfig, gyro_BxMx3: jax.Array, acc_BxMx3: jax.Array, expected_3: jax.Array) -> jax.Array:
+    """``[B]`` bool: which blocks of ``M`` samples are at rest (``RestConfig``)."""
+    mean_acc = acc_BxMx3.mean(axis=-2)
+    return (
+        (gyro_BxMx3.std(axis=-2).max(axis=-1) < config.gyro_std)
+        & (acc_BxMx3.std(axis=-2).max(axis=-1) < config.acc_std)
+        & (jnp.abs(jnp.linalg.norm(mean_acc, axis=-1) - GRAVITY) < config.acc_norm)
+        & (jnp.abs(gyro_BxMx3.mean(axis=-2) - expected_3).max(axis=-1) < config.bias_range)
+    )
+
+
+# --- offline: the whole log ---------------------------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class OfflineConfig:
+    window: int = 2000  # samples per gravity residual (10 s at 200 Hz)
+    gravity_std: float = 0.01  # rad: spread of a window's mean specific-force direction (accelerations)
+    rest_std: float = 0.002  # rad/s: spread of the mean gyro over one second of rest
+    prior_std: float = 0.01  # rad/s: spread of the bias around the prior, per axis
+    iterations: int = 15  # Levenberg-Marquardt steps
+    tilt_samples: int = 200  # the initial tilt's first guess: the mean accelerometer over these samples
+    rest: RestConfig = RestConfig()
+
+
+def _blocks(x_NxK: jax.Array, m: int) -> jax.Array:
+    """``[N, K] -> [N // m, m, K]``, the tail that does not fill a block dropped."""
+    n = x_NxK.shape[0] // m * m
+    return x_NxK[:n].reshape(-1, m, x_NxK.shape[-1])
+
+
+def _offline_residuals(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, rot_init, rest_mean_3, rest_seconds):
+    """The weighted residual vector of parameters ``p = [b (3), initial tilt (2)]`` (least squares)."""
+
+    def residuals(p):
+        bias, tilt = p[:3], p[3:]
+        rot0 = so3.exp(jnp.concatenate([tilt, jnp.zeros(1, p.dtype)])) @ rot_init
+        rots = integrate.integrate(gyro_Nx3 - bias, dt_N, rot0)  # [N + 1, 3, 3]
+        force = _blocks(jnp.einsum("nij,nj->ni", rots, acc_Np1x3), config.window).mean(axis=1)
+        direction = force / jnp.linalg.norm(force, axis=-1, keepdims=True)
+        return jnp.concatenate(
+            [
+                direction[:, :2].ravel() / config.gravity_std,
+                (rest_mean_3 - bias) * jnp.sqrt(rest_seconds) / config.rest_std,
+                (bias - prior_3) / config.prior_std,
+            ]
+        )
+
+    return residuals
+
+
+def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3) -> tuple[jax.Array, dict]:
+    """The constant bias ``[3]`` (rad/s) of a whole log, and diagnostics ``{"rest_s", "tilt0", "cost"}``.
+
+    ``gyro_Nx3`` are the rates of the ``N`` sample periods (raw, or already corrected by a network),
+    ``acc_Np1x3`` the specific force at the ``N + 1`` samples, ``dt_N`` the periods (s). Jit-able
+    (``config`` static); float64 advised (the residuals are ~1e-4 rad).
+    """
+    gyro_Nx3, acc_Np1x3, dt_N = jnp.asarray(gyro_Nx3), jnp.asarray(acc_Np1x3), jnp.asarray(dt_N)
+    prior_3 = jnp.asarray(prior_3, gyro_Nx3.dtype)
+    m = config.rest.block
+    gyro_blocks, acc_blocks = _blocks(gyro_Nx3, m), _blocks(acc_Np1x3[:-1], m)
+    rest = rest_blocks(config.rest, gyro_blocks, acc_blocks, prior_3)
+    n_rest = rest.sum()
+    rest_mean = jnp.where(
+        n_rest > 0, (gyro_blocks.mean(axis=1) * rest[:, None]).sum(axis=0) / jnp.maximum(n_rest, 1), prior_3
+    )
+    rest_seconds = n_rest * m * dt_N.mean()  # 0 when no rest: the term drops out
+    rot_init = tilt_from_acc(acc_Np1x3[: config.tilt_samples].mean(axis=0))
+    residuals = _offline_residuals(config, gyro_Nx3, acc_Np1x3, dt_N, prior_3, rot_init, rest_mean, rest_seconds)
+    p, cost = _levenberg_marquardt(residuals, jnp.concatenate([prior_3, jnp.zeros(2, gyro_Nx3.dtype)]), config.iterations)
+    return p[:3], {"rest_s": rest_seconds, "tilt0": p[3:], "cost": cost}
+
+
+def _levenberg_marquardt(residuals, p0, iterations: int):
+    """Minimises ``|residuals(p)|^2`` from ``p0`` (few parameters: the Jacobian by forward mode)."""
+    jacobian = jax.jacfwd(residuals)
+
+    def step(carry, _):
+        p, damping, cost = carry
+        r, j = residuals(p), jacobian(p)
+        h = j.T @ j
+        candidate = p - jnp.linalg.solve(h + damping * jnp.diag(jnp.diag(h)) + 1e-12 * jnp.eye(p.size), j.T @ r)
+        new_cost = jnp.sum(residuals(candidate) ** 2)
+        better = new_cost < cost
+        return (
+            jnp.where(better, candidate, p),
+            jnp.where(better, damping / 3, damping * 10),
+            jnp.where(better, new_cost, cost),
+        ), None
+
+    (p, _, cost), _ = jax.lax.scan(step, (p0, jnp.asarray(1e-3, p0.dtype), jnp.sum(residuals(p0) ** 2)), None, iterations)
+    return p, cost
+
+
+# --- online: recursive, constant memory ---------------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class OnlineConfig:
+    """An error-state Kalman filter on ``[world tilt error (3), gyro bias (3)]`` (noise densities per axis)."""
+
+    block: int = 100  # samples per measurement update (0.5 s at 200 Hz)
+    gyro_noise: float = 2e-3  # rad/s/sqrt(Hz): white rate noise, its variance grows the tilt's by gyro_noise^2 dt
+    bias_walk: float = 2e-5  # rad/s / sqrt(s): random walk of the bias
+    prior_std: float = 2e-3  # rad/s: initial bias uncertainty per axis
+    tilt_std: float = 0.05  # rad: initial tilt uncertainty (from the first block's accelerometer)
+    gravity_std: float = 0.05  # rad: spread of one block's mean specific-force direction in calm motion
+    gravity_gate: float = 1.0  # m/s^2: the gravity noise grows with | |mean acc| - g | / gravity_gate
+    rest_std: float = 2e-3  # rad/s: spread of one block's mean gyro at rest
+    rest: RestConfig = RestConfig()
+
+
+class FilterState(typing.NamedTuple):
+    """Everything the filter carries from one sample to the next (a pytree of fixed shapes)."""
+
+    rot: jax.Array  # [3, 3] attitude estimate (heading arbitrary)
+    bias: jax.Array  # [3] rad/s
+    cov: jax.Array  # [6, 6] covariance of [tilt error (world), bias error]
+    transition: jax.Array  # [3, 3] sum of R dt over the block so far: d(tilt) / d(bias)
+    count: jax.Array  # int32 samples in the current block
+    elapsed: jax.Array  # s in the current block
+    sum_force: jax.Array  # [3] sum of R a (world) in the block
+    sum_acc: jax.Array  # [3] sum of a (body)
+    sum_acc_sq: jax.Array  # [3]
+    sum_gyro: jax.Array  # [3] sum of raw rates
+    sum_gyro_sq: jax.Array  # [3]
+    started: jax.Array  # bool: the attitude has been initialised from the first sample
+
+
+class OnlineFilter:
+    """``init(prior_3) -> state``; ``step(state, gyro_Cx3, acc_Cx3, dt_C) -> (state, rates_Cx3)``.
+
+    Row ``n`` of the output is ``gyro_n - b_n`` with ``b_n`` the bias estimated from samples ``0 .. n - 1``
+    (no delay). ``rates(gyro, acc, dt, prior)`` is the whole log in one call, the same numbers.
+    """
+
+    def __init__(self, config: OnlineConfig = OnlineConfig()):
+        self.config = config
+        self._step = jax.jit(self._scan)
+
+    def init(self, prior_3, dtype=jnp.float64) -> FilterState:
+        c = self.config
+        zeros3 = jnp.zeros(3, dtype)
+        cov = jnp.diag(jnp.array([c.tilt_std**2] * 3 + [c.prior_std**2] * 3, dtype))
+        return FilterState(
+            rot=jnp.eye(3, dtype=dtype), bias=jnp.asarray(prior_3, dtype), cov=cov,
+            transition=jnp.zeros((3, 3), dtype), count=jnp.array(0, jnp.int32), elapsed=jnp.zeros((), dtype),
+            sum_force=zeros3, sum_acc=zeros3, sum_acc_sq=zeros3, sum_gyro=zeros3, sum_gyro_sq=zeros3,
+            started=jnp.array(False),
+        )  # fmt: skip
+
+    def step(self, state: FilterState, gyro_Cx3, acc_Cx3, dt_C) -> tuple[FilterState, jax.Array]:
+        dtype = state.bias.dtype
+        return self._step(state, jnp.asarray(gyro_Cx3, dtype), jnp.asarray(acc_Cx3, dtype), jnp.asarray(dt_C, dtype))
+
+    def rates(self, gyro_Nx3, acc_Nx3, dt_N, prior_3, dtype=jnp.float64) -> jax.Array:
+        """``[N, 3]`` corrected rates of a whole log (``acc_Nx3``: the specific force at each period's start)."""
+        return self.step(self.init(prior_3, dtype), gyro_Nx3, acc_Nx3, dt_N)[1]
+
+    def _scan(self, state: FilterState, gyro_Cx3, acc_Cx3, dt_C):
+        return jax.lax.scan(self._sample, state, (gyro_Cx3, acc_Cx3, dt_C))
+
+    def _sample(self, s: FilterState, inputs):
+        gyro, acc, dt = inputs
+        c = self.config
+        out = gyro - s.bias
+        rot = jnp.where(s.started, s.rot, tilt_from_acc(acc))  # the first sample's tilt, refined by updates
+        force = rot @ acc
+        s = s._replace(
+            rot=rot @ so3.exp(out * dt),
+            transition=s.transition + rot * dt,
+            count=s.count + 1,
+            elapsed=s.elapsed + dt,
+            sum_force=s.sum_force + force,
+            sum_acc=s.sum_acc + acc,
+            sum_acc_sq=s.sum_acc_sq + acc * acc,
+            sum_gyro=s.sum_gyro + gyro,
+            sum_gyro_sq=s.sum_gyro_sq + gyro * gyro,
+            started=jnp.array(True),
+        )
+        s = jax.lax.cond(s.count >= c.block, self._update, lambda x: x, s)
+        return s, out
+
+    def _update(self, s: FilterState) -> FilterState:
+        """End of a block: propagate the covariance over it, then the gravity and rest updates."""
+        c = self.config
+        n = s.count.astype(s.bias.dtype)
+        eye3, zero3 = jnp.eye(3, dtype=n.dtype), jnp.zeros((3, 3), n.dtype)
+        duration = s.elapsed
+        f = jnp.block([[eye3, -s.transition], [zero3, eye3]])
+        q = jnp.diag(jnp.concatenate([jnp.full(3, c.gyro_noise**2 * duration), jnp.full(3, c.bias_walk**2 * duration)]))
+        cov = f @ s.cov @ f.T + q
+
+        mean_force, mean_acc = s.sum_force / n, s.sum_acc / n
+        mean_gyro = s.sum_gyro / n
+        acc_std = jnp.sqrt(jnp.maximum(s.sum_acc_sq / n - mean_acc**2, 0.0))
+        gyro_std = jnp.sqrt(jnp.maximum(s.sum_gyro_sq / n - mean_gyro**2, 0.0))
+        # Gravity: the horizontal direction of the mean world specific force, noisier the further |a| is from g.
+        g_norm = jnp.linalg.norm(mean_force)
+        z_g = mean_force[:2] / g_norm
+        sigma_g = c.gravity_std * (1.0 + jnp.abs(g_norm - GRAVITY) / c.gravity_gate + acc_std.max() / c.gravity_gate)
+        h_g = jnp.concatenate([jnp.asarray(_TILT_JACOBIAN_2x3, n.dtype), jnp.zeros((2, 3), n.dtype)], axis=1)
+        dx, cov = _kalman(cov, h_g, z_g, sigma_g**2)
+        bias = s.bias + dx[3:]
+        rot = so3.exp(dx[:3]) @ s.rot
+        # Rest: the mean gyro measures the bias (chi-square gated on its innovation).
+        rest = (
+            (gyro_std.max() < c.rest.gyro_std) & (acc_std.max() < c.rest.acc_std)
+            & (jnp.abs(jnp.linalg.norm(mean_acc) - GRAVITY) < c.rest.acc_norm)
+            & (jnp.abs(mean_gyro - bias).max() < c.rest.bias_range)
+        )  # fmt: skip
+        h_r = jnp.concatenate([jnp.zeros((3, 3), n.dtype), eye3], axis=1)
+        dx_r, cov_r = _kalman(cov, h_r, mean_gyro - bias, c.rest_std**2)
+        bias = jnp.where(rest, bias + dx_r[3:], bias)
+        rot = jnp.where(rest, so3.exp(dx_r[:3]) @ rot, rot)
+        cov = jnp.where(rest, cov_r, cov)
+        zero = jnp.zeros_like(s.sum_force)
+        return s._replace(
+            rot=rot, bias=bias, cov=cov, transition=jnp.zeros_like(s.transition), count=jnp.zeros_like(s.count),
+            elapsed=jnp.zeros_like(s.elapsed),
+            sum_force=zero, sum_acc=zero, sum_acc_sq=zero, sum_gyro=zero, sum_gyro_sq=zero,
+        )  # fmt: skip
+
+
+def _kalman(cov_6x6, h_Kx6, innovation_K, noise_var):
+    """One Kalman update of an error state at zero: ``(dx [6], cov [6, 6])``, Joseph form."""
+    s = h_Kx6 @ cov_6x6 @ h_Kx6.T + noise_var * jnp.eye(h_Kx6.shape[0], dtype=cov_6x6.dtype)
+    gain = jnp.linalg.solve(s, h_Kx6 @ cov_6x6).T  # cov h^T s^-1 (s and cov symmetric)
+    i_kh = jnp.eye(6, dtype=cov_6x6.dtype) - gain @ h_Kx6
+    cov = i_kh @ cov_6x6 @ i_kh.T + noise_var * gain @ gain.T
+    return gain @ innovation_K, (cov + cov.T) / 2
+
+
+# --- the oracle: what a perfect constant bias would score (uses ground truth) ----------------------------------
+
+
+def best_constant_bias(rates_Nx3, dt_N, rots_gt_Np1x3x3, valid_Np1, every: int = 10, iterations: int = 15) -> jax.Array:
+    """``[3]`` the constant that, removed from ``rates_Nx3``, best fits the ground-truth attitude (least squares
+    on ``log(R_gt^T R_hat)`` at every ``every``-th valid sample, integrating from ``R_gt(0)``).
+
+    Uses the ground truth: it sets priors from *training* sequences, and on a test sequence it is the oracle
+    that bounds any constant-bias estimator. Started from the mean of ``rates - w_gt`` over valid periods.
+    """
+    rates_Nx3, dt_N, rots_gt = jnp.asarray(rates_Nx3), jnp.asarray(dt_N), jnp.asarray(rots_gt_Np1x3x3)
+    keep = jnp.asarray(valid_Np1)[::every]
+    steps = so3.log(so3.relative(rots_gt[:-1], rots_gt[1:])) / dt_N[:, None]
+    both = jnp.asarray(valid_Np1)[:-1] & jnp.asarray(valid_Np1)[1:]
+    start = jnp.where(both[:, None], rates_Nx3 - steps, 0.0).sum(axis=0) / jnp.maximum(both.sum(), 1)
+
+    def residuals(b):
+        rots = integrate.integrate(rates_Nx3 - b, dt_N, rots_gt[0])[::every]
+        return jnp.where(keep[:, None], so3.log(so3.relative(rots_gt[::every], rots)), 0.0).ravel()
+
+    return _levenberg_marquardt(residuals, start, iterations)[0]
+
+
+# --- a configured estimator: the prior and both forms --------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class BiasEstimator:
+    """What the ``online`` and ``offline`` rows of the evaluation (and ``lgc-jax correct``) apply.
+
+    ``prior`` is the mean best constant bias (``best_constant_bias``) of the input over the training
+    sequences: for the raw gyro the IMU's typical bias, for a network's output what it leaves on average.
+    The other settings are chosen on the training sequences (``lgc_jax.tuning``).
+    """
+
+    prior: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    online: OnlineConfig = OnlineConfig()
+    offline: OfflineConfig = OfflineConfig()
+
+    def online_rates(self, rates_Nx3, acc_Nx3, dt_N) -> np.ndarray:
+        """``[N, 3]`` float64: ``rates - b_n``, the bias filtered from the past alone."""
+        with jax.enable_x64(True):
+            return np.asarray(_online_filter(self.online).rates(rates_Nx3, acc_Nx3, dt_N, jnp.asarray(self.prior)))
+
+    def offline_rates(self, rates_Nx3, acc_Np1x3, dt_N) -> np.ndarray:
+        """``[N, 3]`` float64: ``rates - b``, one constant from the whole log."""
+        with jax.enable_x64(True):
+            args = [jnp.asarray(x, jnp.float64) for x in (rates_Nx3, acc_Np1x3, dt_N, self.prior)]
+            return np.asarray(args[0] - _offline_jit(self.offline, *args)[0])
+
+
+_offline_jit = jax.jit(offline_bias, static_argnums=0)
+_filters: dict[OnlineConfig, OnlineFilter] = {}
+
+
+def _online_filter(config: OnlineConfig) -> OnlineFilter:
+    """One filter (one compiled scan per input length) per configuration."""
+    if config not in _filters:
+        _filters[config] = OnlineFilter(config)
+    return _filters[config]

@@ -1,0 +1,180 @@
+"""Choosing a bias estimator's settings on the training sequences only (issue #12: no test data in any choice).
+
+    prior = training_prior(rates_of, train_windows)                 # mean best constant bias of the input
+    estimator, trace = tune(rates_of, train_windows, prior)          # coordinate search, online and offline
+
+``rates_of(window) -> [N, 3]`` is the input the estimator will follow: the raw gyro, or a network's output.
+The objective is the mean AOE over the training windows (SPEC.md section 5), as the test will score it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import typing
+from pathlib import Path
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import yaml
+
+from lgc_jax import bias, data, evaluate, pretrained, runs
+from lgc_jax import config as config_lib
+from lgc_jax.data import Sequence
+
+RatesOf = typing.Callable[[Sequence], np.ndarray]
+
+# The values tried per setting; dotted names reach into RestConfig. One sweep changes one setting at a time.
+ONLINE_SPACE = {
+    "block": (50, 100, 200),
+    "gravity_std": (0.01, 0.02, 0.05, 0.1),
+    "gravity_gate": (0.3, 1.0, 3.0),
+    "prior_std": (0.001, 0.002, 0.005),
+    "bias_walk": (2e-6, 2e-5, 1e-4, 3e-4),
+    "gyro_noise": (5e-4, 2e-3, 5e-3),
+    "rest_std": (0.001, 0.002, 0.005),
+    "rest.gyro_std": (0.01, 0.02, 0.04),
+    "rest.bias_range": (0.003, 0.005, 0.01),
+}
+OFFLINE_SPACE = {
+    "window": (1000, 2000, 4000),
+    "gravity_std": (0.003, 0.01, 0.03),
+    "rest_std": (0.001, 0.002, 0.005, 0.01),
+    "prior_std": (0.002, 0.005, 0.01, 0.03),
+    "rest.gyro_std": (0.01, 0.02, 0.04),
+    "rest.bias_range": (0.003, 0.005, 0.01),
+    "rest.acc_std": (0.15, 0.3, 0.6),
+    "rest.acc_norm": (0.05, 0.1, 0.2),
+}
+
+
+def training_prior(rates_of: RatesOf, windows: typing.Sequence[Sequence]) -> tuple[float, float, float]:
+    """Mean over ``windows`` of ``bias.best_constant_bias`` of the input (fits to their ground truth)."""
+    fits = []
+    with jax.enable_x64(True):
+        for w in windows:
+            ref = evaluate.reference(w)
+            rates = jnp.asarray(rates_of(w), jnp.float64)
+            fits.append(np.asarray(_best_jit(rates, jnp.asarray(np.diff(w.t)), jnp.asarray(ref.rots), ref.valid)))
+    return tuple(float(x) for x in np.mean(fits, axis=0))
+
+
+_best_jit = jax.jit(bias.best_constant_bias)
+
+
+def _replace(config, name: str, value):
+    head, _, rest = name.partition(".")
+    if rest:
+        return dataclasses.replace(config, **{head: _replace(getattr(config, head), rest, value)})
+    return dataclasses.replace(config, **{head: value})
+
+
+def _get(config, name: str):
+    for part in name.split("."):
+        config = getattr(config, part)
+    return config
+
+
+def coordinate_search(objective, config, space: dict, sweeps: int = 2, log=print):
+    """Minimises ``objective(config) -> float`` one setting at a time over ``space``; ``(config, trace)`` with
+    ``trace`` a list of ``(setting, value, objective)`` for every configuration tried."""
+    best = objective(config)
+    trace = [("start", None, best)]
+    log(f"start: {best:.3f}")
+    for _ in range(sweeps):
+        improved = False
+        for name, values in space.items():
+            for value in values:
+                if value == _get(config, name):
+                    continue
+                candidate = _replace(config, name, value)
+                score = objective(candidate)
+                trace.append((name, value, score))
+                log(f"  {name} = {value}: {score:.3f}")
+                if score < best - 1e-3:
+                    best, config, improved = score, candidate, True
+        if not improved:
+            break
+    return config, trace
+
+
+def mean_aoe(windows: typing.Sequence[Sequence], rates: typing.Sequence[np.ndarray]) -> float:
+    """Mean AOE (deg) of per-window corrected rates, integrated from each window's first ground truth."""
+    return float(np.mean([evaluate.score(evaluate.reference(w), evaluate.attitude(w, r))["aoe_deg"] for w, r in zip(windows, rates)]))
+
+
+def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], prior, sweeps: int = 2, log=print):
+    """``(BiasEstimator, {"online": trace, "offline": trace})``: each form searched on ``windows``."""
+    inputs = [np.asarray(rates_of(w), np.float64) for w in windows]
+    acc = [w.acc.astype(np.float64) for w in windows]
+    dts = [np.diff(w.t) for w in windows]
+    start = bias.BiasEstimator(prior=tuple(prior))
+
+    def online(cfg):
+        est = dataclasses.replace(start, online=cfg)
+        return mean_aoe(windows, [est.online_rates(x, a[:-1], d) for x, a, d in zip(inputs, acc, dts)])
+
+    def offline(cfg):
+        est = dataclasses.replace(start, offline=cfg)
+        return mean_aoe(windows, [est.offline_rates(x, a, d) for x, a, d in zip(inputs, acc, dts)])
+
+    log("online:")
+    online_cfg, online_trace = coordinate_search(online, start.online, ONLINE_SPACE, sweeps, log)
+    log("offline:")
+    offline_cfg, offline_trace = coordinate_search(offline, start.offline, OFFLINE_SPACE, sweeps, log)
+    estimator = dataclasses.replace(start, online=online_cfg, offline=offline_cfg)
+    return estimator, {"online": online_trace, "offline": offline_trace}
+
+
+# --- files ---------------------------------------------------------------------------------------------------
+
+CONFIGS = Path(__file__).resolve().parent / "configs"
+
+
+def default_config_path(dataset: str) -> Path:
+    """``lgc_jax/configs/bias_<dataset>.yaml``: the estimator of the raw gyro, shipped with the package."""
+    return CONFIGS / f"bias_{dataset}.yaml"
+
+
+def load_estimator(path_or_dataset: str | Path) -> bias.BiasEstimator:
+    """A ``BiasEstimator`` from YAML (unknown keys rejected), or the shipped one of a dataset by name."""
+    path = Path(path_or_dataset)
+    if not path.suffix:
+        path = default_config_path(str(path_or_dataset))
+    return config_lib.load(bias.BiasEstimator, path)
+
+
+def write_estimator(estimator: bias.BiasEstimator, path: str | Path, header: str) -> None:
+    text = yaml.safe_dump(config_lib.to_dict(estimator), sort_keys=False)
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    Path(path).write_text("".join(f"# {line}\n" for line in header.splitlines()) + text)
+
+
+def _trace_markdown(title: str, traces: dict, estimator: bias.BiasEstimator) -> str:
+    lines = [f"# {title}", "", "Mean AOE (deg) over the training sequences of every setting tried (coordinate search,",
+             "one setting changed at a time from the best so far).", ""]
+    for form, trace in traces.items():
+        lines += [f"## {form}", "", "| setting | value | mean AOE |", "| --- | --- | --- |"]
+        lines += [f"| {name} | {'' if value is None else value} | {score:.3f} |" for name, value, score in trace]
+        lines += ["", f"Chosen: `{getattr(estimator, form)}`", ""]
+    return "\n".join(lines)
+
+
+def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = None, run: Path | None = None,
+                   data_dir=None, sweeps: int = 2) -> bias.BiasEstimator:
+    """Prior and settings for the raw gyro (or a model's output) of ``dataset``, chosen on its training split."""
+    windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
+    if weights or run:
+        model_cfg, model_weights = (pretrained.load(weights)[:2] if weights else runs.load_best_weights(run))
+        rates_of, what = evaluate.network(model_cfg.model, model_weights), f"the output of {weights or run}"
+    else:
+        rates_of, what = evaluate.raw_gyro, "the raw gyro"
+    prior = training_prior(rates_of, windows)
+    estimator, traces = tune(rates_of, windows, prior, sweeps)
+    names = ", ".join(w.name for w in windows)
+    header = (f"Bias estimator for {what} on {dataset}, chosen on the training sequences only ({names})\n"
+              f"by `python -m experiments.tune_bias --dataset {dataset}`; the search: {report}.")
+    write_estimator(estimator, out, header)
+    report.parent.mkdir(parents=True, exist_ok=True)
+    report.write_text(_trace_markdown(f"Bias estimator search: {what}, {dataset}", traces, estimator))
+    return estimator

@@ -1,0 +1,110 @@
+"""Bias estimators (lgc_jax.bias) on synthetic IMU data with a known bias, made by an independent integrator
+(scipy's Rotation, float64): the gravity fit recovers the bias components gravity sees, rest recovers all
+three, the online filter streams exactly its batch output, and the oracle fit finds the constant exactly."""
+
+import dataclasses
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from lgc_jax import bias
+
+RATE_HZ = 200.0
+BIAS = np.array([1.5e-3, -2.0e-3, 0.8e-3])  # rad/s
+G = bias.GRAVITY
+
+
+def synthetic(seconds: float, tilting: bool, rest_seconds: float = 0.0, seed: int = 0, gyro_noise: float = 1e-3):
+    """``(gyro [N, 3], acc [N + 1, 3], dt [N], rots [N + 1])``: a smooth rotation, gyro = rate + BIAS + noise,
+    acc = R^T (0, 0, g) + noise (no linear acceleration), the first ``rest_seconds`` at rest."""
+    rng = np.random.default_rng(seed)
+    n = int(seconds * RATE_HZ)
+    t = np.arange(n) / RATE_HZ
+    moving = (t >= rest_seconds)[:, None]
+    amp = np.array([0.4, 0.3, 0.5]) if tilting else np.array([0.0, 0.0, 0.5])
+    rates = moving * amp * np.sin(2 * np.pi * np.array([0.11, 0.07, 0.05]) * (t[:, None] - rest_seconds))
+    dt = np.full(n, 1 / RATE_HZ)
+    # Level at the start when not tilting: the body z axis, the rotation axis, is then the world vertical.
+    rots = [Rotation.from_euler("xyz", [0.1, -0.05, 0.3] if tilting else [0.0, 0.0, 0.3])]
+    for w, d in zip(rates, dt):
+        rots.append(rots[-1] * Rotation.from_rotvec(w * d))
+    matrices = np.stack([r.as_matrix() for r in rots])
+    acc = np.einsum("nji,j->ni", matrices, [0.0, 0.0, G]) + rng.normal(0, 0.02, (n + 1, 3))
+    gyro = rates + BIAS + rng.normal(0, gyro_noise, (n, 3))
+    return gyro, acc, dt, matrices
+
+
+@pytest.fixture(scope="module")
+def tilting():
+    return synthetic(120.0, tilting=True)
+
+
+def test_tilt_from_acc_takes_the_specific_force_to_vertical(x64):
+    rot = np.asarray(bias.tilt_from_acc(jnp.array([1.0, -2.0, 9.5])))
+    up = rot @ np.array([1.0, -2.0, 9.5])
+    np.testing.assert_allclose(up / np.linalg.norm(up), [0, 0, 1], atol=1e-12)
+    np.testing.assert_allclose(rot @ rot.T, np.eye(3), atol=1e-12)
+    np.testing.assert_allclose(np.asarray(bias.tilt_from_acc(jnp.array([0.0, 0.0, 9.8]))), np.eye(3), atol=1e-12)
+
+
+def test_offline_gravity_fit_recovers_the_horizontal_bias(x64):
+    """Level, yawing only: gravity sees the x and y components (body horizontal) to 4e-5 rad/s from a prior
+    1.5 and 2 mrad/s off (the gyro noise's angle random walk, 8e-4 rad over the 120 s, alone is worth ~1e-5); z, which gravity cannot see, stays at the prior's (an error there would turn the
+    heading, and with it, to second order, the horizontal estimate)."""
+    gyro, acc, dt, _ = synthetic(120.0, tilting=False)
+    prior = np.array([0.0, 0.0, BIAS[2]])
+    estimate, info = jax.jit(bias.offline_bias, static_argnums=0)(bias.OfflineConfig(), gyro, acc, dt, prior)
+    np.testing.assert_allclose(np.asarray(estimate)[:2], BIAS[:2], atol=4e-5)
+    assert float(info["rest_s"]) == 0.0  # it never rests
+
+
+def test_offline_fit_with_tilting_motion_sees_all_three(x64, tilting):
+    gyro, acc, dt, _ = tilting
+    estimate, _ = jax.jit(bias.offline_bias, static_argnums=0)(bias.OfflineConfig(), gyro, acc, dt, np.zeros(3))
+    np.testing.assert_allclose(np.asarray(estimate), BIAS, atol=5e-5)
+
+
+def test_rest_gives_all_three_components_at_once(x64):
+    """10 s at rest then yawing: the vertical component too comes from the rest, to 1e-4 rad/s (the gyro noise
+    averaged over 10 s is 2e-5), with a prior 0.8 to 2 mrad/s off on every axis."""
+    gyro, acc, dt, _ = synthetic(60.0, tilting=False, rest_seconds=10.0)
+    rest = bias.rest_blocks(bias.RestConfig(), gyro[:4000].reshape(-1, 100, 3), acc[:4000].reshape(-1, 100, 3), BIAS)
+    assert np.asarray(rest[:19]).all() and not np.asarray(rest[21:]).any()  # blocks 0-19 are the first 10 s
+    estimate, info = jax.jit(bias.offline_bias, static_argnums=0)(bias.OfflineConfig(), gyro, acc, dt, np.zeros(3))
+    assert float(info["rest_s"]) == pytest.approx(10.0, abs=0.5)
+    np.testing.assert_allclose(np.asarray(estimate), BIAS, atol=1e-4)
+
+
+def test_online_filter_converges_and_streams_its_batch_output(x64, tilting):
+    gyro, acc, dt, _ = tilting
+    filt = bias.OnlineFilter(bias.OnlineConfig(prior_std=5e-3))
+    batch = np.asarray(filt.rates(gyro, acc[:-1], dt, np.zeros(3)))
+    state, pieces = filt.init(np.zeros(3)), []
+    for a, b in [(0, 1), (1, 250), (250, 7001), (7001, len(dt))]:  # chunk sizes 1, 249, 6751, rest
+        state, out = filt.step(state, gyro[a:b], acc[a:b], dt[a:b])
+        pieces.append(np.asarray(out))
+    np.testing.assert_array_equal(np.concatenate(pieces), batch)
+    np.testing.assert_allclose(batch[0], gyro[0])  # the prior, zero here
+    estimated = gyro - batch  # b_n, the bias in use at each sample
+    np.testing.assert_allclose(estimated[-1], BIAS, atol=1e-4)
+    assert np.abs(estimated[-1] - BIAS).max() < 0.1 * np.abs(estimated[100] - BIAS).max()
+
+
+def test_best_constant_bias_finds_the_bias_from_ground_truth(x64):
+    gyro, _, dt, rots = synthetic(30.0, tilting=True, gyro_noise=0.0)
+    valid = np.ones(len(rots), bool)
+    estimate = jax.jit(bias.best_constant_bias)(gyro, dt, rots, valid)
+    np.testing.assert_allclose(np.asarray(estimate), BIAS, atol=1e-9)
+
+
+def test_estimator_yaml_round_trip(tmp_path):
+    from lgc_jax import tuning
+
+    est = bias.BiasEstimator(prior=(1e-3, 2e-3, 3e-3), online=dataclasses.replace(bias.OnlineConfig(), block=50))
+    tuning.write_estimator(est, tmp_path / "b.yaml", "a header\nof two lines")
+    assert tuning.load_estimator(tmp_path / "b.yaml") == est
+    for dataset in ("euroc", "tumvi"):
+        assert isinstance(tuning.load_estimator(dataset), bias.BiasEstimator)  # the shipped ones load
