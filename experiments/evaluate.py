@@ -14,8 +14,8 @@ import sys
 from pathlib import Path
 
 
-def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="python -m experiments.evaluate", description=__doc__.splitlines()[0])
+def parser(prog: str = "python -m experiments.evaluate") -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog=prog, description=__doc__.splitlines()[0])
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--run", type=Path, help="a training run directory: its best weights are `lgc_net`")
     src.add_argument("--weights", choices=("euroc", "tumvi"), help="the weights shipped in lgc_jax/weights")
@@ -34,10 +34,11 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
-def main(argv: list[str] | None = None) -> int:
-    args = parser().parse_args(argv)
+def main(argv: list[str] | None = None, prog: str = "python -m experiments.evaluate") -> int:
+    """The command line (``prog``: the name its help and usage errors give, ``lgc-jax evaluate`` from the CLI)."""
+    args = parser(prog).parse_args(argv)
     if args.export and not args.run:
-        parser().error("--export needs --run")
+        parser(prog).error("--export needs --run")
     from lgc_jax import runtime
 
     runtime.tune_malloc()  # before JAX allocates: see its docstring

@@ -1,6 +1,7 @@
 """Command-line faces of the library (the ``lgc-jax`` console script): argument parsing and printing only.
 
     lgc-jax correct INPUT --weights euroc|tumvi|RUN_DIR --out OUT.csv [--integrate TRAJ.txt] [--q0 W,X,Y,Z]
+        [--resample | --no-resample] [--topic /imu0] [--as /imu0_corrected]   (INPUT a ROS bag: OUT a bag)
     lgc-jax evaluate ARGS          = python -m experiments.evaluate ARGS
     lgc-jax train euroc|tumvi ARGS = python -m experiments.train_euroc|tumvi ARGS
     lgc-jax download ARGS          = python -m experiments.download ARGS
@@ -102,14 +103,21 @@ def correct_parser() -> argparse.ArgumentParser:
         description="Correct the gyro of an IMU log with a trained LGC-Net (eval mode, the whole log at once).",
         epilog="INPUT is a CSV whose header names time and the six channels (e.g. 'time [s],gx,gy,gz,ax,ay,az'; "
         "gyro in rad/s, accelerometer in m/s^2; time in s or ns, from the header or detected from the step), "
-        "EuRoC's ASL mav0/imu0/data.csv or its folder, or an npz of the data schema.",
+        "EuRoC's ASL mav0/imu0/data.csv or its folder, an npz of the data schema, or a ROS bag (a ROS 1 .bag, "
+        "a ROS 2 bag's folder, sqlite3 or mcap; needs the ros extra: pip install 'lgc_jax[ros]'). A bag's "
+        "--out is a copy of it, every other topic unchanged, in which the IMU topic's angular_velocity is the "
+        "corrected rate by default, so the bag plays into a VIO pipeline with no remapping; --as keeps the raw "
+        "topic and adds the corrected one beside it.",
     )
     p.add_argument("input", type=Path, metavar="INPUT", help="the IMU log")
     p.add_argument(
         "--weights", required=True, metavar="euroc|tumvi|RUN_DIR",
         help="the shipped weights of a dataset, or a training run directory (its best weights)",
     )  # fmt: skip
-    p.add_argument("--out", type=Path, required=True, help="CSV to write: the log's time column, the corrected gyro (rad/s)")
+    p.add_argument(
+        "--out", type=Path, required=True,
+        help="CSV to write: the log's time column, the corrected gyro (rad/s); for a bag, the corrected bag (new)",
+    )  # fmt: skip
     p.add_argument(
         "--integrate", type=Path, default=None, metavar="TRAJ.txt",
         help="also write the attitude integrated from the corrected gyro, as a TUM trajectory",
@@ -118,6 +126,16 @@ def correct_parser() -> argparse.ArgumentParser:
         "--q0", default="1,0,0,0", metavar="W,X,Y,Z",
         help="initial attitude for --integrate, a quaternion (normalised; default identity). "
         "Write --q0=-0.7,0,0,0.7 when it starts with a minus",
+    )  # fmt: skip
+    p.add_argument(
+        "--resample", action=argparse.BooleanOptionalAction, default=None,
+        help="resample the log to the weights' rate (anti-aliased), correct there, and bring the correction back "
+        "to the log's timestamps (default: when the log's rate is more than 2 %% off the weights')",
+    )  # fmt: skip
+    p.add_argument("--topic", default=None, help="a bag's sensor_msgs/Imu topic (default: its only one)")
+    p.add_argument(
+        "--as", dest="as_topic", default=None, metavar="TOPIC",
+        help="write the corrected messages to this new topic of the bag, beside the unchanged IMU topic",
     )  # fmt: skip
     return p
 
@@ -174,29 +192,43 @@ def correct_main(argv: list[str] | None = None) -> int:
     runtime.configure(devices=1, x64=True)  # float64 for the integration
     import numpy as np
 
-    from lgc_jax import imu_log, stream, trajectory
+    from lgc_jax import bags, imu_log, resample, stream, trajectory
     from lgc_jax.config import ConfigError
     from lgc_jax.data import DataError, registry
 
     try:
+        is_bag = bags.is_bag(args.input)
+        if not is_bag and (args.topic or args.as_topic):
+            raise ValueError(f"{args.input}: --topic and --as are for ROS bags (a .bag file or a ROS 2 bag's folder)")
+        if is_bag:
+            bags.check_output(args.input, args.out)  # before the work: a bag is not overwritten
         print(f"reading {args.input}")
-        log = imu_log.read(args.input)
+        log, topic = bags.read_imu(args.input, args.topic) if is_bag else (imu_log.read(args.input), None)
         n = len(log.t_s)
         print(f"  {n} samples, {log.t_s[-1] - log.t_s[0]:.1f} s at {log.rate_hz:.2f} Hz; {log.how}")
         print(f"loading the weights {args.weights}")
         cfg, weights, what = _load_weights(args.weights)
         dataset = cfg.data.dataset
-        print(f"  {what}: variant {cfg.model.variant}, trained on {dataset} at {registry()[dataset]['rate_hz']:g} Hz")
-        warning = imu_log.check_rate(log, dataset)
+        trained_hz = float(registry()[dataset]["rate_hz"])
+        print(f"  {what}: variant {cfg.model.variant}, trained on {dataset} at {trained_hz:g} Hz")
+        resampled, warning = imu_log.check_rate(log, dataset, args.resample)
         if warning:
             print(f"warning: {args.input}: {warning}", file=sys.stderr)
-        print(f"correcting {n} samples")
+        print(f"correcting {n} samples" + (f", resampled to {trained_hz:g} Hz and back" if resampled else ""))
         start = time.perf_counter()
-        rates = np.asarray(stream.batch_rates(cfg.model, weights.params, weights.model_state, log.imu_Nx6), np.float64)
+
+        def rates_of(imu_Mx6):
+            return np.asarray(stream.batch_rates(cfg.model, weights.params, weights.model_state, imu_Mx6), np.float64)
+
+        rates = resample.corrected_at_rate(rates_of, log.t_s, log.imu_Nx6, trained_hz) if resampled else rates_of(log.imu_Nx6)
         change = np.abs(rates - log.imu_Nx6[:, :3]).mean()
         print(f"  done in {time.perf_counter() - start:.1f} s; mean change {change:.2e} rad/s")
-        imu_log.write_rates(args.out, log, rates)
-        print(f"wrote {args.out}: {log.time_header!r} and the corrected gyro (rad/s)")
+        if is_bag:
+            bags.write_corrected(args.input, args.out, topic, log, rates, args.as_topic)
+            print(f"wrote {args.out}: the bag with {args.as_topic or topic} = {topic} corrected, other topics unchanged")
+        else:
+            imu_log.write_rates(args.out, log, rates)
+            print(f"wrote {args.out}: {log.time_header!r} and the corrected gyro (rad/s)")
         if args.integrate:
             q = _attitude_wxyz(log.t_s, rates, q0)
             trajectory.write_tum(args.integrate, log.t_s, q)
@@ -224,13 +256,13 @@ def _experiment(name: str):
 def _download_main(argv: list[str]) -> int:
     from lgc_jax.data.download import main  # what python -m experiments.download runs
 
-    return main(argv)
+    return main(argv, prog="lgc-jax download")
 
 
 COMMANDS = {  # name -> (main(argv) -> exit code, summary)
     "correct": (correct_main, "correct the gyro of your own IMU log (CSV, EuRoC ASL, npz)"),
     "evaluate": (
-        lambda argv: _experiment("evaluate").main(argv),
+        lambda argv: _experiment("evaluate").main(argv, prog="lgc-jax evaluate"),
         "score a run or shipped weights on the test sequences (python -m experiments.evaluate)",
     ),
     "train": (

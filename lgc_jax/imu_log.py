@@ -32,6 +32,7 @@ CHANNELS = tuple(f"gyro {a}" for a in "xyz") + tuple(f"acc {a}" for a in "xyz") 
 TIME_UNITS = {"s": 1.0, "ms": 1e3, "us": 1e6, "ns": 1e9}  # per second
 NS_STEP, S_STEP = 1000.0, 10.0  # median time steps that an unnamed unit is read from (see the docstring)
 RATE_FACTOR = 2.0  # beyond this factor from the weights' rate, the log is refused rather than warned about
+RESAMPLE_FACTOR = 8.0  # the same, for a log that is resampled (25-1600 Hz for 200 Hz weights)
 RATE_HEADER = ("w_RS_S_x [rad s^-1]", "w_RS_S_y [rad s^-1]", "w_RS_S_z [rad s^-1]")
 
 
@@ -184,22 +185,30 @@ def _read_plain(path: pathlib.Path, lines: list[str]) -> ImuLog:
     return ImuLog(label, t / TIME_UNITS[unit], values[:, 1:].astype(np.float32), time_text, header[cols["time"]], how)
 
 
-def check_rate(log: ImuLog, dataset: str) -> str | None:
-    """A warning when the log's rate is off the rate ``dataset``'s weights were trained at by more than the
-    registry's tolerance (2 %); a DataError beyond a factor 2, where the network's time scales no longer fit."""
+def check_rate(log: ImuLog, dataset: str, resample: bool | None = None) -> tuple[bool, str | None]:
+    """(whether to resample, a warning or None) for a log meant for ``dataset``'s weights.
+
+    ``resample=None`` resamples when the log's rate is off the weights' by more than the registry's tolerance
+    (2 %); without resampling a rate that far off is warned about. A rate beyond ``RATE_FACTOR`` (without
+    resampling) or ``RESAMPLE_FACTOR`` (with it) is a DataError: most likely a misread time unit.
+    """
     reg = registry()[dataset]
     rate, trained = log.rate_hz, float(reg["rate_hz"])
-    if not 1.0 / RATE_FACTOR <= rate / trained <= RATE_FACTOR:
+    off = abs(rate / trained - 1.0) > reg["rate_tolerance"]
+    resample = off if resample is None else resample
+    factor = RESAMPLE_FACTOR if resample else RATE_FACTOR
+    if not 1.0 / factor <= rate / trained <= factor:
         raise DataError(
-            f"{log.source}: sample rate {rate:.2f} Hz is more than a factor {RATE_FACTOR:g} from the {trained:g} Hz "
-            f"the weights were trained at ({dataset}); resample the log, or name the time unit in the header"
+            f"{log.source}: sample rate {rate:.2f} Hz is more than a factor {factor:g} from the {trained:g} Hz "
+            f"the weights were trained at ({dataset}); "
+            + ("is the time unit right? Name it in the header" if resample else "try --resample")
         )
-    if abs(rate / trained - 1.0) > reg["rate_tolerance"]:
-        return (
+    if off and not resample:
+        return resample, (
             f"sample rate {rate:.2f} Hz differs by {rate / trained - 1.0:+.1%} from the {trained:g} Hz the weights "
-            f"were trained at ({dataset}); the corrections may be off"
+            f"were trained at ({dataset}); the corrections may be off (--resample resamples it)"
         )
-    return None
+    return resample, None
 
 
 def write_rates(path, log: ImuLog, rates_Nx3) -> None:

@@ -126,9 +126,12 @@ def test_correct_a_plain_csv(capsys, seq, run_dir, expected, tmp_path, header, s
     np.testing.assert_allclose(rates, expected, rtol=0, atol=1e-6)
 
 
-def test_a_different_rate_warns(capsys, seq, run_dir, tmp_path):
+def test_a_different_rate_is_resampled_or_warned_about(capsys, seq, run_dir, tmp_path):
     log = write_plain(tmp_path / "slow.csv", seq, "temp,t,ax,ay,az,gx,gy,gz", seconds(seq, 1.05))
-    rc, _, err = correct(capsys, log, "--weights", run_dir, "--out", tmp_path / "rates.csv")
+    rc, out, err = correct(capsys, log, "--weights", run_dir, "--out", tmp_path / "rates.csv")
+    assert rc == 0 and err == "" and "correcting 1200 samples, resampled to 200 Hz and back" in out
+    assert len(read_output(tmp_path / "rates.csv")[1]) == SAMPLES  # at the log's own times
+    rc, _, err = correct(capsys, log, "--weights", run_dir, "--out", tmp_path / "rates.csv", "--no-resample")
     assert rc == 0 and (tmp_path / "rates.csv").is_file()
     (line,) = err.splitlines()
     assert line.startswith(f"warning: {log}: sample rate 190.4") and "-4.8% from the 200 Hz" in line
@@ -203,7 +206,8 @@ BAD_INPUTS = {
     "ASL non-numeric field": (asl(cell(3, 2, "x")), [], "line 4, column 3 (w_RS_S_y): 'x' is not a finite number"),
     "non-increasing time": (plain(swap_times(1)), [], "line 102: time"),
     "ASL non-increasing time": (asl(swap_times(0)), [], "line 102: timestamp"),
-    "wrong sample rate": (plain(scale=10.0), [], "sample rate 20.00 Hz is more than a factor 2 from the 200 Hz"),
+    "wrong sample rate": (plain(scale=10.0), [], "sample rate 20.00 Hz is more than a factor 8 from the 200 Hz"),
+    "wrong sample rate, not resampled": (plain(scale=2.5), ["--no-resample"], "factor 2 from the 200 Hz the weights were trained at (euroc); try --resample"),
     "wrong sample rate of an EuRoC npz": (npz("euroc", scale=1.5), [], "sample rate 133.33 Hz is far from"),
     "npz lacking a key": (npz(drop="q_gt"), [], "missing key(s) ['q_gt']"),
     "zero-norm quaternion": (plain(), ["--q0", "0,0,0,0"], "--q0 '0,0,0,0': zero-norm quaternion"),
@@ -239,9 +243,13 @@ def test_missing_shipped_weights(capsys, seq, tmp_path):
     [
         (["--help"], "correct"),
         (["correct", "--help"], "--q0 W,X,Y,Z"),
+        (["correct", "--help"], "--resample, --no-resample"),
         (["evaluate", "--help"], "--extra-run NAME=RUN_DIR"),
+        (["evaluate", "--help"], "usage: lgc-jax evaluate"),
         (["train", "--help"], "--resume"),
+        (["train", "--help"], "usage: lgc-jax train"),
         (["download", "--help"], "--from PATH"),
+        (["download", "--help"], "usage: lgc-jax download"),
     ],
 )
 def test_help_explains_each_command(capsys, argv, says):
@@ -263,7 +271,7 @@ def test_subcommands_reach_the_experiments(capsys, tmp_path):
     assert "no_run is not a training run directory" in capsys.readouterr().err
     assert cli.main(["train", "euroc", "--config", str(tmp_path / "none.yaml")]) == 2
     assert "config file not found" in capsys.readouterr().err
-    assert cli.main(["download", "--dataset", "euroc", "--dest", str(tmp_path), "--from", str(tmp_path / "none")]) != 0
+    assert cli.main(["download", "--dataset", "euroc", "--dest", str(tmp_path), "--from", str(tmp_path / "none")]) == 2
     assert "none" in capsys.readouterr().err
 
 

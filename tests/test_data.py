@@ -79,6 +79,12 @@ def test_registry_matches_readme():
 
 def test_locate_and_load_splits(data_dir, tmp_path, monkeypatch):
     assert data.find_data_dir(data_dir, "euroc") == data_dir.resolve()
+    # The dataset's own folder, as a new user points at it, stands for its parent (relative paths too).
+    monkeypatch.chdir(data_dir / "tumvi")
+    assert data.find_data_dir("../euroc", "euroc") == data_dir.resolve()
+    assert data.find_data_dir("../euroc") == data_dir.resolve()
+    with pytest.raises(data.DataNotFoundError, match="no tumvi/"):
+        data.find_data_dir("../euroc", "tumvi")  # euroc's folder is no tumvi data
     monkeypatch.setenv("LGC_JAX_DATA", str(data_dir))
     monkeypatch.chdir(tmp_path)  # no ./data here
     assert data.find_data_dir(dataset="tumvi") == data_dir.resolve()

@@ -77,7 +77,7 @@ def test_no_network_fails_at_once_with_instructions(tmp_path, monkeypatch, capsy
     monkeypatch.setattr(dl, "EUROC_ARCHIVES", {k: f"http://127.0.0.1:9/{k}" for k in dl.EUROC_ARCHIVES})
     start = time.perf_counter()
     rc = dl.main(["--dataset", "euroc", "--dest", str(tmp_path), "--timeout", "2"])
-    assert rc == 1 and time.perf_counter() - start < 5
+    assert rc == 2 and time.perf_counter() - start < 5
     err = capsys.readouterr().err
     assert "cannot reach http://127.0.0.1:9/machine_hall.zip" in err
     for name in ("machine_hall.zip", "vicon_room1.zip", "vicon_room2.zip"):
@@ -201,7 +201,7 @@ def test_convert_bad_inputs_write_nothing(tmp_path, slices, capsys):
     imu.write_text("\n".join(lines) + "\n")
     with pytest.raises(data.DataError, match=r"MH_03_medium/mav0/imu0/data.csv: line 4, column 2"):
         data.convert(tmp_path / "asl", "euroc", tmp_path / "out")
-    assert dl.main(["--dataset", "euroc", "--dest", str(tmp_path / "out"), "--from", str(tmp_path / "asl")]) == 1
+    assert dl.main(["--dataset", "euroc", "--dest", str(tmp_path / "out"), "--from", str(tmp_path / "asl")]) == 2
     assert "line 4, column 2" in capsys.readouterr().err
     with pytest.raises(data.DataNotFoundError, match=r"no sequence\(s\) \['V1_01_easy'\]"):
         data.convert(outer, "euroc", tmp_path / "out", ["V1_01_easy"])

@@ -357,10 +357,11 @@ def convert(source, dataset: str, dest, sequences=None, log=print) -> list[pathl
     return written
 
 
-def main(argv=None) -> int:
-    """The ``python -m experiments.download`` command line; exit code 0 ok, 1 error."""
+def main(argv=None, prog: str = "python -m experiments.download") -> int:
+    """The ``python -m experiments.download`` command line (``prog``: its name in the help); exit code 0 ok,
+    2 error, as the ``lgc-jax`` commands."""
     p = argparse.ArgumentParser(
-        prog="python -m experiments.download",
+        prog=prog,
         description="Download EuRoC / TUM-VI and convert them to <dest>/<dataset>/<sequence>.npz.",
     )
     p.add_argument("--dataset", required=True, choices=sorted(registry()))
@@ -378,5 +379,5 @@ def main(argv=None) -> int:
             download(args.dataset, args.dest, args.sequences, args.timeout, args.force)
     except (DownloadError, DataError, DataNotFoundError, ValueError) as e:
         print(f"error: {e}", file=sys.stderr)
-        return 1
+        return 2
     return 0

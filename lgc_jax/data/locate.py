@@ -2,7 +2,8 @@
 
 Search order (the first folder holding ``<dataset>/*.npz`` wins):
 
-1. the explicit folder (a ``--data-dir`` option); when given, nothing else is tried;
+1. the explicit folder (a ``--data-dir`` option); when given, nothing else is tried; the dataset's own
+   folder (``--data-dir data/euroc``) stands for its parent;
 2. ``$LGC_JAX_DATA``;
 3. ``./data`` (what ``python -m experiments.download --dest data`` writes);
 4. ``~/.cache/lgc_jax/data``;
@@ -42,7 +43,10 @@ def _holds(root: pathlib.Path, dataset: str | None) -> bool:
 def find_data_dir(explicit=None, dataset: str | None = None) -> pathlib.Path:
     """The data root (holding ``<dataset>/<sequence>.npz``), resolved; see the module docstring."""
     if explicit is not None:
-        candidates = [("explicit folder", pathlib.Path(explicit))]
+        explicit = pathlib.Path(explicit).expanduser()
+        if explicit.name in ([dataset] if dataset else registry()) and any(explicit.glob("*.npz")):
+            explicit = explicit.resolve().parent  # the dataset's own folder, as a user points at it
+        candidates = [("explicit folder", explicit)]
     else:
         env = os.environ.get(ENV_VAR)
         candidates = ([(f"${ENV_VAR}", pathlib.Path(env))] if env else []) + [
