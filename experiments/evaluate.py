@@ -2,6 +2,7 @@
 
     python -m experiments.evaluate (--run RUN_DIR | --weights euroc|tumvi) [--dataset euroc|tumvi]
         [--data-dir D] --out DIR [--extra-run NAME=RUN_DIR ...] [--sequences S ...] [--export NAME]
+        [--baselines fusion_offset,mahony_bias]
 
 writes DIR/results.json, DIR/results.md, DIR/trajectories/<method>/<sequence>.txt (TUM) and
 DIR/figures/<sequence>.png (see lgc_jax.evaluate.write_report).
@@ -28,6 +29,11 @@ def parser(prog: str = "python -m experiments.evaluate") -> argparse.ArgumentPar
     )  # fmt: skip
     p.add_argument("--sequences", nargs="+", default=None, help="default: the test split of the dataset")
     p.add_argument(
+        "--baselines", default="", metavar="NAME,...",
+        help="classical rows too (lgc_jax/baselines.py; the baselines extra): fusion_offset (imufusion), "
+        "mahony_bias (ahrs)",
+    )  # fmt: skip
+    p.add_argument(
         "--export", metavar="NAME", default=None,
         help="with --run: ship its weights as lgc_jax/weights/NAME, recording the AOE of the evaluated sequences",
     )  # fmt: skip
@@ -43,7 +49,7 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
 
     runtime.tune_malloc()  # before JAX allocates: see its docstring
     runtime.configure(devices=1, x64=True)
-    from lgc_jax import evaluate, pretrained, runs
+    from lgc_jax import baselines, evaluate, pretrained, runs
     from lgc_jax.config import ConfigError
     from lgc_jax.data import DataError, DataNotFoundError
 
@@ -64,7 +70,8 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
             sources[name] = f"best weights of the run {run_dir} (variant {extra_cfg.model.variant})"
         dataset = args.dataset or cfg.data.dataset
         sequences = args.sequences or (cfg.data.test if dataset == cfg.data.dataset else None)
-        table = evaluate.evaluate_to_dir(args.out, dataset, models, sources, sequences, args.data_dir)
+        extra = baselines.methods([name for name in args.baselines.split(",") if name])
+        table = evaluate.evaluate_to_dir(args.out, dataset, models, sources, sequences, args.data_dir, extra)
         if args.export:
             aoe = {seq: m["aoe_deg"] for seq, m in table["lgc_net"].items() if seq != "average"}
             print(f"exported to {pretrained.export(args.run, args.export, aoe)}")

@@ -356,10 +356,14 @@ def evaluate_to_dir(
     sources: Mapping[str, str],
     sequences: typing.Sequence[str] | None = None,
     data_dir: str | Path | None = None,
+    extra: Mapping[str, tuple[Method, str]] | None = None,
 ) -> dict:
-    """The baselines and every ``models`` entry (name -> (config, weights)) on the test split of ``dataset``
-    (or ``sequences``), written by ``write_report``. ``sources`` says where each model came from."""
+    """The baselines, ``extra`` (name -> (method, source), e.g. ``lgc_jax.baselines.methods``) and every
+    ``models`` entry (name -> (config, weights)) on the test split of ``dataset`` (or ``sequences``), written by
+    ``write_report``. ``sources`` says where each model came from."""
     seqs = data.load_sequences(dataset, list(sequences) if sequences else "test", data_dir)
-    methods = BASELINES | {name: network(cfg, weights) for name, (cfg, weights) in models.items()}
+    extra = dict(extra or {})
+    methods = BASELINES | {name: m for name, (m, _) in extra.items()}
+    methods |= {name: network(cfg, weights) for name, (cfg, weights) in models.items()}
     results = evaluate(methods, seqs)
-    return write_report(results, out_dir, dataset, BASELINE_SOURCES | dict(sources))
+    return write_report(results, out_dir, dataset, BASELINE_SOURCES | {n: s for n, (_, s) in extra.items()} | dict(sources))

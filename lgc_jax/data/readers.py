@@ -239,7 +239,7 @@ def _sign_continuous(q: np.ndarray) -> np.ndarray:
     return q * signs[:, None]
 
 
-def _slerp(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:
+def slerp(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:
     """Row-wise slerp of [K, 4] unit quaternions at fractions s [K] (shortest arc)."""
     d = np.sum(q0 * q1, axis=1)
     q1 = np.where(d[:, None] < 0, -q1, q1)
@@ -292,7 +292,7 @@ def asl_to_sequence(imu_csv, gt_csv, dataset: str, name: str, labels=(None, None
     s = (ti - tg[k]) / (tg[k + 1] - tg[k])
     lerp = lambda a: a[k] + s[:, None] * (a[k + 1] - a[k])  # noqa: E731
     p = lerp(gt[:, 0:3])
-    att = _slerp(q[k], q[k + 1], s)
+    att = slerp(q[k], q[k + 1], s)
     v = lerp(gt[:, 7:10]) if dataset == "euroc" else np.gradient(p, ti, axis=0)
     nearest = np.minimum(np.abs(imu_ns - gt_ns[k]), np.abs(gt_ns[k + 1] - imu_ns))
 
