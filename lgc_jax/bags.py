@@ -188,3 +188,45 @@ def write_corrected(src, dst, topic: str, log: ImuLog, rates_Nx3, as_topic: str 
         (part / dst.name).rename(dst)
     finally:
         _remove(part)
+
+
+# Ground-truth message types -> (position, orientation) of a message. geometry_msgs/PointStamped (EuRoC's
+# /leica/position in the Machine Hall bags) has no attitude, so it cannot give the npz's q_gt.
+POSE_TYPES = {
+    "geometry_msgs/msg/TransformStamped": lambda m: (m.transform.translation, m.transform.rotation),
+    "geometry_msgs/msg/PoseStamped": lambda m: (m.pose.position, m.pose.orientation),
+    "geometry_msgs/msg/PoseWithCovarianceStamped": lambda m: (m.pose.pose.position, m.pose.pose.orientation),
+    "nav_msgs/msg/Odometry": lambda m: (m.pose.pose.position, m.pose.pose.orientation),
+}
+
+
+def read_sequence(path, dataset: str, name: str, imu_topic: str | None = None):
+    """The :class:`~lgc_jax.data.Sequence` of a bag: its IMU topic, and as ground truth its only pose topic
+    (``POSE_TYPES``; e.g. EuRoC's Vicon ``/vicon/firefly_sbx/firefly_sbx``) interpolated at the IMU stamps as
+    the ASL reader does, velocity from the positions. The pose is taken as the IMU's: no extrinsic is applied."""
+    from lgc_jax.data.readers import synchronised
+
+    log, imu_topic = read_imu(path, imu_topic)
+    with _reader(path) as reader:
+        poses = sorted({c.topic for c in reader.connections if c.msgtype in POSE_TYPES})
+        if len(poses) != 1:
+            found = ", ".join(f"{c.topic} ({c.msgtype})" for c in reader.connections if c.topic != imu_topic)
+            raise DataError(
+                f"{path}: {len(poses)} ground-truth pose topics (one of {', '.join(POSE_TYPES)}) where one is "
+                f"needed; its other topics: {found or 'none'}. EuRoC's Machine Hall bags hold only the Leica "
+                "position (no attitude): convert their ASL zip instead"
+            )
+        rows = []
+        for conn, _, raw in reader.messages(connections=[c for c in reader.connections if c.topic == poses[0]]):
+            msg = reader.deserialize(raw, conn.msgtype)
+            p, q = POSE_TYPES[conn.msgtype](msg)
+            rows.append((_ns(msg.header.stamp), p.x, p.y, p.z, q.w, q.x, q.y, q.z))
+    label = f"{path} topic {poses[0]}"
+    gt_ns = np.array([r[0] for r in rows], np.int64)
+    _increasing(gt_ns, label, "header.stamp")
+    gt = np.array([r[1:] for r in rows], np.float64)
+    norms = np.linalg.norm(gt[:, 3:], axis=1, keepdims=True)
+    if (norms < 1e-6).any():
+        raise DataError(f"{label}: message {int(np.argmax(norms < 1e-6))}: zero-norm quaternion")
+    imu_ns = log.time_text.astype(np.int64)
+    return synchronised(name, dataset, (log.source, label), imu_ns, log.imu_Nx6, gt_ns, gt[:, :3], gt[:, 3:] / norms)

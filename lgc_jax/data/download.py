@@ -7,7 +7,9 @@ Two ways in, one conversion:
   and calls :func:`convert`. Without network it fails at once, saying what to fetch by hand.
 * :func:`convert` takes what the user already has: an archive (.zip, a zip of per-sequence zips,
   .tar) or a folder holding ``mav0/`` (or holding such folders / archives), reads only the two
-  csv files per sequence, and writes the npz files once every sequence has been read.
+  csv files per sequence, and writes the npz files once every sequence has been read. A ROS bag
+  (EuRoC ships one per sequence) is read by :func:`lgc_jax.bags.read_sequence`: its IMU topic and
+  its ground-truth pose topic.
 
 The URLs below are the ones believed correct when this was written (this project's machines have
 no internet, so they are untested here). If a host moves them, download by hand from the pages
@@ -31,6 +33,7 @@ import urllib.request
 import zipfile
 import zlib
 
+from lgc_jax import bags
 from lgc_jax.data.readers import asl_to_sequence, save_npz, sequence_name
 from lgc_jax.data.sequence import DataError, DataNotFoundError, registry
 
@@ -334,6 +337,9 @@ def convert(source, dataset: str, dest, sequences=None, log=print) -> list[pathl
     wanted = set(sequences) if sequences else None
     reg = registry()[dataset]
     dest.mkdir(parents=True, exist_ok=True)
+    if bags.is_bag(source):
+        seqs = [bags.read_sequence(source, dataset, sequence_name(source.name.removesuffix(".bag"), dataset))]
+        return _write(seqs, dataset, dest, log)
     with tempfile.TemporaryDirectory(dir=dest, prefix=".convert-") as tmp:  # beside dest: space
         found = _collect(source, dataset, pathlib.Path(tmp), wanted)
         names = [f.name for f in found]
@@ -348,6 +354,10 @@ def convert(source, dataset: str, dest, sequences=None, log=print) -> list[pathl
         for f in found:
             labels = (f.label + reg["imu_csv"], f.label + reg["gt_csv"])
             seqs.append(asl_to_sequence(f.root / reg["imu_csv"], f.root / reg["gt_csv"], dataset, f.name, labels))
+    return _write(seqs, dataset, dest, log)
+
+
+def _write(seqs, dataset: str, dest: pathlib.Path, log) -> list[pathlib.Path]:
     written = []
     for seq in seqs:
         out = dest / dataset / f"{seq.name}.npz"
@@ -367,7 +377,7 @@ def main(argv=None, prog: str = "python -m experiments.download") -> int:
     p.add_argument("--dataset", required=True, choices=sorted(registry()))
     p.add_argument("--dest", default="data", help="data root (default ./data, searched by default)")
     p.add_argument("--from", dest="source", default=None, metavar="PATH",
-                   help="convert this archive (.zip, nested .zip, .tar) or mav0/ folder; no network")
+                   help="convert this archive (.zip, nested .zip, .tar), mav0/ folder or ROS bag; no network")
     p.add_argument("--sequences", nargs="+", default=None, help="only these (default: all)")
     p.add_argument("--timeout", type=float, default=10.0, help="network timeout, s (default 10)")
     p.add_argument("--force", action="store_true", help="re-download and re-convert existing sequences")

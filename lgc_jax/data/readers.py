@@ -274,15 +274,23 @@ def asl_to_sequence(imu_csv, gt_csv, dataset: str, name: str, labels=(None, None
     if (norms < 1e-6).any():
         r = int(np.argmax(norms < 1e-6))
         raise DataError(f"{gt_label}: line {gt_rows[r]}, columns 5-8 (q_RS_w..q_RS_z): zero-norm quaternion")
-    q = _sign_continuous(q / norms[:, None])
+    v = gt[:, 7:10] if dataset == "euroc" else None
+    return synchronised(name, dataset, (imu_label, gt_label), imu_ns, imu, gt_ns, gt[:, 0:3], q / norms[:, None], v)
 
+
+def synchronised(name: str, dataset: str, labels, imu_ns, imu_Nx6, gt_ns, p_Mx3, q_Mx4, v_Mx3=None) -> Sequence:
+    """The :class:`Sequence` of IMU samples at ``imu_ns`` with the ground truth (``gt_ns``, positions, unit
+    quaternions (w, x, y, z), velocities or None: the derivative of the position) interpolated at them, as
+    ``asl_to_sequence`` describes; ``labels`` name the IMU and ground-truth sources in errors."""
+    imu_label, gt_label = labels
+    q = _sign_continuous(q_Mx4)
     keep = (imu_ns >= gt_ns[0]) & (imu_ns <= gt_ns[-1])
     if keep.sum() < 2:
         raise DataError(
             f"{imu_label} ({imu_ns[0]}..{imu_ns[-1]} ns) and {gt_label} ({gt_ns[0]}..{gt_ns[-1]} ns) "
             "do not overlap in time"
         )
-    imu_ns, imu = imu_ns[keep], imu[keep]
+    imu_ns, imu = imu_ns[keep], imu_Nx6[keep]
 
     # Interpolate in float64 seconds from the first IMU sample: int64 differences are exact.
     t0 = imu_ns[0]
@@ -291,9 +299,9 @@ def asl_to_sequence(imu_csv, gt_csv, dataset: str, name: str, labels=(None, None
     k = np.clip(np.searchsorted(gt_ns, imu_ns, side="right") - 1, 0, len(gt_ns) - 2)
     s = (ti - tg[k]) / (tg[k + 1] - tg[k])
     lerp = lambda a: a[k] + s[:, None] * (a[k + 1] - a[k])  # noqa: E731
-    p = lerp(gt[:, 0:3])
+    p = lerp(p_Mx3)
     att = slerp(q[k], q[k + 1], s)
-    v = lerp(gt[:, 7:10]) if dataset == "euroc" else np.gradient(p, ti, axis=0)
+    v = lerp(v_Mx3) if v_Mx3 is not None else np.gradient(p, ti, axis=0)
     nearest = np.minimum(np.abs(imu_ns - gt_ns[k]), np.abs(gt_ns[k + 1] - imu_ns))
 
     return make_sequence(
