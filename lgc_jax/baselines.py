@@ -95,14 +95,14 @@ BASELINES = {
 # reports/baselines/gains.md); a sequence of another dataset gets the library's defaults.
 GAINS: dict[str, dict[str, dict]] = {
     "fusion_offset": {
-        "euroc": {"stationary_threshold_dps": 3.0, "stationary_period_s": 3.0},
-        "tumvi": {"stationary_threshold_dps": 3.0, "stationary_period_s": 3.0},
+        "euroc": {"stationary_threshold_dps": 8.0, "stationary_period_s": 0.5},
+        "tumvi": {"stationary_threshold_dps": 0.5, "stationary_period_s": 0.5},
     },
     "mahony_bias": {
-        "euroc": {"k_P": 1.0, "k_I": 0.3},
-        "tumvi": {"k_P": 1.0, "k_I": 0.3},
+        "euroc": {"k_P": 0.1, "k_I": 0.3},
+        "tumvi": {"k_P": 3.0, "k_I": 0.001},
     },
-}
+}  # all on an edge of the grid: a wider search may do better (see reports/baselines/gains.md)
 
 
 def gains(name: str, dataset: str) -> dict:
