@@ -2,6 +2,7 @@
 
     python -m experiments.evaluate (--run RUN_DIR | --weights euroc|tumvi) [--dataset euroc|tumvi]
         [--data-dir D] --out DIR [--extra-run NAME=RUN_DIR ...] [--sequences S ...] [--export NAME]
+        [--baselines fusion_offset,mahony_bias]
 
 writes DIR/results.json, DIR/results.md, DIR/trajectories/<method>/<sequence>.txt (TUM) and
 DIR/figures/<sequence>.png (see lgc_jax.evaluate.write_report).
@@ -14,8 +15,8 @@ import sys
 from pathlib import Path
 
 
-def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="python -m experiments.evaluate", description=__doc__.splitlines()[0])
+def parser(prog: str = "python -m experiments.evaluate") -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog=prog, description=__doc__.splitlines()[0])
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--run", type=Path, help="a training run directory: its best weights are `lgc_net`")
     src.add_argument("--weights", choices=("euroc", "tumvi"), help="the weights shipped in lgc_jax/weights")
@@ -28,21 +29,27 @@ def parser() -> argparse.ArgumentParser:
     )  # fmt: skip
     p.add_argument("--sequences", nargs="+", default=None, help="default: the test split of the dataset")
     p.add_argument(
+        "--baselines", default="", metavar="NAME,...",
+        help="classical rows too (lgc_jax/baselines.py; the baselines extra): fusion_offset (imufusion), "
+        "mahony_bias (ahrs)",
+    )  # fmt: skip
+    p.add_argument(
         "--export", metavar="NAME", default=None,
         help="with --run: ship its weights as lgc_jax/weights/NAME, recording the AOE of the evaluated sequences",
     )  # fmt: skip
     return p
 
 
-def main(argv: list[str] | None = None) -> int:
-    args = parser().parse_args(argv)
+def main(argv: list[str] | None = None, prog: str = "python -m experiments.evaluate") -> int:
+    """The command line (``prog``: the name its help and usage errors give, ``lgc-jax evaluate`` from the CLI)."""
+    args = parser(prog).parse_args(argv)
     if args.export and not args.run:
-        parser().error("--export needs --run")
+        parser(prog).error("--export needs --run")
     from lgc_jax import runtime
 
     runtime.tune_malloc()  # before JAX allocates: see its docstring
     runtime.configure(devices=1, x64=True)
-    from lgc_jax import evaluate, pretrained, runs
+    from lgc_jax import baselines, evaluate, pretrained, runs
     from lgc_jax.config import ConfigError
     from lgc_jax.data import DataError, DataNotFoundError
 
@@ -63,7 +70,8 @@ def main(argv: list[str] | None = None) -> int:
             sources[name] = f"best weights of the run {run_dir} (variant {extra_cfg.model.variant})"
         dataset = args.dataset or cfg.data.dataset
         sequences = args.sequences or (cfg.data.test if dataset == cfg.data.dataset else None)
-        table = evaluate.evaluate_to_dir(args.out, dataset, models, sources, sequences, args.data_dir)
+        extra = baselines.methods([name for name in args.baselines.split(",") if name])
+        table = evaluate.evaluate_to_dir(args.out, dataset, models, sources, sequences, args.data_dir, extra)
         if args.export:
             aoe = {seq: m["aoe_deg"] for seq, m in table["lgc_net"].items() if seq != "average"}
             print(f"exported to {pretrained.export(args.run, args.export, aoe)}")

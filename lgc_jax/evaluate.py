@@ -400,9 +400,11 @@ def evaluate_to_dir(
     data_dir: str | Path | None = None,
     priors: Mapping[str, tuple[float, float, float]] | None = None,
     with_bias: bool = True,
+    extra: Mapping[str, tuple[Method, str]] | None = None,
 ) -> dict:
-    """The baselines and every ``models`` entry (name -> (config, weights)) on the test split of ``dataset``
-    (or ``sequences``), written by ``write_report``. ``sources`` says where each model came from.
+    """The baselines, ``extra`` (name -> (method, source), e.g. ``lgc_jax.baselines.methods``) and every
+    ``models`` entry (name -> (config, weights)) on the test split of ``dataset`` (or ``sequences``), written
+    by ``write_report``. ``sources`` says where each model came from.
 
     With ``with_bias``, every input (the raw gyro and each model) is also followed by the dataset's bias
     estimator (``lgc_jax/configs/bias_<dataset>.yaml``) in both forms, rows ``<input>+online`` and
@@ -413,7 +415,9 @@ def evaluate_to_dir(
 
     seqs = data.load_sequences(dataset, list(sequences) if sequences else "test", data_dir)
     inputs = {name: network(cfg, weights) for name, (cfg, weights) in models.items()}
-    methods, sources = dict(BASELINES) | inputs, BASELINE_SOURCES | dict(sources)
+    extra = dict(extra or {})
+    methods = dict(BASELINES) | {name: m for name, (m, _) in extra.items()} | inputs
+    sources = BASELINE_SOURCES | {n: s for n, (_, s) in extra.items()} | dict(sources)
     if with_bias:
         base = tuning.load_estimator(dataset)
         train_windows = None
