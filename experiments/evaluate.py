@@ -11,6 +11,7 @@ DIR/figures/<sequence>.png (see lgc_jax.evaluate.write_report).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 from pathlib import Path
 
@@ -19,13 +20,19 @@ def parser(prog: str = "python -m experiments.evaluate") -> argparse.ArgumentPar
     p = argparse.ArgumentParser(prog=prog, description=__doc__.splitlines()[0])
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--run", type=Path, help="a training run directory: its best weights are `lgc_net`")
-    src.add_argument("--weights", choices=("euroc", "tumvi"), help="the weights shipped in lgc_jax/weights")
+    src.add_argument("--weights", help="the weights shipped in lgc_jax/weights: euroc, tumvi, euroc-faithful, tumvi-faithful")
     p.add_argument("--dataset", choices=("euroc", "tumvi"), default=None, help="default: the model's training set")
     p.add_argument("--data-dir", type=Path, default=None, help="folder holding <dataset>/<sequence>.npz")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.add_argument(
         "--extra-run", action="append", default=[], metavar="NAME=RUN_DIR",
         help="another run to score, e.g. calibration=runs/calib no_lka=runs/nolka (repeatable)",
+    )  # fmt: skip
+    p.add_argument("--recipe", default="faithful", help="with --export: the recipe the run was trained with, for info.json")
+    p.add_argument(
+        "--bias", action=argparse.BooleanOptionalAction, default=True,
+        help="also score every input followed by the bias estimator, online and offline, and the oracle bound "
+        "(default: on; a model's prior is its shipped one, or measured on the training sequences)",
     )  # fmt: skip
     p.add_argument("--sequences", nargs="+", default=None, help="default: the test split of the dataset")
     p.add_argument(
@@ -49,10 +56,11 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
 
     runtime.tune_malloc()  # before JAX allocates: see its docstring
     runtime.configure(devices=1, x64=True)
-    from lgc_jax import baselines, evaluate, pretrained, runs
+    from lgc_jax import baselines, evaluate, pretrained, runs, tuning
     from lgc_jax.config import ConfigError
     from lgc_jax.data import DataError, DataNotFoundError
 
+    priors: dict = {}
     try:
         if args.run:
             cfg, weights = runs.load_best_weights(args.run)
@@ -60,6 +68,9 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
         else:
             cfg, weights, _ = pretrained.load(args.weights)
             sources = {"lgc_net": f"shipped weights {args.weights!r} (lgc_jax/weights/{args.weights})"}
+            shipped = pretrained.load_estimator(args.weights)
+            if shipped is not None:  # its prior, measured at export on the training sequences
+                priors["lgc_net"] = shipped.prior
         models = {"lgc_net": (cfg.model, weights)}
         for spec in args.extra_run:
             name, sep, run_dir = spec.partition("=")
@@ -71,10 +82,20 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
         dataset = args.dataset or cfg.data.dataset
         sequences = args.sequences or (cfg.data.test if dataset == cfg.data.dataset else None)
         extra = baselines.methods([name for name in args.baselines.split(",") if name])
-        table = evaluate.evaluate_to_dir(args.out, dataset, models, sources, sequences, args.data_dir, extra)
+        if args.bias:  # measured once here: the export records the prior the rows used
+            priors = evaluate.model_priors(models, dataset, args.data_dir, priors)
+        table = evaluate.evaluate_to_dir(
+            args.out, dataset, models, sources, sequences, args.data_dir, priors=priors, with_bias=args.bias, extra=extra
+        )
         if args.export:
-            aoe = {seq: m["aoe_deg"] for seq, m in table["lgc_net"].items() if seq != "average"}
-            print(f"exported to {pretrained.export(args.run, args.export, aoe)}")
+            aoe = {m: {seq: v["aoe_deg"] for seq, v in table[m].items() if seq != "average"} for m in table if m != "paper"}
+            estimator, with_bias = None, None
+            if args.bias:
+                estimator = dataclasses.replace(tuning.load_estimator(dataset), prior=priors["lgc_net"])
+                with_bias = {form: aoe[f"lgc_net+{form}"] for form in ("online", "offline")}
+            folder = pretrained.export(args.run, args.export, aoe["lgc_net"], estimator=estimator,
+                                       aoe_with_bias=with_bias, recipe=args.recipe)
+            print(f"exported to {folder}")
     except (ConfigError, DataError, DataNotFoundError, FileNotFoundError, ValueError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -39,6 +39,9 @@ _EXPORTS = {
     "batch_rates": ("lgc_jax.stream", "batch_rates"),
     "load_pretrained": ("lgc_jax.pretrained", "load"),
     "load_run": ("lgc_jax.runs", "load_best_weights"),
+    "load_ensemble": ("lgc_jax.ensemble", "load"),
+    "BiasEstimator": ("lgc_jax.bias", "BiasEstimator"),
+    "OnlineFilter": ("lgc_jax.bias", "OnlineFilter"),
     "read_imu_log": ("lgc_jax.imu_log", "read"),
     "configure": ("lgc_jax.runtime", "configure"),
 }

@@ -171,11 +171,12 @@ def _load_weights(spec: str):
     from lgc_jax import pretrained, runs
     from lgc_jax.data import DataNotFoundError
 
-    if spec in DATASETS and not Path(spec).is_dir():
+    if spec in pretrained.available() and not Path(spec).is_dir():
         cfg, weights, _ = pretrained.load(spec)
         return cfg, weights, f"shipped weights {spec!r}"
     if not Path(spec).is_dir():
-        raise DataNotFoundError(f"{spec}: no such run directory (--weights takes euroc, tumvi or a training run directory)")
+        names = ", ".join(pretrained.available())
+        raise DataNotFoundError(f"{spec}: no such run directory (--weights takes {names} or a training run directory)")
     cfg, weights = runs.load_best_weights(spec)
     return cfg, weights, f"best weights of the run {spec}"
 

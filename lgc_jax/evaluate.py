@@ -420,15 +420,9 @@ def evaluate_to_dir(
     sources = BASELINE_SOURCES | {n: s for n, (_, s) in extra.items()} | dict(sources)
     if with_bias:
         base = tuning.load_estimator(dataset)
-        train_windows = None
-        estimators = {"raw": base}
-        for name, rates_of in inputs.items():
-            if priors and name in priors:
-                prior = priors[name]
-            else:
-                train_windows = train_windows or [evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
-                prior = tuning.training_prior(rates_of, train_windows)
-            estimators[name] = dataclasses.replace(base, prior=tuple(prior))
+        estimators = {"raw": base} | {
+            name: dataclasses.replace(base, prior=prior) for name, prior in model_priors(models, dataset, data_dir, priors).items()
+        }
         for name, estimator in estimators.items():
             methods[f"{name}+online"] = with_online_bias(methods[name], estimator)
             methods[f"{name}+offline"] = with_offline_bias(methods[name], estimator)
@@ -438,6 +432,21 @@ def evaluate_to_dir(
         sources["oracle_bias"] = "not a method: the raw gyro less the best constant fitted to the test ground truth"
     results = evaluate(methods, seqs)
     return write_report(results, out_dir, dataset, sources)
+
+
+def model_priors(models: Mapping[str, tuple[model.ModelConfig, Weights]], dataset: str, data_dir=None, given=None) -> dict:
+    """name -> the bias prior of each model's output: ``given[name]``, else its mean best constant bias over
+    the training sequences of ``dataset`` (``tuning.training_prior``)."""
+    from lgc_jax import tuning
+
+    given, out, windows = dict(given or {}), {}, None
+    for name, (cfg, weights) in models.items():
+        if name in given:
+            out[name] = tuple(given[name])
+            continue
+        windows = windows or [evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
+        out[name] = tuning.training_prior(network(cfg, weights), windows)
+    return out
 
 
 def mode(method: str) -> str:

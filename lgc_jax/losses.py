@@ -67,7 +67,7 @@ def increment_loss(
     """The two-scale log-cosh loss (SPEC.md section 3), a scalar in ``config.dtype``.
 
     Args:
-      rates_BxTx3: corrected angular rates ``w_tilde`` (rad/s); ``T`` a multiple of ``2 * config.block``.
+      rates_BxTx3: corrected angular rates ``w_tilde`` (rad/s); any ``T`` (each scale uses its whole blocks).
       dt_BxT: ``t_{n+1} - t_n`` (s).
       q_gt_wxyz_BxTp1x4: ground-truth attitude at samples ``0 .. T``.
       valid_BxTp1: ground-truth validity at samples ``0 .. T`` (False also on padding).
@@ -77,6 +77,8 @@ def increment_loss(
     rates, dt, q_gt = rates_BxTx3.astype(dtype), dt_BxT.astype(dtype), q_gt_wxyz_BxTp1x4.astype(dtype)
     if config.debias:
         rates = rates - window_offsets(rates, dt, q_gt, valid_BxTp1)[:, None, :]
+    whole = rates.shape[1] // k * k  # any length: the samples after the last whole k-block are left out
+    rates, dt, q_gt, valid_BxTp1 = rates[:, :whole], dt[:, :whole], q_gt[:, : whole + 1], valid_BxTp1[:, : whole + 1]
     omega_k = integrate.block_increments(rates, dt, k)  # [B, T // k, 3, 3]
     rots_gt = so3.quat_to_matrix_wxyz(q_gt)
     # The paper's two scales drop their first skip_blocks blocks each; a long block is dropped when it

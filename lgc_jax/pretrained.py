@@ -8,8 +8,15 @@ Layout of ``lgc_jax/weights/<name>/``::
     weights.npz   params and model_state (BatchNorm statistics, input normalisation), flattened with '/'
                   joined keys: "params/block1/dw/kernel", "model_state/...".
     config.yaml   the ExperimentConfig the run was trained with
-    info.json     how: dataset, seed, epochs, best epoch, git commit, normalisation, and the AOE per test
-                  sequence measured at export (what the shipped weights must reproduce)
+    info.json     how: dataset, recipe, seed, epochs, best epoch and what chose it, git commit,
+                  normalisation, and the AOE per test sequence measured at export (what the shipped weights
+                  must reproduce): ``aoe_deg`` of the network alone, ``aoe_deg_online`` / ``aoe_deg_offline``
+                  followed by its bias estimator
+    bias.yaml     (optional) the bias estimator that follows this network (``lgc_jax.bias.BiasEstimator``,
+                  its prior the network's own); ``lgc-jax correct`` applies it
+
+Shipped: ``euroc`` / ``tumvi`` (the best recipe, with its estimator), ``euroc-faithful`` / ``tumvi-faithful``
+(the paper's recipe).
 """
 
 from __future__ import annotations
@@ -31,7 +38,7 @@ from lgc_jax.config import ExperimentConfig
 from lgc_jax.runs import Weights
 
 WEIGHTS_ROOT = Path(__file__).resolve().parent / "weights"
-WEIGHTS, CONFIG, INFO = "weights.npz", "config.yaml", "info.json"
+WEIGHTS, CONFIG, INFO, BIAS = "weights.npz", "config.yaml", "info.json", "bias.yaml"
 SEP = "/"
 
 
@@ -69,8 +76,16 @@ def available(root: str | Path = WEIGHTS_ROOT) -> list[str]:
     return sorted(p.name for p in root.iterdir() if (p / WEIGHTS).is_file()) if root.is_dir() else []
 
 
+def load_estimator(name: str, root: str | Path = WEIGHTS_ROOT):
+    """The ``BiasEstimator`` shipped beside the weights ``name``, or None when they have none."""
+    from lgc_jax import tuning
+
+    path = Path(root) / name / BIAS
+    return tuning.load_estimator(path) if path.is_file() else None
+
+
 def load(name: str, root: str | Path = WEIGHTS_ROOT) -> Pretrained:
-    """The shipped weights ``name`` ("euroc" | "tumvi"), checked against the structure ``model.init`` builds."""
+    """The shipped weights ``name`` (``available()``), checked against the structure ``model.init`` builds."""
     folder = Path(root) / name
     if not (folder / WEIGHTS).is_file():
         names = ", ".join(available(root)) or "none"
@@ -92,9 +107,13 @@ def load(name: str, root: str | Path = WEIGHTS_ROOT) -> Pretrained:
     return Pretrained(cfg, Weights(tree["params"], tree["model_state"]), info)
 
 
-def export(run_dir: str | Path, name: str, aoe_deg: Mapping[str, float], root: str | Path = WEIGHTS_ROOT) -> Path:
+def export(
+    run_dir: str | Path, name: str, aoe_deg: Mapping[str, float], root: str | Path = WEIGHTS_ROOT,
+    estimator=None, aoe_with_bias: Mapping[str, Mapping[str, float]] | None = None, recipe: str = "faithful",
+) -> Path:
     """Writes the best weights of ``run_dir`` as ``root/name`` with how they were trained and ``aoe_deg``
-    (sequence -> AOE, the evaluation of these weights); returns the folder."""
+    (sequence -> AOE, the evaluation of these weights); with ``estimator`` also ``bias.yaml`` and
+    ``aoe_with_bias`` (``{"online": {...}, "offline": {...}}``) in info.json. Returns the folder."""
     run_dir = Path(run_dir).absolute()
     cfg, weights = runs.load_best_weights(run_dir)
     best = Checkpoints(run_dir / runs.BEST, keep=1)
@@ -121,7 +140,15 @@ def export(run_dir: str | Path, name: str, aoe_deg: Mapping[str, float], root: s
         "exported": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
         "parameters": int(sum(np.size(v) for v in flatten(weights.params).values())),
         "normalisation": {"mean": [float(x) for x in mean], "std": [float(x) for x in std]},
+        "recipe": recipe,
+        "select_on": cfg.train.select_on,
         "aoe_deg": {k: float(v) for k, v in aoe_deg.items()},
     }
+    for form, aoe in (aoe_with_bias or {}).items():
+        info[f"aoe_deg_{form}"] = {k: float(v) for k, v in aoe.items()}
+    if estimator is not None:
+        from lgc_jax import tuning
+
+        tuning.write_estimator(estimator, folder / BIAS, f"The bias estimator that follows the weights {name!r}.")
     (folder / INFO).write_text(json.dumps(info, indent=1))
     return folder

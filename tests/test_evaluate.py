@@ -169,7 +169,7 @@ def test_cli_reports_missing_shipped_weights(tmp_path):
 
 def test_cli_end_to_end_on_a_random_model(fake_run, tmp_path, data_dir):
     out = tmp_path / "eval"
-    cmd = [sys.executable, "-m", "experiments.evaluate", "--run", str(fake_run), "--extra-run", f"no_lka={fake_run}",
+    cmd = [sys.executable, "-m", "experiments.evaluate", "--run", str(fake_run), "--extra-run", f"no_lka={fake_run}", "--no-bias",
            "--data-dir", str(data_dir), "--out", str(out), "--sequences", CLI_SEQUENCE]  # fmt: skip
     proc = subprocess.run(cmd, cwd=REPO_ROOT, capture_output=True, text=True, timeout=300, env=os.environ)
     assert proc.returncode == 0, proc.stderr

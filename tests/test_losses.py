@@ -78,3 +78,40 @@ def test_masked_blocks_have_no_effect(x64, window):
     changed_end = base.copy()
     changed_end[208:224] += 0.5
     assert float(loss64(changed_end, dt, q, end_only)) == pytest.approx(float(loss64(base, dt, q, end_only)), rel=1e-12)
+
+
+def test_long_horizons_add_the_residuals_of_long_blocks(x64, window):
+    """A constant rate error seen over 128-sample blocks, against scipy's rotations in float64; any length."""
+    from scipy.spatial.transform import Rotation
+
+    dt, q, rates = window
+    err = np.array([2e-3, -1e-3, 5e-4])
+    n = 500  # not a multiple of 128: the samples after the last whole block are left out
+    cfg = losses.LossConfig(long_horizons=(128,), long_weight=1.0, second_scale_weight=0.0)
+    got = losses.increment_loss(jnp.array(rates[:n] + err)[None], jnp.array(dt[:n])[None], jnp.array(q[: n + 1])[None],
+                                jnp.ones((1, n + 1), bool), cfg)  # fmt: skip
+    short = losses.increment_loss(jnp.array(rates[:n - n % 16] + err)[None], jnp.array(dt[:n - n % 16])[None],
+                                  jnp.array(q[: n - n % 16 + 1])[None], jnp.ones((1, n - n % 16 + 1), bool),
+                                  losses.LossConfig(second_scale_weight=0.0))  # fmt: skip
+    gt = Rotation.from_quat(q[:, [1, 2, 3, 0]])  # scipy is (x, y, z, w)
+    expected = 0.0
+    for j in range(1, n // 128):  # block 0 starts inside the first skip_blocks * 16 = 80 samples: dropped
+        est = Rotation.identity()
+        for i in range(128 * j, 128 * (j + 1)):
+            est = est * Rotation.from_rotvec((rates[i] + err) * dt[i])
+        r = ((gt[128 * j].inv() * gt[128 * (j + 1)]).inv() * est).as_rotvec()
+        expected += np.sum(np.log(np.cosh(r)))
+    assert float(got) - float(short) == pytest.approx(expected, rel=1e-6)
+
+
+def test_debiased_loss_ignores_a_constant_bias_only(x64, window):
+    dt, q, rates = window
+    cfg = losses.LossConfig(debias=True, long_horizons=(256,))
+    noisy = rates + np.random.default_rng(0).normal(0, 1e-3, rates.shape)
+
+    def loss(r):
+        return float(losses.increment_loss(jnp.array(r)[None], jnp.array(dt)[None], jnp.array(q)[None], jnp.ones((1, T + 1), bool), cfg))
+
+    base = loss(noisy)
+    assert loss(noisy + [3e-3, -2e-3, 1e-2]) == pytest.approx(base, rel=1e-9)
+    assert loss(noisy + np.linspace(0, 1e-2, T)[:, None]) > 2 * base  # a ramp is not constant: seen

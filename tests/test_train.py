@@ -1,6 +1,7 @@
 """Training: schedule and optimiser against independent formulas, a tiny end-to-end run on real data,
 exact resume after an interruption, and one step on 1 vs 2 CPU devices."""
 
+import dataclasses
 import json
 import math
 import os
@@ -209,3 +210,67 @@ def test_training_restarts_itself_once_with_transparent_hugepages(opt_out):
     assert lines.count("start") == (2 if restarted else 1)  # restarted once, with the same arguments, no loop
     want = f"{runtime.HUGETLB_TUNABLE}=1" if restarted else ""
     assert lines[-1] == f"tunables {want} ['arg']"
+
+
+# --- the beyond recipe's switches (issue #12) ------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("dataset", ["euroc", "tumvi"])
+def test_beyond_configs_load_and_their_variants_build(dataset):
+    from lgc_jax import cli, config, model
+
+    cfg = config.load(ExperimentConfig, cli.recipe_config(dataset, "beyond"))
+    assert cfg.loss.debias and cfg.loss.long_horizons and cfg.optim.decay_mask == "no_bn_inputs"
+    assert cfg.optim.ema_decay > 0 and cfg.train.val_every <= 50 and cfg.train.select_on == "aoe_debiased"
+    assert cfg.optim.lr_floor < cfg.optim.lr and cfg.data.windows_per_sequence > 1
+    for variant in ("faithful", "causal"):
+        params, _ = model.init(model.ModelConfig(variant), jax.random.PRNGKey(0), np.zeros(6), np.ones(6))
+        assert sum(np.size(p) for p in jax.tree.leaves(params)) == 31_090
+    with pytest.raises(config.ConfigError, match="decay_mask"):
+        config.from_dict(ExperimentConfig, {"optim": {"decay_mask": "some"}})
+
+
+def test_decay_mask_spares_exactly_the_kernels_that_feed_a_batchnorm():
+    from lgc_jax import model
+
+    params, _ = model.init(model.ModelConfig(), jax.random.PRNGKey(0), np.zeros(6), np.ones(6))
+    mask = train.decay_mask(params, "no_bn_inputs")
+    spared = sorted(jax.tree_util.keystr(p) for p, m in jax.tree_util.tree_leaves_with_path(mask) if not m)
+    expected = sorted(f"['blocks']['dsc{i}']['{k}']['kernel']" for i in range(1, 5) for k in ("depthwise", "pointwise"))
+    assert spared == expected
+    assert all(jax.tree.leaves(train.decay_mask(params, "all")))
+    # In the optimiser: with a zero gradient, only the decayed weights move (those that are not zero).
+    tx = train.optimizer(OptimConfig(lr=1e-2, weight_decay=0.1, decay_mask="no_bn_inputs"))
+    updates, _ = tx.update(jax.tree.map(jnp.zeros_like, params), tx.init(params), params)
+    moved = jax.tree.map(lambda u: bool(jnp.any(u != 0)), updates)
+    nonzero = jax.tree.map(lambda p: bool(jnp.any(p != 0)), params)
+    assert jax.tree.leaves(moved) == [m and n for m, n in zip(jax.tree.leaves(mask), jax.tree.leaves(nonzero))]
+
+
+def test_ema_and_several_windows_per_sequence_in_the_real_step(data_dir):
+    """Two steps with ema_decay 0.5: ema = 0.25 p0 + 0.25 p1 + 0.5 p2 (p_k the weights after k steps); the
+    batch holds 2 windows of each sequence, each a slice of its own sequence."""
+    cfg = dataclasses.replace(
+        TINY,
+        data=dataclasses.replace(TINY.data, windows_per_sequence=2),
+        optim=dataclasses.replace(TINY.optim, ema_decay=0.5, decay_mask="no_bn_inputs"),
+    )
+    seqs = data.load_sequences("euroc", list(cfg.data.train), data_dir)
+    source = data.train_source(seqs, cfg.data.window, cfg.data.max_offset)
+    batch = data.sample_train_batch(source, jax.random.PRNGKey(1), cfg.data.window, cfg.data.max_offset, per_sequence=2)
+    assert batch.imu.shape == (4, cfg.data.window, 6)
+    for b in range(4):  # window b is a slice of sequence b // 2
+        seq_imu = np.asarray(source.imu[b // 2])
+        start = next(o for o in range(cfg.data.max_offset) if np.array_equal(seq_imu[o : o + 8], batch.imu[b, :8]))
+        np.testing.assert_array_equal(batch.imu[b], seq_imu[start : start + cfg.data.window])
+    mean, std = data.normalisation(seqs)
+    state = train.init_state(cfg, mean, std)
+    history = [state.params]
+    step = jax.jit(train.train_step, static_argnums=0)
+    with jax.enable_x64(True):
+        for k in range(2):
+            state, _ = step(cfg, state, batch, jax.random.PRNGKey(k))
+            history.append(state.params)
+    expected = jax.tree.map(lambda p0, p1, p2: 0.25 * p0 + 0.25 * p1 + 0.5 * p2, *history)
+    jax.tree.map(lambda e, g: np.testing.assert_allclose(g, e, rtol=1e-6, atol=1e-9), expected, state.ema_params)
+    assert not jax.tree.all(jax.tree.map(lambda a, b: bool(jnp.all(a == b)), history[0], history[2]))  # it trained
