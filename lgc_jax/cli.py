@@ -19,6 +19,8 @@ import sys
 import time
 from pathlib import Path
 
+from lgc_jax import distributed
+
 REPO = Path(__file__).resolve().parents[1]
 CONFIGS = REPO / "experiments" / "configs"
 DATASETS = ("euroc", "tumvi")
@@ -55,16 +57,39 @@ def train_parser(dataset: str | None) -> argparse.ArgumentParser:
         "--variant", choices=("faithful", "causal", "no_lka", "calibration"), default=None,
         help="override model.variant: causal attention, the paper's ablation without LKA, or the A w + b baseline",
     )  # fmt: skip
-    p.add_argument("--devices", type=int, default=1, help="CPU devices to shard the windows over (default: 1)")
+    p.add_argument("--devices", type=int, default=1, help="CPU devices of each process to shard the windows over (default: 1)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its latest checkpoint")
+    multi = p.add_argument_group(
+        "several processes (jax.distributed; SLURM and $JAX_COORDINATOR_ADDRESS are detected)",
+        "the same command on every process, each with its --process-id; --out must be a folder all of them see",
+    )  # fmt: skip
+    multi.add_argument("--coordinator", metavar="HOST:PORT", default=None, help="address of process 0, which serves it")
+    multi.add_argument("--num-processes", type=int, default=None, metavar="P", help="processes in the run")
+    multi.add_argument("--process-id", type=int, default=None, metavar="I", help="this process, 0 .. P-1")
+    multi.add_argument(
+        "--coordinator-timeout", type=int, default=distributed.DEFAULT_TIMEOUT_S, metavar="S",
+        help="seconds to wait for the coordinator and the other processes (default: %(default)s)",
+    )  # fmt: skip
+    multi.add_argument(
+        "--local-processes", type=int, default=None, metavar="P",
+        help="start P processes of this run on this machine (loopback, a free port) and wait for them",
+    )  # fmt: skip
     return p
 
 
 def train_main(dataset: str | None, argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
     args = train_parser(dataset).parse_args(argv)
+    if args.local_processes:
+        worker = [sys.executable, "-m", "lgc_jax.cli", "train", *([dataset] if dataset else [])]
+        return distributed.launch_local([*worker, *distributed.without_option(argv, "--local-processes")], args.local_processes)
     from lgc_jax import runtime
 
     runtime.configure(devices=args.devices, x64=True, compilation_cache=True)
+    try:
+        distributed.initialize(args.coordinator, args.num_processes, args.process_id, args.coordinator_timeout)
+    except distributed.DistributedError as e:
+        return _error(e)
     from lgc_jax import config as config_lib
     from lgc_jax import train
     from lgc_jax.data import DataError, DataNotFoundError
@@ -264,3 +289,7 @@ def main(argv: list[str] | None = None) -> int:
         return COMMANDS[argv[0]][0](argv[1:])
     parser().parse_args(argv)  # prints the help, or the usage error for an unknown command, and exits
     return 2
+
+
+if __name__ == "__main__":  # python -m lgc_jax.cli: what --local-processes starts
+    sys.exit(main())

@@ -35,7 +35,7 @@ from jax.sharding import NamedSharding
 from jax.sharding import PartitionSpec as P
 
 from lgc_jax import config as config_lib
-from lgc_jax import data, losses, model, runs
+from lgc_jax import data, distributed, losses, model, runs
 from lgc_jax.checkpoint import Checkpoints
 from lgc_jax.config import ExperimentConfig
 from lgc_jax.runs import Weights
@@ -156,7 +156,8 @@ def _step_config(cfg: ExperimentConfig) -> ExperimentConfig:
 
 
 class Placement(typing.NamedTuple):
-    """A one-axis mesh over all devices: batches split along the window axis, everything else replicated."""
+    """A one-axis mesh over all devices (of every process): batches split along the window axis, everything
+    else replicated."""
 
     mesh: jax.sharding.Mesh
     batch: NamedSharding
@@ -166,17 +167,18 @@ class Placement(typing.NamedTuple):
     def over_devices(cls, n_windows: int) -> Placement:
         n = jax.device_count()
         if n_windows % n:
-            raise ValueError(f"{n_windows} windows a batch cannot be split evenly over {n} devices; use --devices 1")
+            layout = f"{jax.process_count()} processes x {jax.local_device_count()}" if jax.process_count() > 1 else "--devices"
+            raise ValueError(f"{n_windows} windows a batch cannot be split evenly over {n} devices ({layout}); use a count that divides {n_windows}")
         # Auto axes: XLA propagates the batch sharding through the step (BatchNorm's batch statistics become
         # an all-reduce); explicit axes would require every intermediate's sharding to be spelled out.
         mesh = jax.make_mesh((n,), ("windows",), axis_types=(jax.sharding.AxisType.Auto,))
         return cls(mesh, NamedSharding(mesh, P("windows")), NamedSharding(mesh, P()))
 
     def put_batch(self, tree):
-        return jax.device_put(tree, self.batch)
+        return distributed.put(tree, self.batch)
 
     def put_replicated(self, tree):
-        return jax.device_put(tree, self.replicated)
+        return distributed.put(tree, self.replicated)
 
 
 # --- the loop --------------------------------------------------------------------------------------------------
@@ -209,6 +211,7 @@ def _write_run_files(cfg: ExperimentConfig, run_dir: Path, mean: np.ndarray, std
     info = {
         "seed": cfg.train.seed,
         "devices": jax.device_count(),
+        "processes": jax.process_count(),
         "git_commit": _git_commit(),
         "jax": jax.__version__,
         "python": sys.version.split()[0],
@@ -270,6 +273,8 @@ def train(
     run_dir = Path(run_dir).absolute()
     if run_dir.exists() and any(run_dir.iterdir()) and not resume:
         raise FileExistsError(f"run directory {run_dir} is not empty: pass --resume to continue it, or another --out")
+    distributed.barrier("run directory checked")  # by every process, before process 0 writes into it
+    primary = distributed.is_primary()  # the one process that writes the run files and the progress line
     run_dir.mkdir(parents=True, exist_ok=True)
 
     dc = cfg.data
@@ -285,16 +290,17 @@ def train(
     metrics_path = run_dir / runs.METRICS
     if resume and checkpoints.latest_step() is not None:
         _check_resumable(cfg, run_dir)
-        config_lib.dump(cfg, run_dir / runs.CONFIG)  # the epoch count may have been extended
         state = checkpoints.restore(state)
-        _truncate_metrics(metrics_path, int(state.epoch))
-    else:
+        distributed.barrier("config checked")
+        if primary:
+            config_lib.dump(cfg, run_dir / runs.CONFIG)  # the epoch count may have been extended
+            _truncate_metrics(metrics_path, int(state.epoch))
+    elif primary:
         metrics_path.write_text("")
         _write_run_files(cfg, run_dir, mean, std)
 
-
-    progress = Progress(cfg.train.epochs, cfg.train.log_every, quiet)
-    log = metrics_path.open("a")
+    progress = Progress(cfg.train.epochs, cfg.train.log_every, quiet or not primary)
+    log = metrics_path.open("a") if primary else open(os.devnull, "w")
     start_epoch = int(state.epoch)
     step_times: list[float] = []
     wall_start = time.perf_counter()
