@@ -2,7 +2,7 @@
 and spread over seeds beside the paper's numbers.
 
     python -m experiments.reproduce --dataset euroc|tumvi --seeds K [--runs runs] [--out reports/<dataset>]
-        [--data-dir D] [--epochs E]
+        [--data-dir D] [--epochs E] [--jobs J]
 """
 
 from __future__ import annotations
@@ -22,6 +22,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=None, help="report folder (default: reports/<dataset>)")
     p.add_argument("--data-dir", type=Path, default=None)
     p.add_argument("--epochs", type=int, default=None, help="override train.epochs (default: the paper's)")
+    p.add_argument("--jobs", type=int, default=1, help="seeds trained at once, each in its own process (default: 1)")
     args = p.parse_args(argv)
     from lgc_jax import runtime
 
@@ -32,7 +33,7 @@ def main(argv: list[str] | None = None) -> int:
     overrides = {"train": {"epochs": args.epochs}} if args.epochs else None
     cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / f"{args.dataset}.yaml", overrides)
     out = args.out or Path("reports") / args.dataset
-    reproduce.reproduce(cfg, list(range(args.seeds)), args.runs, out, args.data_dir)
+    reproduce.reproduce(cfg, list(range(args.seeds)), args.runs, out, args.data_dir, jobs=args.jobs)
     print((out / "reproduce.md").read_text())
     return 0
 

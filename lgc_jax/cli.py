@@ -81,8 +81,8 @@ def train_main(dataset: str | None, argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     args = train_parser(dataset).parse_args(argv)
     if args.local_processes:
-        worker = [sys.executable, "-m", "lgc_jax.cli", "train", *([dataset] if dataset else [])]
-        return distributed.launch_local([*worker, *distributed.without_option(argv, "--local-processes")], args.local_processes)
+        worker = distributed.train_command(*([dataset] if dataset else []), *distributed.without_option(argv, "--local-processes"))
+        return distributed.launch_local(worker, args.local_processes)
     from lgc_jax import runtime
 
     runtime.configure(devices=args.devices, x64=True, compilation_cache=True)

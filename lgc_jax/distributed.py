@@ -8,6 +8,7 @@ the multi-process way (every process its own shards, process 0 the metadata), in
 
     initialize("10.0.0.1:7777", num_processes=2, process_id=1)   # before any JAX computation
     launch_local(command, processes=2)                             # P processes on 127.0.0.1, a free port
+    run_side_by_side({log: command, ...}, jobs=2)                  # independent runs (seeds), J at a time
 """
 
 from __future__ import annotations
@@ -21,6 +22,8 @@ import tempfile
 import threading
 import time
 import typing
+from concurrent import futures
+from pathlib import Path
 
 DEFAULT_TIMEOUT_S = 120  # how long a process waits for the others (and the coordinator) to come up
 FAILED = 2  # the launcher's exit code when a process fails
@@ -37,6 +40,29 @@ def cluster_size(environ: typing.Mapping[str, str] = os.environ) -> int:
     return int(environ.get("SLURM_STEP_NUM_TASKS") or environ.get("OMPI_COMM_WORLD_SIZE") or 1)
 
 
+def wait_for_coordinator(address: str, timeout_s: float, poll_s: float = 0.25) -> None:
+    """Returns once ``address`` (HOST:PORT) accepts a TCP connection; ``DistributedError`` after ``timeout_s``.
+
+    ``jax.distributed`` aborts the whole process (a C++ check, no Python exception) when it cannot reach the
+    coordinator, so the processes that are not the coordinator look for it first.
+    """
+    host, _, port = address.rpartition(":")
+    if not host or not port.isdigit():
+        raise DistributedError(f"--coordinator {address!r}: expected HOST:PORT")
+    deadline = time.monotonic() + timeout_s
+    while True:
+        try:
+            with socket.create_connection((host.strip("[]"), int(port)), timeout=min(timeout_s, 5.0)):
+                return
+        except OSError as e:
+            if time.monotonic() >= deadline:
+                raise DistributedError(
+                    f"coordinator {address} not reachable within {timeout_s:g} s ({e.strerror or e}): "
+                    "start process 0 there first, and check the host name and that the port is open"
+                ) from None
+        time.sleep(poll_s)
+
+
 def initialize(
     coordinator: str | None = None,
     num_processes: int | None = None,
@@ -47,25 +73,25 @@ def initialize(
 
     A run is multi-process when any argument is given, ``$JAX_COORDINATOR_ADDRESS`` is set or a cluster
     launcher started several tasks; what is not given ``jax.distributed`` detects (SLURM, Open MPI). Gloo
-    carries the cross-process collectives on CPU. Waits at most ``timeout_s`` for the coordinator and the other
-    processes, then raises ``DistributedError`` naming the address. Call after ``runtime.configure`` and before
-    any JAX computation.
+    carries the cross-process collectives on CPU. Waits at most ``timeout_s`` for the coordinator and as long
+    again for the other processes. Call after ``runtime.configure`` and before any JAX computation.
     """
     given = (coordinator, num_processes, process_id)
     if given == (None, None, None) and "JAX_COORDINATOR_ADDRESS" not in os.environ and cluster_size() == 1:
         return False
     import jax
 
+    address = coordinator or os.environ.get("JAX_COORDINATOR_ADDRESS")
+    if address and process_id:
+        wait_for_coordinator(address, timeout_s)
     jax.config.update("jax_cpu_collectives_implementation", "gloo")
-    address = coordinator or os.environ.get("JAX_COORDINATOR_ADDRESS", "the detected coordinator")
+    # Named before the wait: if a process never comes, jax.distributed aborts with a bare DEADLINE_EXCEEDED.
+    who = "this process" if process_id is None else f"process {process_id} of {num_processes}"
+    print(f"{who}: joining the run at {address or 'the coordinator the cluster names'}", file=sys.stderr)
     try:
         jax.distributed.initialize(coordinator, num_processes, process_id, initialization_timeout=timeout_s)
-    except (RuntimeError, ValueError, TypeError) as e:  # XlaRuntimeError is a RuntimeError
-        first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
-        raise DistributedError(
-            f"could not join the run at coordinator {address} (process {process_id} of {num_processes}) "
-            f"within {timeout_s} s: {first}"
-        ) from e
+    except (RuntimeError, ValueError, TypeError) as e:  # arguments that do not fit; XlaRuntimeError is a RuntimeError
+        raise DistributedError(f"could not join the run at {address}: {str(e).strip() or type(e).__name__}") from e
     return True
 
 
@@ -118,6 +144,11 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
+def train_command(*args: str) -> list[str]:
+    """The command line of one training process with this Python: ``lgc-jax train ARGS``."""
+    return [sys.executable, "-m", "lgc_jax.cli", "train", *args]
+
+
 def process_flags(coordinator: str, processes: int, process_id: int) -> list[str]:
     return ["--coordinator", coordinator, "--num-processes", str(processes), "--process-id", str(process_id)]
 
@@ -135,17 +166,14 @@ def without_option(argv: typing.Sequence[str], option: str) -> list[str]:
     return out
 
 
-def _stop(procs: typing.Sequence[subprocess.Popen], grace_s: float = 10.0) -> None:
+def _stop(procs: typing.Sequence[subprocess.Popen]) -> None:
+    # SIGKILL: jax.distributed takes SIGTERM as a preemption notice and keeps running. A killed run resumes
+    # from its last checkpoint (orbax renames a checkpoint into place only once it is complete).
     for p in procs:
         if p.poll() is None:
-            p.terminate()
-    deadline = time.monotonic() + grace_s
-    for p in procs:
-        try:
-            p.wait(max(0.0, deadline - time.monotonic()))
-        except subprocess.TimeoutExpired:
             p.kill()
-            p.wait()
+    for p in procs:
+        p.wait()
 
 
 def _tail(path: str, lines: int = 20) -> str:
@@ -163,8 +191,8 @@ def launch_local(command: typing.Sequence[str], processes: int, poll_s: float = 
     with tempfile.TemporaryDirectory(prefix="lgc_jax_launch") as tmp:
         logs = [os.path.join(tmp, f"process{i}.log") for i in range(processes)]
         procs = []
-        if threading.current_thread() is threading.main_thread():
-            signal.signal(signal.SIGTERM, lambda *_: sys.exit(FAILED))  # so that `finally` stops the processes
+        in_main = threading.current_thread() is threading.main_thread()  # where signal handlers can be set
+        previous = signal.signal(signal.SIGTERM, lambda *_: sys.exit(FAILED)) if in_main else None  # runs `finally`
         try:
             for i in range(processes):
                 command_i = [*command, *process_flags(coordinator, processes, i)]
@@ -186,3 +214,25 @@ def launch_local(command: typing.Sequence[str], processes: int, poll_s: float = 
                 time.sleep(poll_s)
         finally:
             _stop(procs)  # also on Ctrl-C or SIGTERM of the launcher
+            if in_main:
+                signal.signal(signal.SIGTERM, previous)
+
+
+def run_side_by_side(commands: typing.Mapping[Path, typing.Sequence[str]], jobs: int, quiet: bool = False) -> None:
+    """Runs each command with its output appended to its log file (the key), ``jobs`` at a time; waits for all.
+
+    RuntimeError naming the logs of the commands that failed (the others still run to their end).
+    """
+
+    def run(log: Path) -> int:
+        log.parent.mkdir(parents=True, exist_ok=True)
+        if not quiet:
+            print(f"started: {' '.join(commands[log][1:])} (output in {log})", flush=True)
+        with log.open("a") as out:
+            return subprocess.run(commands[log], stdout=out, stderr=subprocess.STDOUT).returncode
+
+    with futures.ThreadPoolExecutor(jobs) as pool:
+        codes = dict(zip(commands, pool.map(run, commands)))
+    failed = [f"{log} (exit code {code})" for log, code in codes.items() if code]
+    if failed:
+        raise RuntimeError(f"{len(failed)} of {len(codes)} runs failed; see {', '.join(failed)}")

@@ -2,6 +2,8 @@
 table as mean and spread over seeds beside the paper's numbers (SPEC.md section 6: one run is not a result).
 
 Seed ``k`` trains into ``<runs_root>/<dataset>-seed<k>``: a finished run is reused, an interrupted one resumed.
+With ``jobs > 1`` the seeds train side by side, each in a process of its own (``lgc-jax train``; its output goes
+to ``<runs_root>/<dataset>-seed<k>.log``).
 """
 
 from __future__ import annotations
@@ -9,12 +11,14 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import tempfile
 import typing
 from pathlib import Path
 
 import numpy as np
 
-from lgc_jax import data, evaluate, runs, train
+from lgc_jax import config as config_lib
+from lgc_jax import data, distributed, evaluate, runs, train
 from lgc_jax.config import ExperimentConfig
 
 PAPER_METHOD = "LGC-Net"
@@ -31,16 +35,29 @@ def is_finished(run_dir: Path, epochs: int) -> bool:
     return any(m.get("epoch") == epochs and "val_loss" in m for m in runs.read_metrics(run_dir))
 
 
-def train_seeds(cfg: ExperimentConfig, seeds: typing.Iterable[int], runs_root, data_dir=None, quiet=False) -> list[Path]:
-    """Trains (or reuses, or resumes) one run per seed; returns their directories."""
-    dirs = []
-    for seed in seeds:
-        seed_cfg = dataclasses.replace(cfg, train=dataclasses.replace(cfg.train, seed=seed))
-        run_dir = run_dir_of(runs_root, cfg.data.dataset, seed)
-        if not is_finished(run_dir, cfg.train.epochs):
-            train.train(seed_cfg, run_dir, data_dir, resume=run_dir.exists(), quiet=quiet)
-        dirs.append(run_dir)
-    return dirs
+def train_seeds(
+    cfg: ExperimentConfig, seeds: typing.Iterable[int], runs_root, data_dir=None, quiet=False, jobs: int = 1
+) -> list[Path]:
+    """Trains (or reuses, or resumes) one run per seed, ``jobs`` at a time; returns their directories."""
+    dirs = {seed: run_dir_of(runs_root, cfg.data.dataset, seed) for seed in seeds}
+    todo = [seed for seed, run_dir in dirs.items() if not is_finished(run_dir, cfg.train.epochs)]
+    if jobs > 1:
+        with tempfile.TemporaryDirectory(prefix="lgc_jax_seeds") as tmp:
+            config = Path(tmp) / runs.CONFIG
+            config_lib.dump(cfg, config)
+            data_args = ["--data-dir", str(data_dir)] if data_dir else []
+            commands = {
+                dirs[seed].with_name(dirs[seed].name + ".log"): distributed.train_command(
+                    cfg.data.dataset, "--config", str(config), "--seed", str(seed), "--out", str(dirs[seed]), "--resume", *data_args
+                )
+                for seed in todo
+            }  # fmt: skip
+            distributed.run_side_by_side(commands, jobs, quiet)
+    else:
+        for seed in todo:
+            seed_cfg = dataclasses.replace(cfg, train=dataclasses.replace(cfg.train, seed=seed))
+            train.train(seed_cfg, dirs[seed], data_dir, resume=dirs[seed].exists(), quiet=quiet)
+    return list(dirs.values())
 
 
 def seed_statistics(aoe_by_seed: typing.Sequence[dict[str, float]]) -> dict[str, dict]:
@@ -55,12 +72,12 @@ def seed_statistics(aoe_by_seed: typing.Sequence[dict[str, float]]) -> dict[str,
 
 
 def reproduce(
-    cfg: ExperimentConfig, seeds: typing.Sequence[int], runs_root, out_dir, data_dir=None, quiet=False
+    cfg: ExperimentConfig, seeds: typing.Sequence[int], runs_root, out_dir, data_dir=None, quiet=False, jobs: int = 1
 ) -> dict:
-    """Trains the seeds, scores each run's best weights and the baselines on the test split, writes
-    ``out_dir/reproduce.json`` and ``reproduce.md``; returns the JSON table."""
+    """Trains the seeds (``jobs`` at a time), scores each run's best weights and the baselines on the test split,
+    writes ``out_dir/reproduce.json`` and ``reproduce.md``; returns the JSON table."""
     dataset = cfg.data.dataset
-    run_dirs = train_seeds(cfg, seeds, runs_root, data_dir, quiet)
+    run_dirs = train_seeds(cfg, seeds, runs_root, data_dir, quiet, jobs)
     seqs = data.load_sequences(dataset, list(cfg.data.test) or "test", data_dir)
     methods = dict(evaluate.BASELINES)
     for seed, run_dir in zip(seeds, run_dirs):

@@ -1,0 +1,171 @@
+"""Multi-process training (jax.distributed on 127.0.0.1): 2 processes x 1 device train like 1 process x 2 devices
+and like 1 x 1; a killed 2-process run resumes with 1 process; process 0 alone writes the run files; bad input
+fails fast. Every run is an ``lgc-jax train`` subprocess with a timeout; the launcher stops its processes."""
+
+import dataclasses
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import jax
+import numpy as np
+import pytest
+
+from lgc_jax import config as config_lib
+from lgc_jax import distributed, runs, train
+from lgc_jax.checkpoint import Checkpoints
+from lgc_jax.config import TrainConfig
+from tests.test_train import TINY
+
+REPO = Path(__file__).resolve().parents[1]
+THREE = dataclasses.replace(
+    TINY,
+    data=dataclasses.replace(TINY.data, window=512),
+    train=TrainConfig(epochs=3, seed=3, val_every=2, checkpoint_every=1, log_every=1),
+)
+LONG = dataclasses.replace(THREE, train=TrainConfig(epochs=24, seed=3, val_every=12, checkpoint_every=3, log_every=5))
+TIMEOUT_S = 300
+
+
+@pytest.fixture(scope="module")
+def cli(tmp_path_factory, data_dir):
+    """``cli(cfg, out, *args, check=True)``: ``lgc-jax train euroc`` with ``cfg`` into ``out``, as a subprocess.
+
+    The runs of this module share one compilation cache (the same programs are compiled once)."""
+    tmp = tmp_path_factory.mktemp("distributed")
+    env = dict(os.environ, PYTHONPATH=str(REPO), LGC_JAX_COMPILATION_CACHE=str(tmp / "xla"))
+
+    def command(cfg, out, *args):
+        config = tmp / f"{cfg.train.epochs}.yaml"
+        config_lib.dump(cfg, config)
+        return distributed.train_command("euroc", "--config", str(config), "--data-dir", str(data_dir), "--out", str(out), *args)
+
+    def run(cfg, out, *args, check=True, popen=False):
+        if popen:
+            return subprocess.Popen(command(cfg, out, *args), env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        proc = subprocess.run(command(cfg, out, *args), env=env, capture_output=True, text=True, timeout=TIMEOUT_S)
+        assert not check or proc.returncode == 0, proc.stderr
+        return proc
+
+    return run
+
+
+def final_state(run_dir: Path) -> train.TrainState:
+    cfg = runs.read_config(run_dir)
+    checkpoints = Checkpoints(run_dir / runs.CHECKPOINTS)
+    try:
+        return checkpoints.restore(train.init_state(cfg, *runs.read_normalisation(run_dir)))
+    finally:
+        checkpoints.close()
+
+
+@pytest.fixture(scope="module")
+def layouts(cli, tmp_path_factory):
+    """The three-epoch run as 2 processes x 1 device, 1 x 2 and 1 x 1: {layout: (run directory, process)}."""
+    root = tmp_path_factory.mktemp("layouts")
+    args = {"2x1": ["--local-processes", "2"], "1x2": ["--devices", "2"], "1x1": []}
+    return {name: (root / name, cli(THREE, root / name, *a)) for name, a in args.items()}
+
+
+def test_two_processes_train_like_one_process_with_two_devices_and_with_one(layouts):
+    """2 x 1 runs the same partitioned program as 1 x 2 (measured: bitwise equal); 1 x 1 reduces in another order.
+
+    Against 1 x 1, float32 round-off: |diff| <= 1e-5 |x| + 1e-3 lr (measured: 6.8e-7, lr 3e-3), the bound of the
+    one-step test in test_train.py (Adam turns the sign of the few near-zero gradients into a whole step).
+    """
+    states = {name: final_state(run_dir) for name, (run_dir, _) in layouts.items()}
+    assert int(states["2x1"].epoch) == 3
+    jax.tree.map(np.testing.assert_array_equal, states["2x1"], states["1x2"])
+    near = lambda a, b: np.testing.assert_allclose(a, b, rtol=1e-5, atol=1e-3 * THREE.optim.lr)  # noqa: E731
+    jax.tree.map(near, states["2x1"].params, states["1x1"].params)
+    jax.tree.map(near, states["2x1"].model_state, states["1x1"].model_state)
+
+
+def test_process_0_alone_writes_the_run_files(layouts):
+    run_dir, proc = layouts["2x1"]
+    info = json.loads((run_dir / runs.RUN_INFO).read_text())
+    assert info["processes"] == 2 and info["devices"] == 2
+    metrics = runs.read_metrics(run_dir)
+    assert [m["epoch"] for m in metrics if "loss" in m] == [1, 2, 3]  # one writer: each epoch once
+    assert [m["epoch"] for m in metrics if "val_loss" in m] == [0, 2, 3]
+    assert runs.read_config(run_dir) == THREE
+    # The launcher shows process 0's output alone: one progress line per epoch, one summary.
+    assert proc.stderr.count("epoch     1/3") == 1 and proc.stdout.count("done: 3 epochs") == 1
+    assert "process 1 of 2" not in proc.stderr
+    assert sorted(p.name for p in run_dir.iterdir()) == sorted(
+        [runs.CONFIG, runs.RUN_INFO, runs.NORMALISATION, runs.METRICS, runs.CHECKPOINTS, runs.BEST]
+    )
+
+
+def test_killed_two_process_run_resumes_with_one_process(cli, tmp_path):
+    """Killed (SIGTERM to the launcher) after a checkpoint, resumed by 1 process x 2 devices: the final state,
+    best weights and metrics of the uninterrupted run, exactly. That run is 1 x 2 (one process starts faster),
+    which trains bitwise like 2 x 1 (the test above)."""
+    reference = tmp_path / "reference"
+    cli(LONG, reference, "--devices", "2")
+    run_dir = tmp_path / "run"
+    launcher = cli(LONG, run_dir, "--local-processes", "2", popen=True)
+    deadline = time.monotonic() + TIMEOUT_S
+    checkpoints = run_dir / runs.CHECKPOINTS
+    while not (checkpoints.is_dir() and any(p.name.isdigit() and int(p.name) >= 3 for p in checkpoints.iterdir())):
+        assert launcher.poll() is None and time.monotonic() < deadline, launcher.communicate()
+        time.sleep(0.05)
+    launcher.send_signal(signal.SIGTERM)
+    _, stderr = launcher.communicate(timeout=60)
+    assert launcher.returncode == distributed.FAILED, stderr
+    stopped_at = Checkpoints(checkpoints).latest_step()
+    assert 3 <= stopped_at < LONG.train.epochs  # killed in the middle
+
+    cli(LONG, run_dir, "--devices", "2", "--resume")
+    jax.tree.map(np.testing.assert_array_equal, final_state(run_dir), final_state(reference))
+    _, weights = runs.load_best_weights(run_dir)
+    _, ref_weights = runs.load_best_weights(reference)
+    jax.tree.map(np.testing.assert_array_equal, weights, ref_weights)
+    losses = [(m["epoch"], m["loss"]) for m in runs.read_metrics(run_dir) if "loss" in m]
+    assert losses == [(m["epoch"], m["loss"]) for m in runs.read_metrics(reference) if "loss" in m]
+
+
+def test_unreachable_coordinator_fails_within_the_bound(cli, tmp_path):
+    address = f"127.0.0.1:{distributed.free_port()}"  # nothing listens there
+    start = time.monotonic()
+    flags = distributed.process_flags(address, 2, 1)
+    proc = cli(THREE, tmp_path / "run", *flags, "--coordinator-timeout", "3", check=False)
+    assert proc.returncode == 2
+    assert time.monotonic() - start < 60
+    assert f"coordinator {address} not reachable within 3 s" in proc.stderr
+    assert not (tmp_path / "run").exists()
+
+
+def test_windows_that_do_not_split_over_all_devices_are_refused_before_training(cli, tmp_path):
+    proc = cli(THREE, tmp_path / "run", "--local-processes", "2", "--devices", "2", check=False)
+    assert proc.returncode == distributed.FAILED
+    assert "2 windows a batch cannot be split evenly over 4 devices (2 processes x 2)" in proc.stderr
+    assert not (tmp_path / "run" / runs.METRICS).exists()
+
+
+def test_launcher_keeps_the_command_line_but_its_own_option():
+    argv = ["--epochs", "3", "--local-processes", "2", "--devices=2", "--local-processes=4", "--resume"]
+    assert distributed.without_option(argv, "--local-processes") == ["--epochs", "3", "--devices=2", "--resume"]
+
+
+@pytest.mark.parametrize(
+    "environ, size",
+    [({}, 1), ({"SLURM_STEP_NUM_TASKS": "4", "SLURM_NTASKS": "4"}, 4), ({"SLURM_NTASKS": "4"}, 1),
+     ({"OMPI_COMM_WORLD_SIZE": "3"}, 3)],
+)  # fmt: skip
+def test_cluster_size_from_the_launchers_environment(environ, size):
+    """An ``srun`` step's tasks are a multi-process run; the batch script of a 4-task allocation is not."""
+    assert distributed.cluster_size(environ) == size
+
+
+def test_launcher_reports_the_failed_process_and_stops_the_others(capsys):
+    code = "import sys, time; i = int(sys.argv[sys.argv.index('--process-id') + 1]); time.sleep(60 * (i == 0)); print('bad input'); sys.exit(i)"
+    start = time.monotonic()
+    assert distributed.launch_local([sys.executable, "-c", code], 2) == distributed.FAILED
+    assert time.monotonic() - start < 30  # process 0 was stopped, not waited for
+    err = capsys.readouterr().err
+    assert "process 1 of 2 exited with code 1" in err and "bad input" in err
