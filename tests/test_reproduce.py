@@ -1,7 +1,9 @@
-"""The multi-seed report on a tiny config: seeds trained, finished runs reused, mean and spread computed."""
+"""The multi-seed report on a tiny config: seeds trained, finished runs reused, mean and spread computed; two
+seeds trained side by side (--jobs 2) give the same report."""
 
 import dataclasses
 import json
+import time
 
 import jax
 import numpy as np
@@ -18,9 +20,16 @@ QUICK = dataclasses.replace(
 )
 
 
-def test_two_seeds_reported_with_mean_and_spread(tmp_path, data_dir):
+@pytest.fixture(scope="module")
+def one_job(tmp_path_factory, data_dir):
+    """(folder, result) of the report of seeds 0 and 1 trained one after the other in this process."""
+    tmp_path = tmp_path_factory.mktemp("one_job")
     with jax.enable_x64(True):
-        result = reproduce.reproduce(QUICK, [0, 1], tmp_path / "runs", tmp_path / "report", data_dir, quiet=True)
+        return tmp_path, reproduce.reproduce(QUICK, [0, 1], tmp_path / "runs", tmp_path / "report", data_dir, quiet=True)
+
+
+def test_two_seeds_reported_with_mean_and_spread(one_job, data_dir):
+    tmp_path, result = one_job
     stats = result["lgc_net"]["MH_04_difficult"]
     per_seed = [result["full"][f"seed{s}"]["MH_04_difficult"]["aoe_deg"] for s in (0, 1)]
     assert per_seed[0] != per_seed[1]  # different seeds, different models
@@ -39,3 +48,19 @@ def test_two_seeds_reported_with_mean_and_spread(tmp_path, data_dir):
         again = reproduce.reproduce(QUICK, [0, 1], tmp_path / "runs", tmp_path / "report2", data_dir, quiet=True)
     assert (tmp_path / "runs" / "euroc-seed0" / "metrics.jsonl").read_text() == metrics
     assert again["lgc_net"] == result["lgc_net"]
+
+
+def test_two_jobs_train_the_seeds_side_by_side_into_the_same_report(one_job, tmp_path, data_dir):
+    """Two ``lgc-jax train`` processes at once: the same models (the same report, to the digit) as one job."""
+    sequential, _ = one_job
+    with jax.enable_x64(True):
+        result = reproduce.reproduce(QUICK, [0, 1], tmp_path / "runs", tmp_path / "report", data_dir, quiet=True, jobs=2)
+    assert (tmp_path / "report" / "reproduce.md").read_text() == (sequential / "report" / "reproduce.md").read_text()
+    assert result["best_epochs"] == json.loads((sequential / "report" / "reproduce.json").read_text())["best_epochs"]
+    runs_dir = tmp_path / "runs"
+    assert all((runs_dir / f"euroc-seed{s}.log").is_file() and reproduce.is_finished(runs_dir / f"euroc-seed{s}", 4) for s in (0, 1))
+    # Side by side: each run started before the other one's last metrics line was written.
+    started = {s: time.mktime(time.strptime(json.loads((runs_dir / f"euroc-seed{s}" / "run.json").read_text())["started"],
+                                             "%Y-%m-%dT%H:%M:%S%z")) for s in (0, 1)}  # fmt: skip
+    ended = {s: (runs_dir / f"euroc-seed{s}" / "metrics.jsonl").stat().st_mtime for s in (0, 1)}
+    assert started[0] <= ended[1] and started[1] <= ended[0]
