@@ -2,7 +2,7 @@
 
     lgc-jax correct INPUT --weights euroc|tumvi|RUN_DIR --out OUT.csv [--integrate TRAJ.txt] [--q0 W,X,Y,Z]
     lgc-jax evaluate ARGS          = python -m experiments.evaluate ARGS
-    lgc-jax train euroc|tumvi ARGS = python -m experiments.train_euroc|tumvi ARGS
+    lgc-jax train euroc|tumvi ARGS = python -m experiments.train_euroc|tumvi ARGS (one process, or several: --local-processes)
     lgc-jax download ARGS          = python -m experiments.download ARGS
 
 JAX settings that must precede JAX's start (the number of CPU devices, float64) are applied right after

@@ -8,7 +8,7 @@ run exactly.
 Run directory::
 
     RUN/config.yaml          the resolved ExperimentConfig
-    RUN/run.json             seed, devices, git commit, versions, start time
+    RUN/run.json             seed, devices (of all processes), processes, git commit, versions, start time
     RUN/normalisation.json   input mean / std over the training sequences (also inside the model state)
     RUN/metrics.jsonl        one JSON line per epoch (loss, lr, step time) and per validation (val_loss)
     RUN/checkpoints/<epoch>  orbax: the whole TrainState, the newest two
@@ -167,8 +167,10 @@ class Placement(typing.NamedTuple):
     def over_devices(cls, n_windows: int) -> Placement:
         n = jax.device_count()
         if n_windows % n:
-            layout = f"{jax.process_count()} processes x {jax.local_device_count()}" if jax.process_count() > 1 else "--devices"
-            raise ValueError(f"{n_windows} windows a batch cannot be split evenly over {n} devices ({layout}); use a count that divides {n_windows}")
+            layout = f"{jax.process_count()} processes x {jax.local_device_count()}" if jax.process_count() > 1 else f"--devices {n}"
+            raise ValueError(
+                f"{n_windows} windows a batch cannot be split evenly over {n} devices ({layout}); use a count that divides {n_windows}"
+            )
         # Auto axes: XLA propagates the batch sharding through the step (BatchNorm's batch statistics become
         # an all-reduce); explicit axes would require every intermediate's sharding to be spelled out.
         mesh = jax.make_mesh((n,), ("windows",), axis_types=(jax.sharding.AxisType.Auto,))
@@ -291,7 +293,7 @@ def train(
     if resume and checkpoints.latest_step() is not None:
         _check_resumable(cfg, run_dir)
         state = checkpoints.restore(state)
-        distributed.barrier("config checked")
+        distributed.barrier("config checked")  # by every process, before process 0 rewrites it
         if primary:
             config_lib.dump(cfg, run_dir / runs.CONFIG)  # the epoch count may have been extended
             _truncate_metrics(metrics_path, int(state.epoch))
