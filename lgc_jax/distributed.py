@@ -82,7 +82,7 @@ def initialize(
     import jax
 
     address = coordinator or os.environ.get("JAX_COORDINATOR_ADDRESS")
-    if address and process_id:
+    if address and process_id:  # process 0 serves the coordinator itself
         wait_for_coordinator(address, timeout_s)
     jax.config.update("jax_cpu_collectives_implementation", "gloo")
     # Named before the wait: if a process never comes, jax.distributed aborts with a bare DEADLINE_EXCEEDED.
