@@ -2,7 +2,7 @@
 and spread over seeds beside the paper's numbers.
 
     python -m experiments.reproduce --dataset euroc|tumvi --seeds K [--recipe faithful|beyond] [--runs runs]
-        [--out reports/<dataset>[-<recipe>]] [--data-dir D] [--epochs E] [--bias | --no-bias]
+        [--out reports/<dataset>[-<recipe>]] [--data-dir D] [--epochs E] [--bias | --no-bias] [--jobs J]
 
 --recipe beyond trains experiments/configs/<dataset>_beyond.yaml into runs/<dataset>-beyond-seed<k> and, by
 default, scores every seed and the seed ensemble followed by the bias estimator (online and offline rows).
@@ -28,6 +28,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--recipe", choices=("faithful", "beyond"), default="faithful")
     p.add_argument("--bias", action=argparse.BooleanOptionalAction, default=None,
                    help="also score the bias-estimator rows (default: with --recipe beyond)")
+    p.add_argument("--jobs", type=int, default=1, help="seeds trained at once, each in its own process (default: 1)")
     args = p.parse_args(argv)
     from lgc_jax import runtime
 
@@ -40,7 +41,8 @@ def main(argv: list[str] | None = None) -> int:
     cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / f"{name}.yaml", overrides)
     out = args.out or Path("reports") / name.replace("_", "-")
     with_bias = args.recipe != "faithful" if args.bias is None else args.bias
-    reproduce.reproduce(cfg, list(range(args.seeds)), args.runs, out, args.data_dir, recipe=args.recipe, with_bias=with_bias)
+    reproduce.reproduce(cfg, list(range(args.seeds)), args.runs, out, args.data_dir, recipe=args.recipe, with_bias=with_bias,
+                        jobs=args.jobs)
     print((out / "reproduce.md").read_text())
     return 0
 

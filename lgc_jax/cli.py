@@ -3,7 +3,7 @@
     lgc-jax correct INPUT --weights euroc|tumvi|RUN_DIR --out OUT.csv [--integrate TRAJ.txt] [--q0 W,X,Y,Z]
         [--resample | --no-resample] [--topic /imu0] [--as /imu0_corrected]   (INPUT a ROS bag: OUT a bag)
     lgc-jax evaluate ARGS          = python -m experiments.evaluate ARGS
-    lgc-jax train euroc|tumvi ARGS = python -m experiments.train_euroc|tumvi ARGS
+    lgc-jax train euroc|tumvi ARGS = python -m experiments.train_euroc|tumvi ARGS (one process, or several: --local-processes)
     lgc-jax download ARGS          = python -m experiments.download ARGS
 
 JAX settings that must precede JAX's start (the number of CPU devices, float64) are applied right after
@@ -19,6 +19,8 @@ import math
 import sys
 import time
 from pathlib import Path
+
+from lgc_jax import distributed
 
 REPO = Path(__file__).resolve().parents[1]
 CONFIGS = REPO / "experiments" / "configs"
@@ -67,16 +69,39 @@ def train_parser(dataset: str | None) -> argparse.ArgumentParser:
         help="faithful: the paper's settings (experiments/configs/<dataset>.yaml); beyond: the recipe trained to be "
         "followed by the bias estimator (<dataset>_beyond.yaml, issue #12); ignored with --config",
     )  # fmt: skip
-    p.add_argument("--devices", type=int, default=1, help="CPU devices to shard the windows over (default: 1)")
+    p.add_argument("--devices", type=int, default=1, help="CPU devices of each process to shard the windows over (default: 1)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its latest checkpoint")
+    multi = p.add_argument_group(
+        "several processes (jax.distributed; SLURM and $JAX_COORDINATOR_ADDRESS are detected)",
+        "the same command on every process, each with its --process-id; --out must be a folder all of them see",
+    )  # fmt: skip
+    multi.add_argument("--coordinator", metavar="HOST:PORT", default=None, help="address of process 0, which serves it")
+    multi.add_argument("--num-processes", type=int, default=None, metavar="P", help="processes in the run")
+    multi.add_argument("--process-id", type=int, default=None, metavar="I", help="this process, 0 .. P-1")
+    multi.add_argument(
+        "--coordinator-timeout", type=int, default=distributed.DEFAULT_TIMEOUT_S, metavar="S",
+        help="seconds to wait for the coordinator and the other processes (default: %(default)s)",
+    )  # fmt: skip
+    multi.add_argument(
+        "--local-processes", type=int, default=None, metavar="P",
+        help="start P processes of this run on this machine (loopback, a free port) and wait for them",
+    )  # fmt: skip
     return p
 
 
 def train_main(dataset: str | None, argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
     args = train_parser(dataset).parse_args(argv)
+    if args.local_processes:
+        worker = distributed.train_command(*([dataset] if dataset else []), *distributed.without_option(argv, "--local-processes"))
+        return distributed.launch_local(worker, args.local_processes)
     from lgc_jax import runtime
 
     runtime.configure(devices=args.devices, x64=True, compilation_cache=True)
+    try:
+        distributed.initialize(args.coordinator, args.num_processes, args.process_id, args.coordinator_timeout)
+    except distributed.DistributedError as e:
+        return _error(e)
     from lgc_jax import config as config_lib
     from lgc_jax import train
     from lgc_jax.data import DataError, DataNotFoundError
@@ -309,3 +334,7 @@ def main(argv: list[str] | None = None) -> int:
         return COMMANDS[argv[0]][0](argv[1:])
     parser().parse_args(argv)  # prints the help, or the usage error for an unknown command, and exits
     return 2
+
+
+if __name__ == "__main__":  # python -m lgc_jax.cli: what --local-processes starts
+    sys.exit(main())
