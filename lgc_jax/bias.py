@@ -14,9 +14,9 @@ initial tilt is estimated from the accelerometer; the heading does not matter fo
   through ``integrate.integrate`` on the gravity residuals of ``window``-sample means, the mean gyro over
   detected rest, and a prior.
 * ``OnlineFilter``: causal, recursive, constant memory: an error-state Kalman filter on ``[tilt, bias]``
-  propagated per sample and updated every ``block`` samples with the block's mean world-frame specific
-  force (gravity) and, when the block is at rest, its mean gyro. ``step`` takes chunks of any size; chunks
-  give exactly the batch output (one ``lax.scan`` over samples either way).
+  propagated and updated every ``block`` samples with the block's mean world-frame specific force (gravity)
+  and, when the block is at rest, its mean gyro. ``step`` takes chunks of any size and gives the batch
+  output; its memory is one block of samples.
 
 Both take a ``prior`` bias (rad/s, per axis): the mean bias of the training sequences, or zero when the
 input is already corrected by a network that learned that mean.
@@ -181,116 +181,103 @@ class OnlineConfig:
     rest: RestConfig = RestConfig()
 
 
-class FilterState(typing.NamedTuple):
-    """Everything the filter carries from one sample to the next (a pytree of fixed shapes)."""
+class FilterCore(typing.NamedTuple):
+    """What the filter carries from one block to the next (a pytree of fixed shapes)."""
 
-    rot: jax.Array  # [3, 3] attitude estimate (heading arbitrary)
-    bias: jax.Array  # [3] rad/s
+    rot: jax.Array  # [3, 3] attitude estimate at the start of the next block (heading arbitrary)
+    bias: jax.Array  # [3] rad/s, in use until the next block ends
     cov: jax.Array  # [6, 6] covariance of [tilt error (world), bias error]
-    transition: jax.Array  # [3, 3] sum of R dt over the block so far: d(tilt) / d(bias)
-    count: jax.Array  # int32 samples in the current block
-    elapsed: jax.Array  # s in the current block
-    sum_force: jax.Array  # [3] sum of R a (world) in the block
-    sum_acc: jax.Array  # [3] sum of a (body)
-    sum_acc_sq: jax.Array  # [3]
-    sum_gyro: jax.Array  # [3] sum of raw rates
-    sum_gyro_sq: jax.Array  # [3]
     started: jax.Array  # bool: the attitude has been initialised from the first sample
+
+
+class FilterState(typing.NamedTuple):
+    """A stream's state: the filter, and the samples of the block not yet complete (host arrays)."""
+
+    core: FilterCore
+    pending: tuple[np.ndarray, np.ndarray, np.ndarray]  # gyro [P, 3], acc [P, 3], dt [P], P < block
 
 
 class OnlineFilter:
     """``init(prior_3) -> state``; ``step(state, gyro_Cx3, acc_Cx3, dt_C) -> (state, rates_Cx3)``.
 
-    Row ``n`` of the output is ``gyro_n - b_n`` with ``b_n`` the bias estimated from samples ``0 .. n - 1``
-    (no delay). ``rates(gyro, acc, dt, prior)`` is the whole log in one call, the same numbers.
+    Row ``n`` of the output is ``gyro_n - b`` with ``b`` the bias estimated from the blocks completed before
+    sample ``n`` (no delay). ``rates(gyro, acc, dt, prior)`` is the whole log in one call; a stream in chunks
+    of any sizes gives the same numbers (to float64 round-off). The per-sample work of a block (increments,
+    their prefix products, the sums) is vectorised; only the blocks run in sequence (``lax.scan``).
     """
 
     def __init__(self, config: OnlineConfig = OnlineConfig()):
         self.config = config
-        self._step = jax.jit(self._scan)
+        self._blocks = jax.jit(self._scan_blocks)
 
     def init(self, prior_3, dtype=jnp.float64) -> FilterState:
         c = self.config
-        zeros3 = jnp.zeros(3, dtype)
         cov = jnp.diag(jnp.array([c.tilt_std**2] * 3 + [c.prior_std**2] * 3, dtype))
-        return FilterState(
-            rot=jnp.eye(3, dtype=dtype), bias=jnp.asarray(prior_3, dtype), cov=cov,
-            transition=jnp.zeros((3, 3), dtype), count=jnp.array(0, jnp.int32), elapsed=jnp.zeros((), dtype),
-            sum_force=zeros3, sum_acc=zeros3, sum_acc_sq=zeros3, sum_gyro=zeros3, sum_gyro_sq=zeros3,
-            started=jnp.array(False),
-        )  # fmt: skip
+        core = FilterCore(jnp.eye(3, dtype=dtype), jnp.asarray(prior_3, dtype), cov, jnp.array(False))
+        empty = np.zeros((0, 3), dtype), np.zeros((0, 3), dtype), np.zeros(0, dtype)
+        return FilterState(core, empty)
 
-    def step(self, state: FilterState, gyro_Cx3, acc_Cx3, dt_C) -> tuple[FilterState, jax.Array]:
-        dtype = state.bias.dtype
-        return self._step(state, jnp.asarray(gyro_Cx3, dtype), jnp.asarray(acc_Cx3, dtype), jnp.asarray(dt_C, dtype))
+    def step(self, state: FilterState, gyro_Cx3, acc_Cx3, dt_C) -> tuple[FilterState, np.ndarray]:
+        m, dtype = self.config.block, state.core.bias.dtype
+        gyro, acc, dt = (np.concatenate([p, np.asarray(x, dtype)]) for p, x in zip(state.pending, (gyro_Cx3, acc_Cx3, dt_C)))
+        k = len(dt) // m
+        core, biases = state.core, np.zeros((0, 3), dtype)
+        if k:
+            core, biases = self._blocks(state.core, *(x[: k * m].reshape(k, m, *x.shape[1:]) for x in (gyro, acc, dt)))
+        # The bias in use at every sample: its block's, then the newest for the samples still pending.
+        per_sample = np.concatenate([np.repeat(np.asarray(biases), m, axis=0), np.tile(np.asarray(core.bias), (len(dt) - k * m, 1))])
+        done = len(state.pending[2])
+        return FilterState(core, (gyro[k * m :], acc[k * m :], dt[k * m :])), gyro[done:] - per_sample[done:]
 
-    def rates(self, gyro_Nx3, acc_Nx3, dt_N, prior_3, dtype=jnp.float64) -> jax.Array:
+    def rates(self, gyro_Nx3, acc_Nx3, dt_N, prior_3, dtype=jnp.float64) -> np.ndarray:
         """``[N, 3]`` corrected rates of a whole log (``acc_Nx3``: the specific force at each period's start)."""
         return self.step(self.init(prior_3, dtype), gyro_Nx3, acc_Nx3, dt_N)[1]
 
-    def _scan(self, state: FilterState, gyro_Cx3, acc_Cx3, dt_C):
-        return jax.lax.scan(self._sample, state, (gyro_Cx3, acc_Cx3, dt_C))
+    def _scan_blocks(self, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_KxM):
+        """``(core after the K blocks, [K, 3] the bias in use during each block)``."""
+        return jax.lax.scan(lambda c, block: (self._block(c, *block), c.bias), core, (gyro_KxMx3, acc_KxMx3, dt_KxM))
 
-    def _sample(self, s: FilterState, inputs):
-        gyro, acc, dt = inputs
+    def _block(self, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> FilterCore:
+        """One block: integrate it, propagate the covariance over it, then the gravity and rest updates."""
         c = self.config
-        out = gyro - s.bias
-        rot = jnp.where(s.started, s.rot, tilt_from_acc(acc))  # the first sample's tilt, refined by updates
-        force = rot @ acc
-        s = s._replace(
-            rot=rot @ so3.exp(out * dt),
-            transition=s.transition + rot * dt,
-            count=s.count + 1,
-            elapsed=s.elapsed + dt,
-            sum_force=s.sum_force + force,
-            sum_acc=s.sum_acc + acc,
-            sum_acc_sq=s.sum_acc_sq + acc * acc,
-            sum_gyro=s.sum_gyro + gyro,
-            sum_gyro_sq=s.sum_gyro_sq + gyro * gyro,
-            started=jnp.array(True),
-        )
-        s = jax.lax.cond(s.count >= c.block, self._update, lambda x: x, s)
-        return s, out
-
-    def _update(self, s: FilterState) -> FilterState:
-        """End of a block: propagate the covariance over it, then the gravity and rest updates."""
-        c = self.config
-        n = s.count.astype(s.bias.dtype)
-        eye3, zero3 = jnp.eye(3, dtype=n.dtype), jnp.zeros((3, 3), n.dtype)
-        duration = s.elapsed
-        f = jnp.block([[eye3, -s.transition], [zero3, eye3]])
+        dtype = s.bias.dtype
+        rot0 = jnp.where(s.started, s.rot, tilt_from_acc(acc_Mx3[0]))  # the first sample's tilt, refined by updates
+        steps = so3.exp((gyro_Mx3 - s.bias) * dt_M[:, None])  # [M, 3, 3]
+        prefix = jax.lax.associative_scan(jnp.matmul, steps)  # steps 0 .. n
+        rots = rot0 @ jnp.concatenate([jnp.eye(3, dtype=dtype)[None], prefix[:-1]])  # attitude at each sample
+        eye3, zero3 = jnp.eye(3, dtype=dtype), jnp.zeros((3, 3), dtype)
+        transition = jnp.einsum("mij,m->ij", rots, dt_M)  # d(tilt at the end) / d(bias): sum of R dt
+        f = jnp.block([[eye3, -transition], [zero3, eye3]])
+        duration = dt_M.sum()
         q = jnp.diag(jnp.concatenate([jnp.full(3, c.gyro_noise**2 * duration), jnp.full(3, c.bias_walk**2 * duration)]))
         cov = f @ s.cov @ f.T + q
+        rot = rot0 @ prefix[-1]
 
-        mean_force, mean_acc = s.sum_force / n, s.sum_acc / n
-        mean_gyro = s.sum_gyro / n
-        acc_std = jnp.sqrt(jnp.maximum(s.sum_acc_sq / n - mean_acc**2, 0.0))
-        gyro_std = jnp.sqrt(jnp.maximum(s.sum_gyro_sq / n - mean_gyro**2, 0.0))
+        mean_force = jnp.einsum("mij,mj->i", rots, acc_Mx3) / dt_M.shape[0]
+        mean_acc, acc_std = acc_Mx3.mean(axis=0), acc_Mx3.std(axis=0)
+        mean_gyro, gyro_std = gyro_Mx3.mean(axis=0), gyro_Mx3.std(axis=0)
         # Gravity: the horizontal direction of the mean world specific force, noisier the further |a| is from g.
         g_norm = jnp.linalg.norm(mean_force)
         z_g = mean_force[:2] / g_norm
         sigma_g = c.gravity_std * (1.0 + jnp.abs(g_norm - GRAVITY) / c.gravity_gate + acc_std.max() / c.gravity_gate)
-        h_g = jnp.concatenate([jnp.asarray(_TILT_JACOBIAN_2x3, n.dtype), jnp.zeros((2, 3), n.dtype)], axis=1)
+        h_g = jnp.concatenate([jnp.asarray(_TILT_JACOBIAN_2x3, dtype), jnp.zeros((2, 3), dtype)], axis=1)
         dx, cov = _kalman(cov, h_g, z_g, sigma_g**2)
         bias = s.bias + dx[3:]
-        rot = so3.exp(dx[:3]) @ s.rot
-        # Rest: the mean gyro measures the bias (chi-square gated on its innovation).
+        rot = so3.exp(dx[:3]) @ rot
+        # Rest: the mean gyro measures the bias.
         rest = (
             (gyro_std.max() < c.rest.gyro_std) & (acc_std.max() < c.rest.acc_std)
             & (jnp.abs(jnp.linalg.norm(mean_acc) - GRAVITY) < c.rest.acc_norm)
             & (jnp.abs(mean_gyro - bias).max() < c.rest.bias_range)
         )  # fmt: skip
-        h_r = jnp.concatenate([jnp.zeros((3, 3), n.dtype), eye3], axis=1)
+        h_r = jnp.concatenate([zero3, eye3], axis=1)
         dx_r, cov_r = _kalman(cov, h_r, mean_gyro - bias, c.rest_std**2)
-        bias = jnp.where(rest, bias + dx_r[3:], bias)
-        rot = jnp.where(rest, so3.exp(dx_r[:3]) @ rot, rot)
-        cov = jnp.where(rest, cov_r, cov)
-        zero = jnp.zeros_like(s.sum_force)
-        return s._replace(
-            rot=rot, bias=bias, cov=cov, transition=jnp.zeros_like(s.transition), count=jnp.zeros_like(s.count),
-            elapsed=jnp.zeros_like(s.elapsed),
-            sum_force=zero, sum_acc=zero, sum_acc_sq=zero, sum_gyro=zero, sum_gyro_sq=zero,
-        )  # fmt: skip
+        return FilterCore(
+            rot=jnp.where(rest, so3.exp(dx_r[:3]) @ rot, rot),
+            bias=jnp.where(rest, bias + dx_r[3:], bias),
+            cov=jnp.where(rest, cov_r, cov),
+            started=jnp.array(True),
+        )
 
 
 def _kalman(cov_6x6, h_Kx6, innovation_K, noise_var):

@@ -169,6 +169,12 @@ def correct_parser() -> argparse.ArgumentParser:
         help="resample the log to the weights' rate (anti-aliased), correct there, and bring the correction back "
         "to the log's timestamps (default: when the log's rate is more than 2 %% off the weights')",
     )  # fmt: skip
+    p.add_argument(
+        "--bias", choices=("online", "offline", "none"), default=None,
+        help="follow the network with its bias estimator (lgc_jax.bias; the weights' bias.yaml): online = causal, "
+        "what a robot would run; offline = one constant bias fitted on the whole log (default: online when the "
+        "weights carry an estimator, as euroc and tumvi do; none otherwise)",
+    )  # fmt: skip
     p.add_argument("--topic", default=None, help="a bag's sensor_msgs/Imu topic (default: its only one)")
     p.add_argument(
         "--as", dest="as_topic", default=None, metavar="TOPIC",
@@ -204,6 +210,33 @@ def _load_weights(spec: str):
         raise DataNotFoundError(f"{spec}: no such run directory (--weights takes {names} or a training run directory)")
     cfg, weights = runs.load_best_weights(spec)
     return cfg, weights, f"best weights of the run {spec}"
+
+
+def _estimator(spec: str, mode: str | None):
+    """The bias estimator that follows the weights ``spec`` (their bias.yaml), None for ``--bias none`` or
+    when they carry none (an error when one was asked for)."""
+    from lgc_jax import pretrained, tuning
+
+    if mode == "none":
+        return None
+    path = Path(spec) / pretrained.BIAS if Path(spec).is_dir() else pretrained.WEIGHTS_ROOT / spec / pretrained.BIAS
+    if path.is_file():
+        return tuning.load_estimator(path)
+    if mode is not None:
+        raise ValueError(f"--bias {mode}: the weights {spec} carry no bias estimator ({path} is missing)")
+    return None
+
+
+def _remove_bias(estimator, mode: str, log, rates_Nx3):
+    """``rates_Nx3`` (one per sample) less the estimated bias; the last period repeats the one before it."""
+    import numpy as np
+
+    dt = np.diff(log.t_s)
+    dt_N = np.append(dt, dt[-1])
+    acc = log.imu_Nx6[:, 3:].astype(np.float64)
+    if mode == "online":
+        return estimator.online_rates(rates_Nx3, acc, dt_N)
+    return estimator.offline_rates(rates_Nx3, np.concatenate([acc, acc[-1:]]), dt_N)
 
 
 def _attitude_wxyz(t_s_N, rates_Nx3, q0_wxyz):
@@ -259,6 +292,10 @@ def correct_main(argv: list[str] | None = None) -> int:
             return np.asarray(stream.batch_rates(cfg.model, weights.params, weights.model_state, imu_Mx6), np.float64)
 
         rates = resample.corrected_at_rate(rates_of, log.t_s, log.imu_Nx6, trained_hz) if resampled else rates_of(log.imu_Nx6)
+        estimator = _estimator(args.weights, args.bias)
+        if estimator is not None:
+            rates = _remove_bias(estimator, args.bias or "online", log, rates)
+            print(f"  bias estimator ({args.bias or 'online'}): mean bias removed {np.abs(log.imu_Nx6[:, :3] - rates).mean(axis=0)} rad/s")
         change = np.abs(rates - log.imu_Nx6[:, :3]).mean()
         print(f"  done in {time.perf_counter() - start:.1f} s; mean change {change:.2e} rad/s")
         if is_bag:

@@ -86,7 +86,7 @@ def test_online_filter_converges_and_streams_its_batch_output(x64, tilting):
     for a, b in [(0, 1), (1, 250), (250, 7001), (7001, len(dt))]:  # chunk sizes 1, 249, 6751, rest
         state, out = filt.step(state, gyro[a:b], acc[a:b], dt[a:b])
         pieces.append(np.asarray(out))
-    np.testing.assert_array_equal(np.concatenate(pieces), batch)
+    np.testing.assert_allclose(np.concatenate(pieces), batch, rtol=0, atol=1e-12)  # float64 round-off
     np.testing.assert_allclose(batch[0], gyro[0])  # the prior, zero here
     estimated = gyro - batch  # b_n, the bias in use at each sample
     np.testing.assert_allclose(estimated[-1], BIAS, atol=1e-4)
