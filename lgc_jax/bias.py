@@ -39,6 +39,14 @@ GRAVITY = 9.80665  # m/s^2, only the scale of the acceleration gates
 _TILT_JACOBIAN_2x3 = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0]])
 
 
+def _pytree(cls):
+    """Registers a frozen config dataclass as a pytree: its numbers are traced (a jit compiles once for all
+    their values, which the tuning search needs), its integers (sizes) are static."""
+    fields = dataclasses.fields(cls)
+    meta = [f.name for f in fields if f.type in ("int", int)]
+    return jax.tree_util.register_dataclass(cls, data_fields=[f.name for f in fields if f.name not in meta], meta_fields=meta)
+
+
 def tilt_from_acc(acc_3: jax.Array) -> jax.Array:
     """``[3, 3]`` the smallest rotation taking the body-frame specific force ``acc_3`` to world ``+z``.
 
@@ -56,6 +64,7 @@ def tilt_from_acc(acc_3: jax.Array) -> jax.Array:
 # --- rest ---------------------------------------------------------------------------------------------------
 
 
+@_pytree
 @dataclasses.dataclass(frozen=True)
 class RestConfig:
     """A block of samples is at rest when its gyro hardly varies, its gyro mean is near the expected bias,
@@ -82,6 +91,7 @@ def rest_blocks(config: RestConfig, gyro_BxMx3: jax.Array, acc_BxMx3: jax.Array,
 # --- offline: the whole log ---------------------------------------------------------------------------------
 
 
+@_pytree
 @dataclasses.dataclass(frozen=True)
 class OfflineConfig:
     window: int = 2000  # samples per gravity residual (10 s at 200 Hz)
@@ -166,6 +176,7 @@ def _levenberg_marquardt(residuals, p0, iterations: int):
 # --- online: recursive, constant memory ---------------------------------------------------------------------
 
 
+@_pytree
 @dataclasses.dataclass(frozen=True)
 class OnlineConfig:
     """An error-state Kalman filter on ``[world tilt error (3), gyro bias (3)]`` (noise densities per axis)."""
@@ -208,7 +219,6 @@ class OnlineFilter:
 
     def __init__(self, config: OnlineConfig = OnlineConfig()):
         self.config = config
-        self._blocks = jax.jit(self._scan_blocks)
 
     def init(self, prior_3, dtype=jnp.float64) -> FilterState:
         c = self.config
@@ -223,7 +233,7 @@ class OnlineFilter:
         k = len(dt) // m
         core, biases = state.core, np.zeros((0, 3), dtype)
         if k:
-            core, biases = self._blocks(state.core, *(x[: k * m].reshape(k, m, *x.shape[1:]) for x in (gyro, acc, dt)))
+            core, biases = _scan_blocks(self.config, state.core, *(x[: k * m].reshape(k, m, *x.shape[1:]) for x in (gyro, acc, dt)))
         # The bias in use at every sample: its block's, then the newest for the samples still pending.
         per_sample = np.concatenate([np.repeat(np.asarray(biases), m, axis=0), np.tile(np.asarray(core.bias), (len(dt) - k * m, 1))])
         done = len(state.pending[2])
@@ -233,51 +243,53 @@ class OnlineFilter:
         """``[N, 3]`` corrected rates of a whole log (``acc_Nx3``: the specific force at each period's start)."""
         return self.step(self.init(prior_3, dtype), gyro_Nx3, acc_Nx3, dt_N)[1]
 
-    def _scan_blocks(self, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_KxM):
-        """``(core after the K blocks, [K, 3] the bias in use during each block)``."""
-        return jax.lax.scan(lambda c, block: (self._block(c, *block), c.bias), core, (gyro_KxMx3, acc_KxMx3, dt_KxM))
 
-    def _block(self, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> FilterCore:
-        """One block: integrate it, propagate the covariance over it, then the gravity and rest updates."""
-        c = self.config
-        dtype = s.bias.dtype
-        rot0 = jnp.where(s.started, s.rot, tilt_from_acc(acc_Mx3[0]))  # the first sample's tilt, refined by updates
-        steps = so3.exp((gyro_Mx3 - s.bias) * dt_M[:, None])  # [M, 3, 3]
-        prefix = jax.lax.associative_scan(jnp.matmul, steps)  # steps 0 .. n
-        rots = rot0 @ jnp.concatenate([jnp.eye(3, dtype=dtype)[None], prefix[:-1]])  # attitude at each sample
-        eye3, zero3 = jnp.eye(3, dtype=dtype), jnp.zeros((3, 3), dtype)
-        transition = jnp.einsum("mij,m->ij", rots, dt_M)  # d(tilt at the end) / d(bias): sum of R dt
-        f = jnp.block([[eye3, -transition], [zero3, eye3]])
-        duration = dt_M.sum()
-        q = jnp.diag(jnp.concatenate([jnp.full(3, c.gyro_noise**2 * duration), jnp.full(3, c.bias_walk**2 * duration)]))
-        cov = f @ s.cov @ f.T + q
-        rot = rot0 @ prefix[-1]
+@jax.jit
+def _scan_blocks(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_KxM):
+    """``(core after the K blocks, [K, 3] the bias in use during each block)``."""
+    return jax.lax.scan(lambda s, block: (_filter_block(c, s, *block), s.bias), core, (gyro_KxMx3, acc_KxMx3, dt_KxM))
 
-        mean_force = jnp.einsum("mij,mj->i", rots, acc_Mx3) / dt_M.shape[0]
-        mean_acc, acc_std = acc_Mx3.mean(axis=0), acc_Mx3.std(axis=0)
-        mean_gyro, gyro_std = gyro_Mx3.mean(axis=0), gyro_Mx3.std(axis=0)
-        # Gravity: the horizontal direction of the mean world specific force, noisier the further |a| is from g.
-        g_norm = jnp.linalg.norm(mean_force)
-        z_g = mean_force[:2] / g_norm
-        sigma_g = c.gravity_std * (1.0 + jnp.abs(g_norm - GRAVITY) / c.gravity_gate + acc_std.max() / c.gravity_gate)
-        h_g = jnp.concatenate([jnp.asarray(_TILT_JACOBIAN_2x3, dtype), jnp.zeros((2, 3), dtype)], axis=1)
-        dx, cov = _kalman(cov, h_g, z_g, sigma_g**2)
-        bias = s.bias + dx[3:]
-        rot = so3.exp(dx[:3]) @ rot
-        # Rest: the mean gyro measures the bias.
-        rest = (
-            (gyro_std.max() < c.rest.gyro_std) & (acc_std.max() < c.rest.acc_std)
-            & (jnp.abs(jnp.linalg.norm(mean_acc) - GRAVITY) < c.rest.acc_norm)
-            & (jnp.abs(mean_gyro - bias).max() < c.rest.bias_range)
-        )  # fmt: skip
-        h_r = jnp.concatenate([zero3, eye3], axis=1)
-        dx_r, cov_r = _kalman(cov, h_r, mean_gyro - bias, c.rest_std**2)
-        return FilterCore(
-            rot=jnp.where(rest, so3.exp(dx_r[:3]) @ rot, rot),
-            bias=jnp.where(rest, bias + dx_r[3:], bias),
-            cov=jnp.where(rest, cov_r, cov),
-            started=jnp.array(True),
-        )
+
+def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> FilterCore:
+    """One block: integrate it, propagate the covariance over it, then the gravity and rest updates."""
+    dtype = s.bias.dtype
+    rot0 = jnp.where(s.started, s.rot, tilt_from_acc(acc_Mx3[0]))  # the first sample's tilt, refined by updates
+    steps = so3.exp((gyro_Mx3 - s.bias) * dt_M[:, None])  # [M, 3, 3]
+    prefix = jax.lax.associative_scan(jnp.matmul, steps)  # steps 0 .. n
+    rots = rot0 @ jnp.concatenate([jnp.eye(3, dtype=dtype)[None], prefix[:-1]])  # attitude at each sample
+    eye3, zero3 = jnp.eye(3, dtype=dtype), jnp.zeros((3, 3), dtype)
+    transition = jnp.einsum("mij,m->ij", rots, dt_M)  # d(tilt at the end) / d(bias): sum of R dt
+    f = jnp.block([[eye3, -transition], [zero3, eye3]])
+    duration = dt_M.sum()
+    q = jnp.diag(jnp.concatenate([jnp.full(3, c.gyro_noise**2 * duration), jnp.full(3, c.bias_walk**2 * duration)]))
+    cov = f @ s.cov @ f.T + q
+    rot = rot0 @ prefix[-1]
+
+    mean_force = jnp.einsum("mij,mj->i", rots, acc_Mx3) / dt_M.shape[0]
+    mean_acc, acc_std = acc_Mx3.mean(axis=0), acc_Mx3.std(axis=0)
+    mean_gyro, gyro_std = gyro_Mx3.mean(axis=0), gyro_Mx3.std(axis=0)
+    # Gravity: the horizontal direction of the mean world specific force, noisier the further |a| is from g.
+    g_norm = jnp.linalg.norm(mean_force)
+    z_g = mean_force[:2] / g_norm
+    sigma_g = c.gravity_std * (1.0 + jnp.abs(g_norm - GRAVITY) / c.gravity_gate + acc_std.max() / c.gravity_gate)
+    h_g = jnp.concatenate([jnp.asarray(_TILT_JACOBIAN_2x3, dtype), jnp.zeros((2, 3), dtype)], axis=1)
+    dx, cov = _kalman(cov, h_g, z_g, sigma_g**2)
+    bias = s.bias + dx[3:]
+    rot = so3.exp(dx[:3]) @ rot
+    # Rest: the mean gyro measures the bias.
+    rest = (
+        (gyro_std.max() < c.rest.gyro_std) & (acc_std.max() < c.rest.acc_std)
+        & (jnp.abs(jnp.linalg.norm(mean_acc) - GRAVITY) < c.rest.acc_norm)
+        & (jnp.abs(mean_gyro - bias).max() < c.rest.bias_range)
+    )  # fmt: skip
+    h_r = jnp.concatenate([zero3, eye3], axis=1)
+    dx_r, cov_r = _kalman(cov, h_r, mean_gyro - bias, c.rest_std**2)
+    return FilterCore(
+        rot=jnp.where(rest, so3.exp(dx_r[:3]) @ rot, rot),
+        bias=jnp.where(rest, bias + dx_r[3:], bias),
+        cov=jnp.where(rest, cov_r, cov),
+        started=jnp.array(True),
+    )
 
 
 def _kalman(cov_6x6, h_Kx6, innovation_K, noise_var):
@@ -331,7 +343,7 @@ class BiasEstimator:
     def online_rates(self, rates_Nx3, acc_Nx3, dt_N) -> np.ndarray:
         """``[N, 3]`` float64: ``rates - b_n``, the bias filtered from the past alone."""
         with jax.enable_x64(True):
-            return np.asarray(_online_filter(self.online).rates(rates_Nx3, acc_Nx3, dt_N, jnp.asarray(self.prior)))
+            return np.asarray(OnlineFilter(self.online).rates(rates_Nx3, acc_Nx3, dt_N, jnp.asarray(self.prior)))
 
     def offline_rates(self, rates_Nx3, acc_Np1x3, dt_N) -> np.ndarray:
         """``[N, 3]`` float64: ``rates - b``, one constant from the whole log."""
@@ -340,12 +352,4 @@ class BiasEstimator:
             return np.asarray(args[0] - _offline_jit(self.offline, *args)[0])
 
 
-_offline_jit = jax.jit(offline_bias, static_argnums=0)
-_filters: dict[OnlineConfig, OnlineFilter] = {}
-
-
-def _online_filter(config: OnlineConfig) -> OnlineFilter:
-    """One filter (one compiled scan per input length) per configuration."""
-    if config not in _filters:
-        _filters[config] = OnlineFilter(config)
-    return _filters[config]
+_offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile per input length

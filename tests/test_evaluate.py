@@ -122,13 +122,19 @@ def test_flatten_round_trip():
         pretrained.flatten({"a/b": np.ones(1)})
 
 
-def assert_reproduces_recorded_aoe(shipped: pretrained.Pretrained, data_dir):
-    """The issue's check of shipped weights: evaluated again, they give the AOE recorded at export (0.01 deg)."""
+def assert_reproduces_recorded_aoe(shipped: pretrained.Pretrained, data_dir, estimator=None):
+    """The issue's check of shipped weights: evaluated again, they give the AOE recorded at export (0.01 deg),
+    alone and, where they carry a bias estimator, followed by it online and offline."""
     seqs = data.load_sequences(shipped.info["dataset"], list(shipped.info["aoe_deg"]), data_dir)
-    results = evaluate.evaluate({"lgc_net": evaluate.network(shipped.config.model, shipped.weights)}, seqs)
-    for r in results:
-        recorded = shipped.info["aoe_deg"][r.window.name]
-        assert r.estimates["lgc_net"].metrics["aoe_deg"] == pytest.approx(recorded, abs=0.01), r.window.name
+    net = evaluate.network(shipped.config.model, shipped.weights)
+    methods, recorded = {"lgc_net": net}, {"lgc_net": shipped.info["aoe_deg"]}
+    if estimator is not None:
+        methods |= {"online": evaluate.with_online_bias(net, estimator), "offline": evaluate.with_offline_bias(net, estimator)}
+        recorded |= {form: shipped.info[f"aoe_deg_{form}"] for form in ("online", "offline")}
+    for r in evaluate.evaluate(methods, seqs):
+        for name in methods:
+            got = r.estimates[name].metrics["aoe_deg"]
+            assert got == pytest.approx(recorded[name][r.window.name], abs=0.01), (name, r.window.name)
 
 
 def test_export_and_load_round_trip(fake_run, tmp_path, data_dir):
@@ -152,11 +158,42 @@ def test_export_and_load_round_trip(fake_run, tmp_path, data_dir):
         pretrained.load("tumvi", root=tmp_path)
 
 
-@pytest.mark.parametrize("name", ["euroc", "tumvi"])
+@pytest.mark.parametrize("name", ["euroc", "tumvi", "euroc-faithful", "tumvi-faithful"])
 def test_shipped_weights_reproduce_their_recorded_aoe(data_dir, name):
-    if name not in pretrained.available():
-        pytest.skip(f"no weights {name!r} shipped in {pretrained.WEIGHTS_ROOT} yet")
-    assert_reproduces_recorded_aoe(pretrained.load(name), data_dir)
+    assert name in pretrained.available(), f"no weights {name!r} shipped in {pretrained.WEIGHTS_ROOT}"
+    estimator = pretrained.load_estimator(name)
+    assert (estimator is not None) == ("faithful" not in name)  # the best recipe ships with its estimator
+    assert_reproduces_recorded_aoe(pretrained.load(name), data_dir, estimator)
+
+
+def test_bias_rows_on_a_real_sequence(fake_run, tmp_path, data_dir):
+    """Every input followed by the estimator, online and offline, and the oracle, as named rows with their mode;
+    on MH_04 the estimator takes the raw gyro from 130 deg to a few, and the oracle is lower still."""
+    cfg, weights = runs.load_best_weights(fake_run)
+    with jax.enable_x64(True):
+        table = evaluate.evaluate_to_dir(tmp_path, "euroc", {"lgc_net": (cfg.model, weights)}, {"lgc_net": "random"},
+                                         [CLI_SEQUENCE], data_dir, priors={"lgc_net": (0.0, 0.0, 0.0)})  # fmt: skip
+    rows = [m for m in table if m != "paper"]
+    assert rows == ["raw", "static_bias", "lgc_net", "raw+online", "raw+offline", "lgc_net+online", "lgc_net+offline", "oracle_bias"]
+    assert [evaluate.mode(m) for m in rows] == ["online", "offline", "online", "online", "offline", "online", "offline", "bound"]
+    aoe = {m: table[m][CLI_SEQUENCE]["aoe_deg"] for m in rows}
+    assert aoe["raw"] > 100 and aoe["raw+online"] < 10 and aoe["raw+offline"] < 10
+    assert aoe["oracle_bias"] < min(aoe["raw+online"], aoe["raw+offline"])
+    md = (tmp_path / "results.md").read_text()
+    assert "| `raw+offline` | offline |" in md and "| `oracle_bias` | bound |" in md
+
+
+def test_an_ensemble_of_one_is_that_model(fake_run, data_dir):
+    """Evaluated on the same samples (the network method sees all but the last of a sequence)."""
+    from lgc_jax import ensemble
+
+    seq = data.load_sequences("euroc", [CLI_SEQUENCE], data_dir)[0].slice(0, 3000)
+    cfg, weights = runs.load_best_weights(fake_run)
+    one = ensemble.load([fake_run])
+    single = np.asarray(evaluate.network(cfg.model, weights)(seq), np.float64)
+    np.testing.assert_allclose(ensemble.rates(one, seq.imu[:-1]), single, rtol=0, atol=0)
+    two = ensemble.load([fake_run, fake_run])
+    np.testing.assert_allclose(ensemble.rates(two, seq.imu[:-1]), single, rtol=0, atol=1e-7)  # the mean of equals
 
 
 def test_cli_reports_missing_shipped_weights(tmp_path):
