@@ -1,6 +1,8 @@
 """Inference speed: correcting a whole 30,000-sample sequence with the jit-compiled model (eval mode).
 
 Run: ``python -m benchmarks.bench_inference [--json PATH] [--allocator A] [--variant causal] [--profile N]``.
+Also times what ``lgc-jax correct --weights euroc`` runs by default, the network followed by its online
+bias filter (``lgc_jax.bias``, float64), and prints its ratio to the network alone (issue #12: at most 3).
 
 Prints the compile time, the median time of a compiled call, the number of parameters, the achieved
 GFLOP/s of the convolutions (``model.forward_flops``) beside a large matrix product's GFLOP/s measured
@@ -62,7 +64,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from benchmarks import common
-from lgc_jax import model
+from lgc_jax import model, tuning
 
 
 
@@ -80,6 +82,15 @@ def main() -> None:
     correct = jax.jit(lambda params, state, imu: model.apply(cfg, params, state, imu, train=False)[0])
     compile_s = common.time_compile(lambda: correct(params, state, imu_1xTx6))
     stats = common.time_call(lambda: correct(params, state, imu_1xTx6), repeats=args.repeats)
+    estimator = tuning.load_estimator("euroc")
+    acc = np.asarray(imu_1xTx6[0, :, 3:], np.float64)
+    dt = np.full(args.length, 1 / 200.0)
+
+    def shipped():  # the network, then the filter on its output (as lgc-jax correct: --bias online)
+        return estimator.online_rates(np.asarray(correct(params, state, imu_1xTx6)[0], np.float64), acc, dt)
+
+    common.time_compile(shipped)
+    with_filter = common.time_call(shipped, repeats=args.repeats)
     temp_bytes = correct.lower(params, state, imu_1xTx6).compile().memory_analysis().temp_size_in_bytes
     flops = model.forward_flops(cfg, 1, args.length)
 
@@ -93,6 +104,8 @@ def main() -> None:
             "inference_max_s": stats["max_s"],
             "runs": stats["runs"],
             "compile_s": compile_s,
+            "with_online_bias_s": with_filter["median_s"],
+            "with_online_bias_ratio": with_filter["median_s"] / stats["median_s"],
             "gflop": flops / 1e9,
             "achieved_gflops": flops / stats["median_s"] / 1e9,
             "matmul_gflops": common.matmul_gflops(),

@@ -190,3 +190,50 @@ def rows_table(result: dict) -> list[str]:
     for name, cells in sorted(entries, key=lambda e: order.index(evaluate.mode(e[0]))):
         lines.append(f"| `{name}` | {evaluate.mode(name)} | " + " | ".join(cells[q] for q in seqs) + " |")
     return lines
+
+
+# --- the ablation table across recipes (issue #12) -------------------------------------------------------------
+
+
+def ablation_markdown(
+    dataset: str, reports: typing.Sequence[Path], results: typing.Sequence[tuple[Path, str, typing.Sequence[str]]] = ()
+) -> str:
+    """One table of every row of the ``reproduce.json`` files ``reports`` (learned rows: mean +- std over their
+    seeds) and of the named methods of ``results.json`` files (``(path, label, methods)``, from
+    ``experiments.evaluate``), grouped by mode, with the validation figure that chose each learned model,
+    beside the paper's columns."""
+    entries = []  # (mode, name, {seq: cell}, note)
+    seqs: list[str] = []
+    for path in reports:
+        rep = json.loads(Path(path).read_text())
+        seqs = seqs or list(rep["lgc_net"])
+        recipe = rep.get("recipe", "faithful")
+        key = VALIDATION_KEY[rep.get("select_on", "loss")]
+        chose = "; ".join(f"{b[key]:.4g} @ {b['epoch']}" for b in rep["best_epochs"])
+        for row, stats in rep.get("rows", {"lgc_net": rep["lgc_net"]}).items():
+            cells = {q: f"{stats[q]['mean']:.2f} +- {stats[q]['std']:.2f}" for q in seqs}
+            entries.append((evaluate.mode(row), f"{recipe}: {row}", cells, f"{len(rep['seeds'])} seeds x {rep['epochs']} epochs; {key}: {chose}"))
+        for m, aoe in rep.get("single", {}).items():
+            if m in ("raw", "static_bias") and recipe != "faithful":
+                continue  # the same in every report: once, from the faithful one
+            name = m if not (m.startswith("ensemble") or m.startswith("seed")) else f"{recipe}: {m}"
+            note = f"mean correction of the {len(rep['seeds'])} seeds" if m.startswith("ensemble") else ""
+            entries.append((evaluate.mode(m), name, {q: _cell(aoe.get(q)) for q in seqs}, note))
+    for path, label, methods in results:
+        table = json.loads(Path(path).read_text())
+        for m in methods:
+            cells = {q: _cell(table[m][q]["aoe_deg"]) for q in seqs}
+            entries.append((evaluate.mode(m), f"{label}: {m}", cells, "one model" if "lgc_net" in m else "gains chosen on the training sequences"))
+    paper = evaluate.PAPER_AOE_DEG[dataset]
+    order = ("online", "offline", "bound")
+    lines = [f"# Ablation on {dataset}: AOE (deg) on the test sequences", "",
+             "Learned rows: mean +- sample std over seeds, each seed's weights chosen on validation (the tails of the "
+             "training sequences) by the figure in the last column. Test sequences chose nothing.", "",
+             "| mode | method | " + " | ".join(seqs) + " | how chosen |", "|" + " --- |" * (len(seqs) + 3)]
+    for mode_, name, cells, note in sorted(entries, key=lambda e: order.index(e[0])):
+        lines.append(f"| {mode_} | `{name}` | " + " | ".join(cells[q] for q in seqs) + f" | {note} |")
+    for column in ("LGC-Net", "DIG", "Open-VINS"):
+        lines.append(f"| paper | {column} | " + " | ".join(_cell(paper[column].get(q)) for q in seqs) + " | published |")
+    lines += ["", "Modes: online = causal, at most the faithful model's 11 samples of delay; offline = the whole log; "
+              "bound = uses the test ground truth (not a method).", ""]
+    return "\n".join(lines)
