@@ -42,16 +42,18 @@ def parser(prog: str = "python -m experiments.evaluate") -> argparse.ArgumentPar
     )  # fmt: skip
     p.add_argument(
         "--export", metavar="NAME", default=None,
-        help="with --run: ship its weights as lgc_jax/weights/NAME, recording the AOE of the evaluated sequences",
+        help="ship the evaluated weights (--run, or shipped --weights again) as lgc_jax/weights/NAME, with their bias "
+        "estimator, recording the AOE of the evaluated sequences",
     )  # fmt: skip
+    p.add_argument("--selection", default=None, help="with --export: how the weights were chosen, for info.json")
     return p
 
 
 def main(argv: list[str] | None = None, prog: str = "python -m experiments.evaluate") -> int:
     """The command line (``prog``: the name its help and usage errors give, ``lgc-jax evaluate`` from the CLI)."""
     args = parser(prog).parse_args(argv)
-    if args.export and not args.run:
-        parser(prog).error("--export needs --run")
+    if args.export and args.weights and not args.bias:
+        parser(prog).error("--export of shipped weights needs --bias (it ships them again with their estimator)")
     from lgc_jax import runtime
 
     runtime.tune_malloc()  # before JAX allocates: see its docstring
@@ -93,8 +95,12 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
             if args.bias:
                 estimator = dataclasses.replace(tuning.load_estimator(dataset), prior=priors["lgc_net"])
                 with_bias = {form: aoe[f"lgc_net+{form}"] for form in ("online", "offline")}
-            folder = pretrained.export(args.run, args.export, aoe["lgc_net"], estimator=estimator,
-                                       aoe_with_bias=with_bias, recipe=args.recipe)
+            if args.run:
+                folder = pretrained.export(args.run, args.export, aoe["lgc_net"], estimator=estimator,
+                                           aoe_with_bias=with_bias, recipe=args.recipe, selection=args.selection)
+            else:
+                note = args.selection or f"the shipped {args.weights!r} with its bias estimator"
+                folder = pretrained.reship(args.weights, args.export, estimator, aoe["lgc_net"], with_bias, note)
             print(f"exported to {folder}")
     except (ConfigError, DataError, DataNotFoundError, FileNotFoundError, ValueError) as e:
         print(f"error: {e}", file=sys.stderr)

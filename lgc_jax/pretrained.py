@@ -107,9 +107,29 @@ def load(name: str, root: str | Path = WEIGHTS_ROOT) -> Pretrained:
     return Pretrained(cfg, Weights(tree["params"], tree["model_state"]), info)
 
 
+def reship(source: str, name: str, estimator, aoe_deg: Mapping[str, float],
+           aoe_with_bias: Mapping[str, Mapping[str, float]], note: str, root: str | Path = WEIGHTS_ROOT) -> Path:
+    """Ships the shipped weights ``source`` again as ``root/name`` with a bias estimator (``bias.yaml``) and
+    the AOE measured now, alone and followed by it; ``note`` says why in info.json. Returns the folder."""
+    from lgc_jax import tuning
+
+    src, folder = Path(root) / source, Path(root) / name
+    folder.mkdir(parents=True, exist_ok=True)
+    for file in (WEIGHTS, CONFIG):
+        (folder / file).write_bytes((src / file).read_bytes())
+    info = json.loads((src / INFO).read_text()) | {"name": name, "shipped_from": source, "selection": note}
+    info["aoe_deg"] = {k: float(v) for k, v in aoe_deg.items()}
+    for form, aoe in aoe_with_bias.items():
+        info[f"aoe_deg_{form}"] = {k: float(v) for k, v in aoe.items()}
+    tuning.write_estimator(estimator, folder / BIAS, f"The bias estimator that follows the weights {name!r}.")
+    (folder / INFO).write_text(json.dumps(info, indent=1))
+    return folder
+
+
 def export(
     run_dir: str | Path, name: str, aoe_deg: Mapping[str, float], root: str | Path = WEIGHTS_ROOT,
     estimator=None, aoe_with_bias: Mapping[str, Mapping[str, float]] | None = None, recipe: str = "faithful",
+    selection: str | None = None,
 ) -> Path:
     """Writes the best weights of ``run_dir`` as ``root/name`` with how they were trained and ``aoe_deg``
     (sequence -> AOE, the evaluation of these weights); with ``estimator`` also ``bias.yaml`` and
@@ -142,6 +162,7 @@ def export(
         "normalisation": {"mean": [float(x) for x in mean], "std": [float(x) for x in std]},
         "recipe": recipe,
         "select_on": cfg.train.select_on,
+        "selection": selection or "the run's best validation weights",
         "aoe_deg": {k: float(v) for k, v in aoe_deg.items()},
     }
     for form, aoe in (aoe_with_bias or {}).items():

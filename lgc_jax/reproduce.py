@@ -213,7 +213,7 @@ def ablation_markdown(
         for row, stats in rep.get("rows", {"lgc_net": rep["lgc_net"]}).items():
             cells = {q: f"{stats[q]['mean']:.2f} +- {stats[q]['std']:.2f}" for q in seqs}
             entries.append((evaluate.mode(row), f"{recipe}: {row}", cells, f"{len(rep['seeds'])} seeds x {rep['epochs']} epochs; {key}: {chose}"))
-        for m, aoe in rep.get("single", {}).items():
+        for m, aoe in rep.get("single", rep["baselines"]).items():
             if m in ("raw", "static_bias") and recipe != "faithful":
                 continue  # the same in every report: once, from the faithful one
             name = m if not (m.startswith("ensemble") or m.startswith("seed")) else f"{recipe}: {m}"
@@ -237,3 +237,28 @@ def ablation_markdown(
     lines += ["", "Modes: online = causal, at most the faithful model's 11 samples of delay; offline = the whole log; "
               "bound = uses the test ground truth (not a method).", ""]
     return "\n".join(lines)
+
+
+def selection_markdown(dataset: str, candidates: typing.Sequence[str], data_dir=None) -> str:
+    """Validation AOE (deg, mean over the tails of the training sequences) of each candidate alone and followed
+    by its bias estimator, online and offline; the raw gyro's rows for reference. Uses no test data."""
+    from lgc_jax import ensemble, tuning
+
+    train_seqs = data.load_sequences(dataset, "train", data_dir)
+    start = ExperimentConfig().data.val_start
+    tails = [evaluate.evaluation_window(s.slice(start, s.n)) for s in train_seqs]
+    windows = [evaluate.evaluation_window(s) for s in train_seqs]
+    base = tuning.load_estimator(dataset)
+    inputs = {"raw": (evaluate.raw_gyro, base)}
+    for spec in candidates:
+        ens = ensemble.load([spec])
+        rates_of = evaluate.network(ens.config, ens.members[0])
+        inputs[str(spec)] = (rates_of, dataclasses.replace(base, prior=tuning.training_prior(rates_of, windows)))
+    lines = [f"# Choosing the shipped `{dataset}` model on validation", "",
+             f"AOE (deg), mean over the validation tails (samples {start} on) of {', '.join(s.name for s in train_seqs)}.", "",
+             "| input | alone | + online | + offline |", "| --- | --- | --- | --- |"]
+    for name, (rates_of, est) in inputs.items():
+        cells = [tuning.mean_aoe(tails, [method(t) for t in tails]) for method in (
+            rates_of, evaluate.with_online_bias(rates_of, est), evaluate.with_offline_bias(rates_of, est))]
+        lines.append(f"| `{name}` | " + " | ".join(f"{c:.2f}" for c in cells) + " |")
+    return "\n".join(lines + [""])

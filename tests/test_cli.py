@@ -297,3 +297,29 @@ def test_import_is_cheap_and_the_api_resolves():
     assert lgc_jax.block_increments.__doc__ and "jax" in sys.modules
     with pytest.raises(AttributeError):
         lgc_jax.not_a_name  # noqa: B018
+
+
+def test_shipped_weights_apply_their_bias_estimator(capsys, seq, asl_dir, tmp_path):
+    """--weights euroc: the network, then its online filter (the default) or its offline fit, against the library
+    called directly on the uncorrected output; --bias none leaves the network's rates."""
+    from lgc_jax import pretrained
+
+    imu_csv = asl_dir / "mav0" / "imu0" / "data.csv"
+    outputs = {}
+    for mode in ("none", "online", "offline"):
+        rc, out, err = correct(capsys, imu_csv, "--weights", "euroc", "--bias", mode, "--out", tmp_path / f"{mode}.csv")
+        assert rc == 0, err
+        outputs[mode] = read_output(tmp_path / f"{mode}.csv")[2]
+    rc, _, _ = correct(capsys, imu_csv, "--weights", "euroc", "--out", tmp_path / "default.csv")
+    np.testing.assert_array_equal(read_output(tmp_path / "default.csv")[2], outputs["online"])
+    estimator = pretrained.load_estimator("euroc")
+    dt = np.diff(seq.t)
+    dt = np.append(dt, dt[-1])
+    acc = seq.acc.astype(np.float64)
+    online = estimator.online_rates(outputs["none"], acc, dt)
+    offline = estimator.offline_rates(outputs["none"], np.concatenate([acc, acc[-1:]]), dt)
+    np.testing.assert_allclose(outputs["online"], online, rtol=0, atol=1e-8)  # the CSV's 9 digits
+    np.testing.assert_allclose(outputs["offline"], offline, rtol=0, atol=1e-8)
+    assert np.abs(outputs["online"] - outputs["none"]).max() > 1e-5  # the filter moved the bias
+    rc, _, err = correct(capsys, imu_csv, "--weights", "euroc-faithful", "--bias", "online", "--out", tmp_path / "x.csv")
+    assert rc == 2 and "carry no bias estimator" in err and not (tmp_path / "x.csv").exists()

@@ -1,0 +1,33 @@
+# The bias estimator that follows the weights 'tumvi'.
+prior:
+- -5.395964105815742e-05
+- 0.00021248178976871154
+- -0.0001278366122118246
+online:
+  block: 200
+  gyro_noise: 0.002
+  bias_walk: 2.0e-05
+  prior_std: 0.001
+  tilt_std: 0.05
+  gravity_std: 0.1
+  gravity_gate: 0.3
+  rest_std: 0.002
+  rest:
+    block: 100
+    gyro_std: 0.02
+    acc_std: 0.3
+    acc_norm: 0.1
+    bias_range: 0.005
+offline:
+  window: 2000
+  gravity_std: 0.03
+  rest_std: 0.002
+  prior_std: 0.002
+  iterations: 15
+  tilt_samples: 200
+  rest:
+    block: 100
+    gyro_std: 0.02
+    acc_std: 0.3
+    acc_norm: 0.1
+    bias_range: 0.005
