@@ -24,6 +24,9 @@ def main(argv: list[str] | None = None) -> int:
         (root / f"{ds}-faithful-bias" / "results.json", "faithful (shipped)", ["lgc_net+online", "lgc_net+offline"]),
         (root / "baselines" / ds / "results.json", "classical", ["fusion_offset", "mahony_bias"]),
     ]
+    # One-seed screens of a single switch: reports/<dataset>-beyond-<change>-seed<k>/ (experiments.evaluate --run).
+    singles += [(path, f"1-seed screen {path.parent.name}", ["lgc_net+online", "lgc_net+offline"])
+                for path in sorted(root.glob(f"{ds}-beyond-*-seed*/results.json"))]
     results = [entry for entry in singles if entry[0].exists()]
     out = root / f"{ds}-ablation.md"
     out.write_text(reproduce.ablation_markdown(ds, reports, results))

@@ -69,6 +69,11 @@ def train_parser(dataset: str | None) -> argparse.ArgumentParser:
         help="faithful: the paper's settings (experiments/configs/<dataset>.yaml); beyond: the recipe trained to be "
         "followed by the bias estimator (<dataset>_beyond.yaml, issue #12); ignored with --config",
     )  # fmt: skip
+    p.add_argument(
+        "--set", action="append", default=[], metavar="SECTION.KEY=VALUE", dest="settings",
+        help="override one config value (YAML syntax), e.g. --set loss.debias=false --set loss.long_horizons=[]; "
+        "repeatable: how one switch of a recipe is measured",
+    )  # fmt: skip
     p.add_argument("--devices", type=int, default=1, help="CPU devices of each process to shard the windows over (default: 1)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its latest checkpoint")
     multi = p.add_argument_group(
@@ -114,6 +119,8 @@ def train_main(dataset: str | None, argv: list[str] | None = None) -> int:
     if args.seed is not None:
         overrides["train"]["seed"] = args.seed
     try:
+        for setting in args.settings:
+            overrides = config_lib.merge(overrides, config_lib.parse_setting(setting))
         config_path = args.config or recipe_config(dataset or args.dataset, args.recipe)
         cfg = config_lib.load(config_lib.ExperimentConfig, config_path, overrides)
         variant = "" if cfg.model.variant == "faithful" else f"-{cfg.model.variant}"

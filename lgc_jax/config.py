@@ -94,15 +94,30 @@ def load(cls, path: str | Path, overrides: dict | None = None):
         raise FileNotFoundError(f"config file not found: {path}") from None
     except yaml.YAMLError as e:
         raise ConfigError(f"{path}: not valid YAML: {e}") from None
-    data = _merge(data, overrides or {})
+    data = merge(data, overrides or {})
     return from_dict(cls, data, where=str(path))
 
 
-def _merge(base: dict, overrides: dict) -> dict:
+def parse_setting(text: str) -> dict:
+    """``"section.key=value"`` (value in YAML syntax) -> ``{"section": {"key": value}}``; ConfigError otherwise."""
+    path, sep, value = text.partition("=")
+    keys = path.strip().split(".")
+    if not sep or not all(keys):
+        raise ConfigError(f"--set {text!r}: expected SECTION.KEY=VALUE")
+    try:
+        parsed = yaml.safe_load(value)
+    except yaml.YAMLError as e:
+        raise ConfigError(f"--set {text!r}: the value is not YAML: {e}") from None
+    for key in reversed(keys):
+        parsed = {key: parsed}
+    return parsed
+
+
+def merge(base: dict, overrides: dict) -> dict:
     merged = dict(base)
     for key, value in overrides.items():
         if isinstance(value, dict) and isinstance(merged.get(key), dict):
-            merged[key] = _merge(merged[key], value)
+            merged[key] = merge(merged[key], value)
         else:
             merged[key] = value
     return merged

@@ -51,3 +51,16 @@ def test_bad_configs_name_the_field(tmp_path, text, message):
 def test_missing_file(tmp_path):
     with pytest.raises(FileNotFoundError, match="nope.yaml"):
         config.load(config.ExperimentConfig, tmp_path / "nope.yaml")
+
+
+def test_set_overrides_one_value_and_names_a_bad_one(tmp_path):
+    from lgc_jax import cli
+
+    assert config.parse_setting("loss.long_horizons=[256, 1024]") == {"loss": {"long_horizons": [256, 1024]}}
+    merged = config.merge({"loss": {"debias": True, "block": 16}}, config.parse_setting("loss.debias=false"))
+    assert merged == {"loss": {"debias": False, "block": 16}}
+    with pytest.raises(config.ConfigError, match="SECTION.KEY=VALUE"):
+        config.parse_setting("debias")
+    # Through the command line: an unknown key is refused before anything is trained.
+    assert cli.main(["train", "euroc", "--recipe", "beyond", "--set", "loss.debiass=false", "--out", str(tmp_path / "r")]) == 2
+    assert not (tmp_path / "r").exists()
