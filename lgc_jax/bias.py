@@ -185,7 +185,7 @@ class OnlineConfig:
     gyro_noise: float = 2e-3  # rad/s/sqrt(Hz): white rate noise, its variance grows the tilt's by gyro_noise^2 dt
     bias_walk: float = 2e-5  # rad/s / sqrt(s): random walk of the bias
     prior_std: float = 2e-3  # rad/s: initial bias uncertainty per axis
-    tilt_std: float = 0.05  # rad: initial tilt uncertainty (from the first block's accelerometer)
+    tilt_std: float = 0.05  # rad: initial tilt uncertainty (the first sample's accelerometer gives the tilt)
     gravity_std: float = 0.05  # rad: spread of one block's mean specific-force direction in calm motion
     gravity_gate: float = 1.0  # m/s^2: the gravity noise grows with | |mean acc| - g | / gravity_gate
     rest_std: float = 2e-3  # rad/s: spread of one block's mean gyro at rest
@@ -266,8 +266,7 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> Fi
     rot = rot0 @ prefix[-1]
 
     mean_force = jnp.einsum("mij,mj->i", rots, acc_Mx3) / dt_M.shape[0]
-    mean_acc, acc_std = acc_Mx3.mean(axis=0), acc_Mx3.std(axis=0)
-    mean_gyro, gyro_std = gyro_Mx3.mean(axis=0), gyro_Mx3.std(axis=0)
+    acc_std = acc_Mx3.std(axis=0)
     # Gravity: the horizontal direction of the mean world specific force, noisier the further |a| is from g.
     g_norm = jnp.linalg.norm(mean_force)
     z_g = mean_force[:2] / g_norm
@@ -277,13 +276,9 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> Fi
     bias = s.bias + dx[3:]
     rot = so3.exp(dx[:3]) @ rot
     # Rest: the mean gyro measures the bias.
-    rest = (
-        (gyro_std.max() < c.rest.gyro_std) & (acc_std.max() < c.rest.acc_std)
-        & (jnp.abs(jnp.linalg.norm(mean_acc) - GRAVITY) < c.rest.acc_norm)
-        & (jnp.abs(mean_gyro - bias).max() < c.rest.bias_range)
-    )  # fmt: skip
+    rest = rest_blocks(c.rest, gyro_Mx3[None], acc_Mx3[None], bias)[0]
     h_r = jnp.concatenate([zero3, eye3], axis=1)
-    dx_r, cov_r = _kalman(cov, h_r, mean_gyro - bias, c.rest_std**2)
+    dx_r, cov_r = _kalman(cov, h_r, gyro_Mx3.mean(axis=0) - bias, c.rest_std**2)
     return FilterCore(
         rot=jnp.where(rest, so3.exp(dx_r[:3]) @ rot, rot),
         bias=jnp.where(rest, bias + dx_r[3:], bias),

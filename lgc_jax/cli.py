@@ -155,8 +155,9 @@ def correct_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("input", type=Path, metavar="INPUT", help="the IMU log")
     p.add_argument(
-        "--weights", required=True, metavar="euroc|tumvi|RUN_DIR",
-        help="the shipped weights of a dataset, or a training run directory (its best weights)",
+        "--weights", required=True, metavar="NAME|RUN_DIR",
+        help="shipped weights: euroc, tumvi (each with its bias estimator), euroc-faithful, tumvi-faithful (the "
+        "paper's recipe); or a training run directory (its best weights)",
     )  # fmt: skip
     p.add_argument(
         "--out", type=Path, required=True,
