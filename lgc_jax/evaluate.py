@@ -149,18 +149,39 @@ def ensemble(methods: typing.Sequence[Method]) -> Method:
     return rates
 
 
+def fitted_bias(seq: Sequence, rates_Nx3) -> np.ndarray:
+    """``[3]`` the constant that, removed from ``rates_Nx3``, best fits ``seq``'s own ground truth
+    (``bias.best_constant_bias``): the prior from training sequences, the bound on test ones."""
+    ref = reference(seq)
+    with jax.enable_x64(True):
+        args = jnp.asarray(rates_Nx3, jnp.float64), jnp.asarray(np.diff(seq.t)), jnp.asarray(ref.rots), ref.valid
+        return np.asarray(_best_bias(*args))
+
+
+_best_bias = jax.jit(bias.best_constant_bias)
+
+
 def oracle_constant_bias(seq: Sequence) -> np.ndarray:
     """``[N, 3]`` the raw gyro less the best constant bias *fitted to this sequence's own ground truth*.
 
     Not a method (it uses the test ground truth): the bound any constant-bias estimator can reach.
     """
-    ref = reference(seq)
-    with jax.enable_x64(True):
-        b = _best_bias(jnp.asarray(seq.gyro[:-1], jnp.float64), jnp.asarray(np.diff(seq.t)), jnp.asarray(ref.rots), ref.valid)
-    return seq.gyro[:-1].astype(np.float64) - np.asarray(b)
+    gyro = raw_gyro(seq)
+    return gyro - fitted_bias(seq, gyro)
 
 
-_best_bias = jax.jit(bias.best_constant_bias)
+def bias_rows(inputs: Mapping[str, tuple[Method, bias.BiasEstimator]]) -> tuple[dict[str, Method], dict[str, str]]:
+    """``(methods, sources)``: ``<name>+online`` and ``<name>+offline`` of every input (its method followed by
+    its estimator), and the ``oracle_bias`` bound."""
+    methods, sources = {}, {}
+    for name, (method, estimator) in inputs.items():
+        methods[f"{name}+online"] = with_online_bias(method, estimator)
+        methods[f"{name}+offline"] = with_offline_bias(method, estimator)
+        sources[f"{name}+online"] = f"`{name}` followed by the causal bias filter (lgc_jax.bias.OnlineFilter)"
+        sources[f"{name}+offline"] = f"`{name}` less one constant bias fitted on the whole sequence (offline)"
+    methods["oracle_bias"] = oracle_constant_bias
+    sources["oracle_bias"] = "not a method: the raw gyro less the best constant fitted to the test ground truth"
+    return methods, sources
 
 BASELINES: dict[str, Method] = {"raw": raw_gyro, "static_bias": static_bias}
 BASELINE_SOURCES = {
@@ -420,16 +441,11 @@ def evaluate_to_dir(
     sources = BASELINE_SOURCES | {n: s for n, (_, s) in extra.items()} | dict(sources)
     if with_bias:
         base = tuning.load_estimator(dataset)
-        estimators = {"raw": base} | {
-            name: dataclasses.replace(base, prior=prior) for name, prior in model_priors(models, dataset, data_dir, priors).items()
-        }
-        for name, estimator in estimators.items():
-            methods[f"{name}+online"] = with_online_bias(methods[name], estimator)
-            methods[f"{name}+offline"] = with_offline_bias(methods[name], estimator)
-            sources[f"{name}+online"] = f"`{name}` followed by the causal bias filter (lgc_jax.bias.OnlineFilter)"
-            sources[f"{name}+offline"] = f"`{name}` less one constant bias fitted on the whole sequence (offline)"
-        methods["oracle_bias"] = oracle_constant_bias
-        sources["oracle_bias"] = "not a method: the raw gyro less the best constant fitted to the test ground truth"
+        priors = model_priors(models, dataset, data_dir, priors)
+        inputs_with = {"raw": (raw_gyro, base)}
+        inputs_with |= {name: (inputs[name], dataclasses.replace(base, prior=prior)) for name, prior in priors.items()}
+        rows, row_sources = bias_rows(inputs_with)
+        methods, sources = methods | rows, sources | row_sources
     results = evaluate(methods, seqs)
     return write_report(results, out_dir, dataset, sources)
 

@@ -133,11 +133,7 @@ def bias_methods(nets: dict, dataset: str, data_dir=None) -> dict:
     inputs = {"raw": (evaluate.raw_gyro, base)}
     for name, rates_of in nets.items():
         inputs[name] = (rates_of, dataclasses.replace(base, prior=tuning.training_prior(rates_of, windows)))
-    methods = {"oracle_bias": evaluate.oracle_constant_bias}
-    for name, (rates_of, estimator) in inputs.items():
-        methods[f"{name}+online"] = evaluate.with_online_bias(rates_of, estimator)
-        methods[f"{name}+offline"] = evaluate.with_offline_bias(rates_of, estimator)
-    return methods
+    return evaluate.bias_rows(inputs)[0]
 
 
 VALIDATION_KEY = {"loss": "val_loss", "aoe": "val_aoe", "aoe_debiased": "val_aoe_debiased"}

@@ -13,8 +13,6 @@ import dataclasses
 import typing
 from pathlib import Path
 
-import jax
-import jax.numpy as jnp
 import numpy as np
 import yaml
 
@@ -49,17 +47,9 @@ OFFLINE_SPACE = {
 
 
 def training_prior(rates_of: RatesOf, windows: typing.Sequence[Sequence]) -> tuple[float, float, float]:
-    """Mean over ``windows`` of ``bias.best_constant_bias`` of the input (fits to their ground truth)."""
-    fits = []
-    with jax.enable_x64(True):
-        for w in windows:
-            ref = evaluate.reference(w)
-            rates = jnp.asarray(rates_of(w), jnp.float64)
-            fits.append(np.asarray(_best_jit(rates, jnp.asarray(np.diff(w.t)), jnp.asarray(ref.rots), ref.valid)))
+    """Mean over ``windows`` of ``evaluate.fitted_bias`` of the input (fits to their ground truth)."""
+    fits = [evaluate.fitted_bias(w, rates_of(w)) for w in windows]
     return tuple(float(x) for x in np.mean(fits, axis=0))
-
-
-_best_jit = jax.jit(bias.best_constant_bias)
 
 
 def _replace(config, name: str, value):
