@@ -19,14 +19,13 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import reproduce
 
     root, ds = args.reports, args.dataset
+    # The faithful recipe, the beyond recipe, then the beyond recipe with one switch changed (reproduce --change).
     reports = [path for path in (root / ds / "reproduce.json", root / f"{ds}-beyond" / "reproduce.json") if path.exists()]
+    reports += sorted(root.glob(f"{ds}-beyond-*/reproduce.json"))
     singles = [
         (root / f"{ds}-faithful-bias" / "results.json", "faithful (shipped)", ["lgc_net+online", "lgc_net+offline"]),
         (root / "baselines" / ds / "results.json", "classical", ["fusion_offset", "mahony_bias"]),
     ]
-    # One-seed screens of a single switch: reports/<dataset>-beyond-<change>-seed<k>/ (experiments.evaluate --run).
-    singles += [(path, f"1-seed screen {path.parent.name}", ["lgc_net+online", "lgc_net+offline"])
-                for path in sorted(root.glob(f"{ds}-beyond-*-seed*/results.json"))]
     results = [entry for entry in singles if entry[0].exists()]
     out = root / f"{ds}-ablation.md"
     out.write_text(reproduce.ablation_markdown(ds, reports, results))

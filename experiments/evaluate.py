@@ -72,7 +72,7 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
             sources = {"lgc_net": f"shipped weights {args.weights!r} (lgc_jax/weights/{args.weights})"}
             shipped = pretrained.load_estimator(args.weights)
             if shipped is not None:  # its prior, measured at export on the training sequences
-                priors["lgc_net"] = shipped.prior
+                priors["lgc_net"] = {"prior": shipped.prior, "prior_cov": shipped.prior_cov}
         models = {"lgc_net": (cfg.model, weights)}
         for spec in args.extra_run:
             name, sep, run_dir = spec.partition("=")
@@ -93,7 +93,7 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
             aoe = {m: {seq: v["aoe_deg"] for seq, v in table[m].items() if seq != "average"} for m in table if m != "paper"}
             estimator, with_bias = None, None
             if args.bias:
-                estimator = dataclasses.replace(tuning.load_estimator(dataset), prior=priors["lgc_net"])
+                estimator = dataclasses.replace(tuning.load_estimator(dataset), **priors["lgc_net"])
                 with_bias = {form: aoe[f"lgc_net+{form}"] for form in ("online", "offline")}
             if args.run:
                 folder = pretrained.export(args.run, args.export, aoe["lgc_net"], estimator=estimator,

@@ -3,9 +3,12 @@ and spread over seeds beside the paper's numbers.
 
     python -m experiments.reproduce --dataset euroc|tumvi --seeds K [--recipe faithful|beyond] [--runs runs]
         [--out reports/<dataset>[-<recipe>]] [--data-dir D] [--epochs E] [--bias | --no-bias] [--jobs J]
+        [--change NAME --set SECTION.KEY=VALUE ...]
 
 --recipe beyond trains experiments/configs/<dataset>_beyond.yaml into runs/<dataset>-beyond-seed<k> and, by
 default, scores every seed and the seed ensemble followed by the bias estimator (online and offline rows).
+--change NAME with --set trains the recipe with those values changed (one switch of the ablation) into
+runs/<dataset>-<recipe>-NAME-seed<k>, reported in reports/<dataset>-<recipe>-NAME.
 """
 
 from __future__ import annotations
@@ -29,20 +32,28 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--bias", action=argparse.BooleanOptionalAction, default=None,
                    help="also score the bias-estimator rows (default: with --recipe beyond)")
     p.add_argument("--jobs", type=int, default=1, help="seeds trained at once, each in its own process (default: 1)")
+    p.add_argument("--change", default=None, help="name of the change that --set makes to the recipe (one ablation row)")
+    p.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE", dest="settings",
+                   help="override one config value of the recipe (YAML syntax; repeatable; needs --change)")
     args = p.parse_args(argv)
+    if bool(args.change) != bool(args.settings):
+        p.error("--change NAME and --set go together: name the change that the settings make")
     from lgc_jax import runtime
 
     runtime.configure(devices=1, x64=True, compilation_cache=True)
     from lgc_jax import config as config_lib
     from lgc_jax import reproduce
 
-    overrides = {"train": {"epochs": args.epochs}} if args.epochs else None
+    overrides = {"train": {"epochs": args.epochs}} if args.epochs else {}
+    for setting in args.settings:
+        overrides = config_lib.merge(overrides, config_lib.parse_setting(setting))
     name = args.dataset if args.recipe == "faithful" else f"{args.dataset}_{args.recipe}"
     cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / f"{name}.yaml", overrides)
-    out = args.out or Path("reports") / name.replace("_", "-")
+    recipe = f"{args.recipe}-{args.change}" if args.change else args.recipe
+    out = args.out or Path("reports") / (f"{args.dataset}-{recipe}" if recipe != "faithful" else args.dataset)
     with_bias = args.recipe != "faithful" if args.bias is None else args.bias
-    reproduce.reproduce(cfg, list(range(args.seeds)), args.runs, out, args.data_dir, recipe=args.recipe, with_bias=with_bias,
-                        jobs=args.jobs)
+    reproduce.reproduce(cfg, list(range(args.seeds)), args.runs, out, args.data_dir, recipe=recipe, with_bias=with_bias,
+                        jobs=args.jobs, settings=args.settings)
     print((out / "reproduce.md").read_text())
     return 0
 

@@ -18,8 +18,11 @@ initial tilt is estimated from the accelerometer; the heading does not matter fo
   and, when the block is at rest, its mean gyro. ``step`` takes chunks of any size and gives the batch
   output; its memory is one block of samples.
 
-Both take a ``prior`` bias (rad/s, per axis): the mean bias of the training sequences, or zero when the
-input is already corrected by a network that learned that mean.
+Both take a Gaussian prior on the bias: its mean ``prior_3`` (rad/s, per axis: the mean bias of the training
+sequences, or about zero when a network already learned that mean) and a covariance ``prior_cov_3x3`` (the
+spread of the training sequences' biases; default zero), to which each form adds its isotropic
+``prior_std ** 2``. The biases of one IMU move together from day to day (temperature), so with a measured
+covariance the axes gravity sees also inform the vertical one it cannot see.
 """
 
 from __future__ import annotations
@@ -97,7 +100,7 @@ class OfflineConfig:
     window: int = 2000  # samples per gravity residual (10 s at 200 Hz)
     gravity_std: float = 0.01  # rad: spread of a window's mean specific-force direction (accelerations)
     rest_std: float = 0.002  # rad/s: spread of the mean gyro over one second of rest
-    prior_std: float = 0.01  # rad/s: spread of the bias around the prior, per axis
+    prior_std: float = 0.01  # rad/s: spread of the bias around the prior, per axis, beyond its measured covariance
     iterations: int = 15  # Levenberg-Marquardt steps
     tilt_samples: int = 200  # the initial tilt's first guess: the mean accelerometer over these samples
     rest: RestConfig = RestConfig()
@@ -109,7 +112,7 @@ def _blocks(x_NxK: jax.Array, m: int) -> jax.Array:
     return x_NxK[:n].reshape(-1, m, x_NxK.shape[-1])
 
 
-def _offline_residuals(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, rot_init, rest_mean_3, rest_seconds):
+def _offline_residuals(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prior_chol_3x3, rot_init, rest_mean_3, rest_seconds):
     """The weighted residual vector of parameters ``p = [b (3), initial tilt (2)]`` (least squares)."""
 
     def residuals(p):
@@ -122,22 +125,30 @@ def _offline_residuals(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3
             [
                 direction[:, :2].ravel() / config.gravity_std,
                 (rest_mean_3 - bias) * jnp.sqrt(rest_seconds) / config.rest_std,
-                (bias - prior_3) / config.prior_std,
+                jax.scipy.linalg.solve_triangular(prior_chol_3x3, bias - prior_3, lower=True),  # whitened
             ]
         )
 
     return residuals
 
 
-def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3) -> tuple[jax.Array, dict]:
+def prior_covariance(prior_std: float, prior_cov_3x3=None, dtype=jnp.float64) -> jax.Array:
+    """``[3, 3]`` the bias prior's covariance: the measured ``prior_cov_3x3`` (None: zero) plus ``prior_std^2 I``."""
+    cov = jnp.zeros((3, 3), dtype) if prior_cov_3x3 is None else jnp.asarray(prior_cov_3x3, dtype)
+    return cov + prior_std**2 * jnp.eye(3, dtype=dtype)
+
+
+def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prior_cov_3x3=None) -> tuple[jax.Array, dict]:
     """The constant bias ``[3]`` (rad/s) of a whole log, and diagnostics ``{"rest_s", "tilt0", "cost"}``.
 
     ``gyro_Nx3`` are the rates of the ``N`` sample periods (raw, or already corrected by a network),
-    ``acc_Np1x3`` the specific force at the ``N + 1`` samples, ``dt_N`` the periods (s). Jit-able
-    (``config`` static); float64 advised (the residuals are ~1e-4 rad).
+    ``acc_Np1x3`` the specific force at the ``N + 1`` samples, ``dt_N`` the periods (s); the prior is
+    ``N(prior_3, prior_covariance(config.prior_std, prior_cov_3x3))``. Jit-able (``config`` static);
+    float64 advised (the residuals are ~1e-4 rad).
     """
     gyro_Nx3, acc_Np1x3, dt_N = jnp.asarray(gyro_Nx3), jnp.asarray(acc_Np1x3), jnp.asarray(dt_N)
     prior_3 = jnp.asarray(prior_3, gyro_Nx3.dtype)
+    prior_chol = jnp.linalg.cholesky(prior_covariance(config.prior_std, prior_cov_3x3, gyro_Nx3.dtype))
     m = config.rest.block
     gyro_blocks, acc_blocks = _blocks(gyro_Nx3, m), _blocks(acc_Np1x3[:-1], m)
     rest = rest_blocks(config.rest, gyro_blocks, acc_blocks, prior_3)
@@ -147,7 +158,7 @@ def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3) -> t
     )
     rest_seconds = n_rest * m * dt_N.mean()  # 0 when no rest: the term drops out
     rot_init = tilt_from_acc(acc_Np1x3[: config.tilt_samples].mean(axis=0))
-    residuals = _offline_residuals(config, gyro_Nx3, acc_Np1x3, dt_N, prior_3, rot_init, rest_mean, rest_seconds)
+    residuals = _offline_residuals(config, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prior_chol, rot_init, rest_mean, rest_seconds)
     p, cost = _levenberg_marquardt(residuals, jnp.concatenate([prior_3, jnp.zeros(2, gyro_Nx3.dtype)]), config.iterations)
     return p[:3], {"rest_s": rest_seconds, "tilt0": p[3:], "cost": cost}
 
@@ -184,7 +195,7 @@ class OnlineConfig:
     block: int = 100  # samples per measurement update (0.5 s at 200 Hz)
     gyro_noise: float = 2e-3  # rad/s/sqrt(Hz): white rate noise, its variance grows the tilt's by gyro_noise^2 dt
     bias_walk: float = 2e-5  # rad/s / sqrt(s): random walk of the bias
-    prior_std: float = 2e-3  # rad/s: initial bias uncertainty per axis
+    prior_std: float = 2e-3  # rad/s: initial bias uncertainty per axis, beyond the prior's measured covariance
     tilt_std: float = 0.05  # rad: initial tilt uncertainty (the first sample's accelerometer gives the tilt)
     gravity_std: float = 0.05  # rad: spread of one block's mean specific-force direction in calm motion
     gravity_gate: float = 1.0  # m/s^2: the gravity noise grows with | |mean acc| - g | / gravity_gate
@@ -220,9 +231,9 @@ class OnlineFilter:
     def __init__(self, config: OnlineConfig = OnlineConfig()):
         self.config = config
 
-    def init(self, prior_3, dtype=jnp.float64) -> FilterState:
+    def init(self, prior_3, prior_cov_3x3=None, dtype=jnp.float64) -> FilterState:
         c = self.config
-        cov = jnp.diag(jnp.array([c.tilt_std**2] * 3 + [c.prior_std**2] * 3, dtype))
+        cov = jax.scipy.linalg.block_diag(c.tilt_std**2 * jnp.eye(3, dtype=dtype), prior_covariance(c.prior_std, prior_cov_3x3, dtype))
         core = FilterCore(jnp.eye(3, dtype=dtype), jnp.asarray(prior_3, dtype), cov, jnp.array(False))
         empty = np.zeros((0, 3), dtype), np.zeros((0, 3), dtype), np.zeros(0, dtype)
         return FilterState(core, empty)
@@ -239,9 +250,9 @@ class OnlineFilter:
         done = len(state.pending[2])
         return FilterState(core, (gyro[k * m :], acc[k * m :], dt[k * m :])), gyro[done:] - per_sample[done:]
 
-    def rates(self, gyro_Nx3, acc_Nx3, dt_N, prior_3, dtype=jnp.float64) -> np.ndarray:
+    def rates(self, gyro_Nx3, acc_Nx3, dt_N, prior_3, prior_cov_3x3=None, dtype=jnp.float64) -> np.ndarray:
         """``[N, 3]`` corrected rates of a whole log (``acc_Nx3``: the specific force at each period's start)."""
-        return self.step(self.init(prior_3, dtype), gyro_Nx3, acc_Nx3, dt_N)[1]
+        return self.step(self.init(prior_3, prior_cov_3x3, dtype), gyro_Nx3, acc_Nx3, dt_N)[1]
 
 
 @jax.jit
@@ -327,24 +338,35 @@ class BiasEstimator:
     """What the ``online`` and ``offline`` rows of the evaluation (and ``lgc-jax correct``) apply.
 
     ``prior`` is the mean best constant bias (``best_constant_bias``) of the input over the training
-    sequences: for the raw gyro the IMU's typical bias, for a network's output what it leaves on average.
-    The other settings are chosen on the training sequences (``lgc_jax.tuning``).
+    sequences: for the raw gyro the IMU's typical bias, for a network's output what it leaves on average;
+    ``prior_cov`` (rad^2/s^2, 3 rows, or empty for none) the covariance of those biases across the
+    sequences. The other settings are chosen on the training sequences (``lgc_jax.tuning``).
     """
 
     prior: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    prior_cov: tuple[tuple[float, float, float], ...] = ()
     online: OnlineConfig = OnlineConfig()
     offline: OfflineConfig = OfflineConfig()
+
+    def __post_init__(self):
+        if len(self.prior_cov) not in (0, 3):
+            raise ValueError(f"prior_cov: expected 3 rows of 3 (or none), got {len(self.prior_cov)} rows")
+        if self.prior_cov and np.linalg.eigvalsh(np.asarray(self.prior_cov)).min() < -1e-15:
+            raise ValueError(f"prior_cov: not a covariance (negative eigenvalue): {self.prior_cov}")
+
+    def _prior(self) -> tuple[jax.Array, jax.Array | None]:
+        return jnp.asarray(self.prior, jnp.float64), (jnp.asarray(self.prior_cov, jnp.float64) if self.prior_cov else None)
 
     def online_rates(self, rates_Nx3, acc_Nx3, dt_N) -> np.ndarray:
         """``[N, 3]`` float64: ``rates - b_n``, the bias filtered from the past alone."""
         with jax.enable_x64(True):
-            return np.asarray(OnlineFilter(self.online).rates(rates_Nx3, acc_Nx3, dt_N, jnp.asarray(self.prior)))
+            return np.asarray(OnlineFilter(self.online).rates(rates_Nx3, acc_Nx3, dt_N, *self._prior()))
 
     def offline_rates(self, rates_Nx3, acc_Np1x3, dt_N) -> np.ndarray:
         """``[N, 3]`` float64: ``rates - b``, one constant from the whole log."""
         with jax.enable_x64(True):
-            args = [jnp.asarray(x, jnp.float64) for x in (rates_Nx3, acc_Np1x3, dt_N, self.prior)]
-            return np.asarray(args[0] - _offline_jit(self.offline, *args)[0])
+            args = [jnp.asarray(x, jnp.float64) for x in (rates_Nx3, acc_Np1x3, dt_N)]
+            return np.asarray(args[0] - _offline_jit(self.offline, *args, *self._prior())[0])
 
 
 _offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile per input length

@@ -183,6 +183,11 @@ def correct_parser() -> argparse.ArgumentParser:
         "what a robot would run; offline = one constant bias fitted on the whole log (default: online when the "
         "weights carry an estimator, as euroc and tumvi do; none otherwise)",
     )  # fmt: skip
+    p.add_argument(
+        "--network", action=argparse.BooleanOptionalAction, default=True,
+        help="--no-network: no network, the raw gyro followed by the bias estimator of the weights' dataset for the "
+        "raw gyro (lgc_jax/configs/bias_<dataset>.yaml; --bias online by default, or offline)",
+    )  # fmt: skip
     p.add_argument("--topic", default=None, help="a bag's sensor_msgs/Imu topic (default: its only one)")
     p.add_argument(
         "--as", dest="as_topic", default=None, metavar="TOPIC",
@@ -220,11 +225,15 @@ def _load_weights(spec: str):
     return cfg, weights, f"best weights of the run {spec}"
 
 
-def _estimator(spec: str, mode: str | None):
+def _estimator(spec: str, mode: str | None, dataset: str, network: bool = True):
     """The bias estimator that follows the weights ``spec`` (their bias.yaml), None for ``--bias none`` or
-    when they carry none (an error when one was asked for)."""
+    when they carry none (an error when one was asked for); without the network, ``dataset``'s raw-gyro one."""
     from lgc_jax import pretrained, tuning
 
+    if not network:
+        if mode == "none":
+            raise ValueError("--no-network --bias none would leave the log as it is: choose --bias online or offline")
+        return tuning.load_estimator(dataset)
     if mode == "none":
         return None
     path = Path(spec) / pretrained.BIAS if Path(spec).is_dir() else pretrained.WEIGHTS_ROOT / spec / pretrained.BIAS
@@ -293,14 +302,20 @@ def correct_main(argv: list[str] | None = None) -> int:
         resampled, warning = imu_log.check_rate(log, dataset, args.resample)
         if warning:
             print(f"warning: {args.input}: {warning}", file=sys.stderr)
-        print(f"correcting {n} samples" + (f", resampled to {trained_hz:g} Hz and back" if resampled else ""))
+        print(f"correcting {n} samples" + (f", resampled to {trained_hz:g} Hz and back" if resampled and args.network else "")
+              + ("" if args.network else f", no network: the raw gyro and the {dataset} estimator"))
         start = time.perf_counter()
 
         def rates_of(imu_Mx6):
             return np.asarray(stream.batch_rates(cfg.model, weights.params, weights.model_state, imu_Mx6), np.float64)
 
-        rates = resample.corrected_at_rate(rates_of, log.t_s, log.imu_Nx6, trained_hz) if resampled else rates_of(log.imu_Nx6)
-        estimator = _estimator(args.weights, args.bias)
+        if not args.network:
+            rates = log.imu_Nx6[:, :3].astype(np.float64)
+        elif resampled:
+            rates = resample.corrected_at_rate(rates_of, log.t_s, log.imu_Nx6, trained_hz)
+        else:
+            rates = rates_of(log.imu_Nx6)
+        estimator = _estimator(args.weights, args.bias, dataset, args.network)
         if estimator is not None:
             rates = _remove_bias(estimator, args.bias or "online", log, rates)
             print(f"  bias estimator ({args.bias or 'online'}): mean bias removed {np.abs(log.imu_Nx6[:, :3] - rates).mean(axis=0)} rad/s")

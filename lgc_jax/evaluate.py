@@ -419,7 +419,7 @@ def evaluate_to_dir(
     sources: Mapping[str, str],
     sequences: typing.Sequence[str] | None = None,
     data_dir: str | Path | None = None,
-    priors: Mapping[str, tuple[float, float, float]] | None = None,
+    priors: Mapping[str, dict] | None = None,
     with_bias: bool = True,
     extra: Mapping[str, tuple[Method, str]] | None = None,
 ) -> dict:
@@ -429,8 +429,9 @@ def evaluate_to_dir(
 
     With ``with_bias``, every input (the raw gyro and each model) is also followed by the dataset's bias
     estimator (``lgc_jax/configs/bias_<dataset>.yaml``) in both forms, rows ``<input>+online`` and
-    ``<input>+offline``; a model's estimator starts from its own prior (``priors[name]``, else its mean best
-    constant bias over the training sequences), and the ``oracle_bias`` row bounds them all.
+    ``<input>+offline``; a model's estimator starts from its own prior (``priors[name]``: the estimator's
+    ``prior`` and ``prior_cov`` fields; else measured on the training sequences), and the ``oracle_bias`` row
+    bounds them all.
     """
     from lgc_jax import tuning  # imports this module
 
@@ -443,7 +444,7 @@ def evaluate_to_dir(
         base = tuning.load_estimator(dataset)
         priors = model_priors(models, dataset, data_dir, priors)
         inputs_with = {"raw": (raw_gyro, base)}
-        inputs_with |= {name: (inputs[name], dataclasses.replace(base, prior=prior)) for name, prior in priors.items()}
+        inputs_with |= {name: (inputs[name], dataclasses.replace(base, **prior)) for name, prior in priors.items()}
         rows, row_sources = bias_rows(inputs_with)
         methods, sources = methods | rows, sources | row_sources
     results = evaluate(methods, seqs)
@@ -451,17 +452,19 @@ def evaluate_to_dir(
 
 
 def model_priors(models: Mapping[str, tuple[model.ModelConfig, Weights]], dataset: str, data_dir=None, given=None) -> dict:
-    """name -> the bias prior of each model's output: ``given[name]``, else its mean best constant bias over
-    the training sequences of ``dataset`` (``tuning.training_prior``)."""
+    """name -> the bias prior of each model's output (``{"prior", "prior_cov"}``): ``given[name]``, else measured
+    on the training sequences of ``dataset`` (``tuning.training_prior``; with a covariance when the dataset's
+    estimator has one)."""
     from lgc_jax import tuning
 
     given, out, windows = dict(given or {}), {}, None
+    covariance = bool(tuning.load_estimator(dataset).prior_cov)
     for name, (cfg, weights) in models.items():
         if name in given:
-            out[name] = tuple(given[name])
+            out[name] = dict(given[name])
             continue
         windows = windows or [evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
-        out[name] = tuning.training_prior(network(cfg, weights), windows)
+        out[name] = tuning.training_prior(network(cfg, weights), windows, covariance)
     return out
 
 

@@ -75,7 +75,7 @@ def seed_statistics(aoe_by_seed: typing.Sequence[dict[str, float]]) -> dict[str,
 
 def reproduce(
     cfg: ExperimentConfig, seeds: typing.Sequence[int], runs_root, out_dir, data_dir=None, quiet=False,
-    recipe: str = "faithful", with_bias: bool = False, jobs: int = 1,
+    recipe: str = "faithful", with_bias: bool = False, jobs: int = 1, settings: typing.Sequence[str] = (),
 ) -> dict:
     """Trains the seeds (``jobs`` at a time), scores each run's best weights and the baselines on the test split, writes
     ``out_dir/reproduce.json`` and ``reproduce.md``; returns the JSON table.
@@ -101,11 +101,13 @@ def reproduce(
     result = {
         "dataset": dataset,
         "recipe": recipe,
+        "settings": list(settings),  # what --set changed in the recipe's config (an ablation row)
         "seeds": list(seeds),
         "epochs": cfg.train.epochs,
         "select_on": cfg.train.select_on,
         "runs": [str(d) for d in run_dirs],
         "best_epochs": [_best(d, cfg.train.select_on) for d in run_dirs],
+        "epoch_chosen_by": epoch_chosen_by(run_dirs),
         "rows": {row: seed_statistics([aoe[m] for m in members]) for row, members in learned.items()},
         "single": {m: aoe[m] for m in methods if m in evaluate.BASELINES or not m.startswith("seed")},
         "paper": evaluate.PAPER_AOE_DEG[dataset][PAPER_METHOD],
@@ -132,7 +134,7 @@ def bias_methods(nets: dict, dataset: str, data_dir=None) -> dict:
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     inputs = {"raw": (evaluate.raw_gyro, base)}
     for name, rates_of in nets.items():
-        inputs[name] = (rates_of, dataclasses.replace(base, prior=tuning.training_prior(rates_of, windows)))
+        inputs[name] = (rates_of, dataclasses.replace(base, **tuning.training_prior(rates_of, windows, bool(base.prior_cov))))
     return evaluate.bias_rows(inputs)[0]
 
 
@@ -145,6 +147,13 @@ def _best(run_dir: Path, select_on: str = "loss") -> dict:
     vals = [m for m in runs.read_metrics(run_dir) if key in m]
     best = min(vals, key=lambda m: m[key])
     return {"epoch": best["epoch"], key: best[key]}
+
+
+def epoch_chosen_by(run_dirs: typing.Sequence[Path]) -> dict[str, list[int]]:
+    """``select_on -> [epoch per run]``: the weights each selection figure logged in the runs would have kept
+    (the ``train.select_on`` switch measured without training again)."""
+    logged = [key for key in VALIDATION_KEY if all(any(VALIDATION_KEY[key] in m for m in runs.read_metrics(d)) for d in run_dirs)]
+    return {key: [_best(d, key)["epoch"] for d in run_dirs] for key in logged}
 
 
 def _cell(v) -> str:
@@ -200,19 +209,24 @@ def ablation_markdown(
     beside the paper's columns."""
     entries = []  # (mode, name, {seq: cell}, note)
     seqs: list[str] = []
+    shown = set()  # rows that do not depend on the recipe (raw+online, oracle_bias, ...): once, from the first report
     for path in reports:
         rep = json.loads(Path(path).read_text())
         seqs = seqs or list(rep["lgc_net"])
         recipe = rep.get("recipe", "faithful")
         key = VALIDATION_KEY[rep.get("select_on", "loss")]
         chose = "; ".join(f"{b[key]:.4g} @ {b['epoch']}" for b in rep["best_epochs"])
+        changed = f"; with {', '.join(rep['settings'])}" if rep.get("settings") else ""
         for row, stats in rep.get("rows", {"lgc_net": rep["lgc_net"]}).items():
             cells = {q: f"{stats[q]['mean']:.2f} +- {stats[q]['std']:.2f}" for q in seqs}
-            entries.append((evaluate.mode(row), f"{recipe}: {row}", cells, f"{len(rep['seeds'])} seeds x {rep['epochs']} epochs; {key}: {chose}"))
+            entries.append((evaluate.mode(row), f"{recipe}: {row}", cells,
+                            f"{len(rep['seeds'])} seeds x {rep['epochs']} epochs{changed}; {key}: {chose}"))
         for m, aoe in rep.get("single", rep["baselines"]).items():
-            if m in ("raw", "static_bias") and recipe != "faithful":
-                continue  # the same in every report: once, from the faithful one
-            name = m if not (m.startswith("ensemble") or m.startswith("seed")) else f"{recipe}: {m}"
+            learned = m.startswith("ensemble") or m.startswith("seed")
+            if not learned and m in shown:
+                continue
+            shown.add(m)
+            name = f"{recipe}: {m}" if learned else m
             note = f"mean correction of the {len(rep['seeds'])} seeds" if m.startswith("ensemble") else ""
             entries.append((evaluate.mode(m), name, {q: _cell(aoe.get(q)) for q in seqs}, note))
     for path, label, methods in results:
@@ -232,6 +246,13 @@ def ablation_markdown(
         lines.append(f"| paper | {column} | " + " | ".join(_cell(paper[column].get(q)) for q in seqs) + " | published |")
     lines += ["", "Modes: online = causal, at most the faithful model's 11 samples of delay; offline = the whole log; "
               "bound = uses the test ground truth (not a method).", ""]
+    choices = [(json.loads(Path(p).read_text()), p) for p in reports]
+    choices = [(rep.get("recipe", "faithful"), rep["epoch_chosen_by"]) for rep, _ in choices if rep.get("epoch_chosen_by")]
+    if choices:
+        lines += ["The `train.select_on` switch, measured on the logged validation figures: the epoch each figure "
+                  "would have kept, per seed (the same epochs: the same weights, the same row).", ""]
+        lines += [f"- `{recipe}`: " + "; ".join(f"{key} {by[key]}" for key in by) for recipe, by in choices]
+        lines.append("")
     return "\n".join(lines)
 
 
@@ -249,7 +270,7 @@ def selection_markdown(dataset: str, candidates: typing.Sequence[str], data_dir=
     for spec in candidates:
         ens = ensemble.load([spec])
         rates_of = evaluate.network(ens.config, ens.members[0])
-        inputs[str(spec)] = (rates_of, dataclasses.replace(base, prior=tuning.training_prior(rates_of, windows)))
+        inputs[str(spec)] = (rates_of, dataclasses.replace(base, **tuning.training_prior(rates_of, windows, bool(base.prior_cov))))
     lines = [f"# Choosing the shipped `{dataset}` model on validation", "",
              f"AOE (deg), mean over the validation tails (samples {start} on) of {', '.join(s.name for s in train_seqs)}.", "",
              "| input | alone | + online | + offline |", "| --- | --- | --- | --- |"]

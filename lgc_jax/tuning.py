@@ -1,7 +1,7 @@
 """Choosing a bias estimator's settings on the training sequences only (issue #12: no test data in any choice).
 
-    prior = training_prior(rates_of, train_windows)                 # mean best constant bias of the input
-    estimator, trace = tune(rates_of, train_windows, prior)          # coordinate search, online and offline
+    fits = training_fits(rates_of, train_windows)                    # best constant bias of the input, per window
+    estimator, trace = tune(rates_of, train_windows, fits, covariance=True)  # coordinate search, online and offline
 
 ``rates_of(window) -> [N, 3]`` is the input the estimator will follow: the raw gyro, or a network's output.
 The objective is the mean AOE over the training windows (SPEC.md section 5), as the test will score it.
@@ -24,32 +24,51 @@ RatesOf = typing.Callable[[Sequence], np.ndarray]
 
 # The values tried per setting; dotted names reach into RestConfig. One sweep changes one setting at a time.
 ONLINE_SPACE = {
-    "block": (50, 100, 200),
+    "block": (25, 50, 100, 200),
     "gravity_std": (0.01, 0.02, 0.05, 0.1),
     "gravity_gate": (0.3, 1.0, 3.0),
-    "prior_std": (0.001, 0.002, 0.005),
+    "prior_std": (0.0005, 0.001, 0.002, 0.005),
     "bias_walk": (2e-6, 2e-5, 1e-4, 3e-4),
     "gyro_noise": (5e-4, 2e-3, 5e-3),
     "rest_std": (0.001, 0.002, 0.005),
     "rest.gyro_std": (0.01, 0.02, 0.04),
-    "rest.bias_range": (0.003, 0.005, 0.01),
+    "rest.bias_range": (0.003, 0.005, 0.01, 0.02),
 }
 OFFLINE_SPACE = {
     "window": (1000, 2000, 4000),
     "gravity_std": (0.003, 0.01, 0.03),
     "rest_std": (0.001, 0.002, 0.005, 0.01),
-    "prior_std": (0.002, 0.005, 0.01, 0.03),
+    "prior_std": (0.001, 0.002, 0.005, 0.01, 0.03),
     "rest.gyro_std": (0.01, 0.02, 0.04),
-    "rest.bias_range": (0.003, 0.005, 0.01),
+    "rest.bias_range": (0.003, 0.005, 0.01, 0.02),
     "rest.acc_std": (0.15, 0.3, 0.6),
     "rest.acc_norm": (0.05, 0.1, 0.2),
 }
 
 
-def training_prior(rates_of: RatesOf, windows: typing.Sequence[Sequence]) -> tuple[float, float, float]:
-    """Mean over ``windows`` of ``evaluate.fitted_bias`` of the input (fits to their ground truth)."""
-    fits = [evaluate.fitted_bias(w, rates_of(w)) for w in windows]
-    return tuple(float(x) for x in np.mean(fits, axis=0))
+def training_fits(rates_of: RatesOf, windows: typing.Sequence[Sequence]) -> np.ndarray:
+    """``[W, 3]`` ``evaluate.fitted_bias`` of the input on each window (fits to its ground truth)."""
+    return np.array([evaluate.fitted_bias(w, rates_of(w)) for w in windows])
+
+
+def prior_from(fits_Wx3: np.ndarray, covariance: bool) -> dict:
+    """``BiasEstimator`` fields ``{"prior", "prior_cov"}``: the mean of the fits and, with ``covariance``,
+    their sample covariance across windows (needs >= 2; empty otherwise)."""
+    fits_Wx3 = np.asarray(fits_Wx3, np.float64)
+    cov = np.cov(fits_Wx3, rowvar=False) if covariance and len(fits_Wx3) > 1 else None
+    return {"prior": tuple(float(x) for x in fits_Wx3.mean(axis=0)),
+            "prior_cov": () if cov is None else tuple(tuple(float(x) for x in row) for row in cov)}
+
+
+def training_prior(rates_of: RatesOf, windows: typing.Sequence[Sequence], covariance: bool) -> dict:
+    """``prior_from`` the fits of the input on ``windows`` (the training sequences)."""
+    return prior_from(training_fits(rates_of, windows), covariance)
+
+
+def held_out_priors(fits_Wx3: np.ndarray, covariance: bool) -> list[dict]:
+    """Window ``i``'s prior from the other windows' fits: tuning scores each training sequence with a prior
+    it did not shape, as a test sequence will be."""
+    return [prior_from(np.delete(fits_Wx3, i, axis=0), covariance) for i in range(len(fits_Wx3))]
 
 
 def _replace(config, name: str, value):
@@ -93,26 +112,29 @@ def mean_aoe(windows: typing.Sequence[Sequence], rates: typing.Sequence[np.ndarr
     return float(np.mean([evaluate.score(evaluate.reference(w), evaluate.attitude(w, r))["aoe_deg"] for w, r in zip(windows, rates)]))
 
 
-def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], prior, sweeps: int = 2, log=print):
-    """``(BiasEstimator, {"online": trace, "offline": trace})``: each form searched on ``windows``."""
+def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
+         sweeps: int = 2, log=print, start: bias.BiasEstimator = bias.BiasEstimator()):
+    """``(BiasEstimator, {"online": trace, "offline": trace})``: each form searched on ``windows`` from
+    ``start``'s settings, every window scored with its held-out prior (``held_out_priors``); the estimator's
+    prior is ``prior_from`` all the fits."""
     inputs = [np.asarray(rates_of(w), np.float64) for w in windows]
     acc = [w.acc.astype(np.float64) for w in windows]
     dts = [np.diff(w.t) for w in windows]
-    start = bias.BiasEstimator(prior=tuple(prior))
+    held_out = [dataclasses.replace(start, **prior) for prior in held_out_priors(fits_Wx3, covariance)]
 
     def online(cfg):
-        est = dataclasses.replace(start, online=cfg)
-        return mean_aoe(windows, [est.online_rates(x, a[:-1], d) for x, a, d in zip(inputs, acc, dts)])
+        ests = [dataclasses.replace(e, online=cfg) for e in held_out]
+        return mean_aoe(windows, [e.online_rates(x, a[:-1], d) for e, x, a, d in zip(ests, inputs, acc, dts)])
 
     def offline(cfg):
-        est = dataclasses.replace(start, offline=cfg)
-        return mean_aoe(windows, [est.offline_rates(x, a, d) for x, a, d in zip(inputs, acc, dts)])
+        ests = [dataclasses.replace(e, offline=cfg) for e in held_out]
+        return mean_aoe(windows, [e.offline_rates(x, a, d) for e, x, a, d in zip(ests, inputs, acc, dts)])
 
     log("online:")
     online_cfg, online_trace = coordinate_search(online, start.online, ONLINE_SPACE, sweeps, log)
     log("offline:")
     offline_cfg, offline_trace = coordinate_search(offline, start.offline, OFFLINE_SPACE, sweeps, log)
-    estimator = dataclasses.replace(start, online=online_cfg, offline=offline_cfg)
+    estimator = dataclasses.replace(start, **prior_from(fits_Wx3, covariance), online=online_cfg, offline=offline_cfg)
     return estimator, {"online": online_trace, "offline": offline_trace}
 
 
@@ -142,7 +164,8 @@ def write_estimator(estimator: bias.BiasEstimator, path: str | Path, header: str
 
 def _trace_markdown(title: str, traces: dict, estimator: bias.BiasEstimator) -> str:
     lines = [f"# {title}", "", "Mean AOE (deg) over the training sequences of every setting tried (coordinate search,",
-             "one setting changed at a time from the best so far).", ""]
+             "one setting changed at a time from the best so far), each sequence scored with the prior measured",
+             "on the other training sequences (held out: its own bias shapes none of its score).", ""]
     for form, trace in traces.items():
         lines += [f"## {form}", "", "| setting | value | mean AOE |", "| --- | --- | --- |"]
         lines += [f"| {name} | {'' if value is None else value} | {score:.3f} |" for name, value, score in trace]
@@ -151,19 +174,22 @@ def _trace_markdown(title: str, traces: dict, estimator: bias.BiasEstimator) -> 
 
 
 def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = None, run: Path | None = None,
-                   data_dir=None, sweeps: int = 2) -> bias.BiasEstimator:
-    """Prior and settings for the raw gyro (or a model's output) of ``dataset``, chosen on its training split."""
+                   data_dir=None, sweeps: int = 2, covariance: bool = True, start: Path | None = None) -> bias.BiasEstimator:
+    """Prior and settings for the raw gyro (or a model's output) of ``dataset``, chosen on its training split,
+    the search started from the settings in ``start`` (YAML; default: the dataclasses' defaults)."""
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     if weights or run:
         model_cfg, model_weights = (pretrained.load(weights)[:2] if weights else runs.load_best_weights(run))
         rates_of, what = evaluate.network(model_cfg.model, model_weights), f"the output of {weights or run}"
     else:
         rates_of, what = evaluate.raw_gyro, "the raw gyro"
-    prior = training_prior(rates_of, windows)
-    estimator, traces = tune(rates_of, windows, prior, sweeps)
+    fits = training_fits(rates_of, windows)
+    initial = load_estimator(start) if start else bias.BiasEstimator()
+    estimator, traces = tune(rates_of, windows, fits, covariance, sweeps, start=initial)
     names = ", ".join(w.name for w in windows)
-    header = (f"Bias estimator for {what} on {dataset}, chosen on the training sequences only ({names})\n"
-              f"by `python -m experiments.tune_bias --dataset {dataset}`; the search: {report}.")
+    how = f"--dataset {dataset}" + ("" if covariance else " --no-prior-cov") + (f" --start {start}" if start else "")
+    header = (f"Bias estimator for {what} on {dataset}, chosen on the training sequences only ({names}),\n"
+              f"each scored with the prior of the others, by `python -m experiments.tune_bias {how}`; the search: {report}.")
     write_estimator(estimator, out, header)
     report.parent.mkdir(parents=True, exist_ok=True)
     report.write_text(_trace_markdown(f"Bias estimator search: {what}, {dataset}", traces, estimator))

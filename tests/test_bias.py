@@ -93,6 +93,44 @@ def test_online_filter_converges_and_streams_its_batch_output(x64, tilting):
     assert np.abs(estimated[-1] - BIAS).max() < 0.1 * np.abs(estimated[100] - BIAS).max()
 
 
+def test_a_correlated_prior_carries_what_gravity_sees_to_what_it_cannot(x64):
+    """Level, yawing: gravity sees x and y, not z. A prior whose covariance ties z to x (correlation 1, as the
+    biases of one IMU move together with temperature) and is 1 mrad/s off on both: the estimate of z follows
+    the x that gravity measured, offline and online (linear-Gaussian conditioning: z - prior_z = x - prior_x).
+    Without the covariance z stays at the prior's, 1 mrad/s off."""
+    gyro, acc, dt, _ = synthetic(120.0, tilting=False)
+    tied = 4e-6 * np.array([[1.0, 0.0, 1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 1.0]])  # (2 mrad/s)^2, x and z as one
+    offset = np.array([1e-3, 0.0, 1e-3])
+    base = bias.BiasEstimator(prior=tuple(BIAS - offset), online=bias.OnlineConfig(prior_std=1e-5),
+                              offline=bias.OfflineConfig(prior_std=1e-5))
+    correlated = dataclasses.replace(base, prior_cov=tuple(map(tuple, tied)))
+    offline = (gyro - correlated.offline_rates(gyro, acc, dt)).mean(axis=0)
+    np.testing.assert_allclose(offline, BIAS, atol=5e-5)
+    online = (gyro - correlated.online_rates(gyro, acc[:-1], dt))[-1]
+    np.testing.assert_allclose(online, BIAS, atol=1.5e-4)
+    alone = (gyro - base.offline_rates(gyro, acc, dt)).mean(axis=0)
+    assert abs(alone[2] - BIAS[2]) > 0.9e-3
+
+
+def test_prior_covariance_must_be_a_covariance():
+    with pytest.raises(ValueError, match="3 rows"):
+        bias.BiasEstimator(prior_cov=((1.0, 0.0, 0.0),))
+    with pytest.raises(ValueError, match="negative eigenvalue"):
+        bias.BiasEstimator(prior_cov=((1.0, 2.0, 0.0), (2.0, 1.0, 0.0), (0.0, 0.0, 1.0)))
+
+
+def test_held_out_priors_leave_each_window_out():
+    from lgc_jax import tuning
+
+    fits = np.random.default_rng(0).normal(size=(4, 3))
+    for i, prior in enumerate(tuning.held_out_priors(fits, covariance=True)):
+        others = np.delete(fits, i, axis=0)
+        np.testing.assert_allclose(prior["prior"], others.mean(axis=0), rtol=1e-12)
+        np.testing.assert_allclose(prior["prior_cov"], np.cov(others.T), rtol=1e-12)
+        bias.BiasEstimator(**prior)  # a valid estimator prior
+    assert tuning.prior_from(fits, covariance=False)["prior_cov"] == ()
+
+
 def test_best_constant_bias_finds_the_bias_from_ground_truth(x64):
     gyro, _, dt, rots = synthetic(30.0, tilting=True, gyro_noise=0.0)
     valid = np.ones(len(rots), bool)
@@ -103,7 +141,8 @@ def test_best_constant_bias_finds_the_bias_from_ground_truth(x64):
 def test_estimator_yaml_round_trip(tmp_path):
     from lgc_jax import tuning
 
-    est = bias.BiasEstimator(prior=(1e-3, 2e-3, 3e-3), online=dataclasses.replace(bias.OnlineConfig(), block=50))
+    cov = ((4e-6, 0.0, 1e-6), (0.0, 1e-6, 0.0), (1e-6, 0.0, 2e-6))
+    est = bias.BiasEstimator(prior=(1e-3, 2e-3, 3e-3), prior_cov=cov, online=dataclasses.replace(bias.OnlineConfig(), block=50))
     tuning.write_estimator(est, tmp_path / "b.yaml", "a header\nof two lines")
     assert tuning.load_estimator(tmp_path / "b.yaml") == est
     for dataset in ("euroc", "tumvi"):

@@ -323,3 +323,17 @@ def test_shipped_weights_apply_their_bias_estimator(capsys, seq, asl_dir, tmp_pa
     assert np.abs(outputs["online"] - outputs["none"]).max() > 1e-5  # the filter moved the bias
     rc, _, err = correct(capsys, imu_csv, "--weights", "euroc-faithful", "--bias", "online", "--out", tmp_path / "x.csv")
     assert rc == 2 and "carry no bias estimator" in err and not (tmp_path / "x.csv").exists()
+
+
+def test_no_network_is_the_raw_gyro_and_the_datasets_estimator(capsys, seq, asl_dir, tmp_path):
+    from lgc_jax import tuning
+
+    imu_csv = asl_dir / "mav0" / "imu0" / "data.csv"
+    rc, out, err = correct(capsys, imu_csv, "--weights", "euroc", "--no-network", "--bias", "offline", "--out", tmp_path / "o.csv")
+    assert rc == 0, err
+    dt = np.diff(seq.t)
+    acc = seq.acc.astype(np.float64)
+    expected = tuning.load_estimator("euroc").offline_rates(seq.gyro.astype(np.float64), np.concatenate([acc, acc[-1:]]), np.append(dt, dt[-1]))
+    np.testing.assert_allclose(read_output(tmp_path / "o.csv")[2], expected, rtol=0, atol=1e-8)
+    rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--no-network", "--bias", "none", "--out", tmp_path / "n.csv")
+    assert rc == 2 and "--no-network --bias none" in err and not (tmp_path / "n.csv").exists()

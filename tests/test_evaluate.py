@@ -172,7 +172,7 @@ def test_bias_rows_on_a_real_sequence(fake_run, tmp_path, data_dir):
     cfg, weights = runs.load_best_weights(fake_run)
     with jax.enable_x64(True):
         table = evaluate.evaluate_to_dir(tmp_path, "euroc", {"lgc_net": (cfg.model, weights)}, {"lgc_net": "random"},
-                                         [CLI_SEQUENCE], data_dir, priors={"lgc_net": (0.0, 0.0, 0.0)})  # fmt: skip
+                                         [CLI_SEQUENCE], data_dir, priors={"lgc_net": {"prior": (0.0, 0.0, 0.0)}})  # fmt: skip
     rows = [m for m in table if m != "paper"]
     assert rows == ["raw", "static_bias", "lgc_net", "raw+online", "raw+offline", "lgc_net+online", "lgc_net+offline", "oracle_bias"]
     assert [evaluate.mode(m) for m in rows] == ["online", "offline", "online", "online", "offline", "online", "offline", "bound"]

@@ -64,3 +64,28 @@ def test_two_jobs_train_the_seeds_side_by_side_into_the_same_report(one_job, tmp
                                              "%Y-%m-%dT%H:%M:%S%z")) for s in (0, 1)}  # fmt: skip
     ended = {s: (runs_dir / f"euroc-seed{s}" / "metrics.jsonl").stat().st_mtime for s in (0, 1)}
     assert started[0] <= ended[1] and started[1] <= ended[0]
+
+
+def test_ablation_table_has_one_row_per_change_and_shared_rows_once(one_job, tmp_path):
+    """The beyond recipe and one change of it (``reproduce --change``): each gets its learned rows with the
+    settings it changed, while the rows no recipe changes (the raw gyro, its estimator, the oracle) appear once."""
+    _, result = one_job
+    stats = result["rows"]["lgc_net"]
+    seqs = list(stats)
+    single = {"raw": result["single"]["raw"], "raw+online": {q: 3.0 for q in seqs}, "oracle_bias": {q: 0.5 for q in seqs}}
+    paths = []
+    for recipe, settings in (("beyond", []), ("beyond-no_debias", ["loss.debias=false"])):
+        rep = dict(result, recipe=recipe, settings=settings, single=single)
+        paths.append(tmp_path / f"{recipe}.json")
+        paths[-1].write_text(json.dumps(rep))
+    table = reproduce.ablation_markdown("euroc", paths)
+    rows = [line for line in table.splitlines() if line.startswith("| ")]
+    assert sum("`beyond: lgc_net`" in r for r in rows) == 1
+    (changed,) = [r for r in rows if "`beyond-no_debias: lgc_net`" in r]
+    assert "with loss.debias=false" in changed and "2 seeds" in changed
+    assert f"{stats['average']['mean']:.2f} +- {stats['average']['std']:.2f}" in changed
+    for shared in ("`raw`", "`raw+online`", "`oracle_bias`"):
+        assert sum(shared in r for r in rows) == 1, shared
+    # What each logged validation figure would have kept: for the figure the runs selected on, their epochs.
+    assert result["epoch_chosen_by"]["loss"] == [b["epoch"] for b in result["best_epochs"]]
+    assert f"- `beyond`: loss {result['epoch_chosen_by']['loss']}" in table
