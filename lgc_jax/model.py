@@ -37,6 +37,7 @@ from flax import nnx
 from jax import lax
 
 VARIANTS = ("faithful", "causal", "no_lka", "calibration")
+PRECISIONS = ("float32", "bfloat16")
 
 KERNEL = 7  # depthwise kernel of the DSC blocks
 DILATIONS = (1, 4, 16, 64)
@@ -61,16 +62,24 @@ class ModelConfig:
     gyro_std_deg: scale of the network output per gyro axis, deg/s (EuRoC (1, 2, 5); TUM-VI 0.2 each).
     dropout: rate after each DSC block (training only).
     c_init_std: ``C`` of ``A = I + C`` starts as ``c_init_std * N(0, 1)``.
+    precision: "float32" (the faithful recipe, bit for bit) or "bfloat16": the activations between layers
+      (each GELU's output, the LKA's intermediate features) are stored in bfloat16 and the 1x1 products take
+      bfloat16 operands with float32 accumulation; every sum (depthwise taps, BatchNorm statistics, weight
+      gradients) accumulates in float32, BatchNorm, GELU, the LKA product, the output layer and ``A w`` stay
+      float32, the weights float32 (cast at use). See ``benchmarks/bench_train_step.py`` for what it buys.
     """
 
     variant: str = "faithful"
     gyro_std_deg: tuple[float, float, float] = (1.0, 2.0, 5.0)
     dropout: float = 0.1
     c_init_std: float = 0.05
+    precision: str = "float32"
 
     def __post_init__(self):
         if self.variant not in VARIANTS:
             raise ValueError(f"unknown model variant {self.variant!r}; expected one of {VARIANTS}")
+        if self.precision not in PRECISIONS:
+            raise ValueError(f"unknown precision {self.precision!r}; expected one of {PRECISIONS}")
         if len(self.gyro_std_deg) != 3:
             raise ValueError(f"gyro_std_deg needs 3 values, got {self.gyro_std_deg!r}")
         if not 0.0 <= self.dropout < 1.0:
@@ -128,11 +137,12 @@ def gelu(y):
 def depthwise_conv(x_BxTxC, w_KxC, dilation: int):
     """Valid depthwise cross-correlation (PyTorch ``Conv1d(groups=C)``, no padding, no bias).
 
-    out[b, t, c] = sum_k w[k, c] x[b, t + k dilation, c]; the output is (K - 1) dilation shorter.
+    out[b, t, c] = sum_k w[k, c] x[b, t + k dilation, c]; the output is (K - 1) dilation shorter. Sums in
+    the kernel's dtype (float32) whatever ``x``'s (bfloat16 activations are widened tap by tap).
     """
     k = w_KxC.shape[0]
     t_out = x_BxTxC.shape[1] - (k - 1) * dilation
-    return sum(x_BxTxC[:, j * dilation : j * dilation + t_out] * w_KxC[j] for j in range(k))
+    return sum(x_BxTxC[:, j * dilation : j * dilation + t_out].astype(w_KxC.dtype) * w_KxC[j] for j in range(k))
 
 
 def _depthwise_fwd(x_BxTxC, w_KxC, dilation):
@@ -144,7 +154,37 @@ def _depthwise_bwd(dilation, residuals, g_BxSxC):
     reach = (w_KxC.shape[0] - 1) * dilation
     # The input gradient is the full correlation with the flipped kernel: the same shifted-slice sum.
     dx = depthwise_conv(jnp.pad(g_BxSxC, ((0, 0), (reach, reach), (0, 0))), w_KxC[::-1], dilation)
-    return dx, _tap_sums(x_BxTxC, g_BxSxC, w_KxC.shape[0], dilation)
+    return dx.astype(x_BxTxC.dtype), _tap_sums(x_BxTxC, g_BxSxC, w_KxC.shape[0], dilation)
+
+
+@functools.partial(jax.custom_vjp, nondiff_argnums=(2, 3, 4))
+def depthwise_conv_padded(x_BxTxC, w_KxC, dilation: int, left: int, right: int):
+    """``depthwise_conv`` of ``x`` zero-padded by ``left`` / ``right`` samples (the LKA's convolutions).
+
+    The same sums as padding first; the backward pass keeps ``x`` itself, not a padded copy (XLA would
+    materialise one for it: 128-channel copies, ~30 ms of a training step), and gets the kernel gradient
+    from the padded cotangent it builds for the input gradient anyway.
+    """
+    return depthwise_conv(zero_pad_time(x_BxTxC, left, right), w_KxC, dilation)
+
+
+def _depthwise_padded_fwd(x_BxTxC, w_KxC, dilation, left, right):
+    return depthwise_conv_padded(x_BxTxC, w_KxC, dilation, left, right), (x_BxTxC, w_KxC)
+
+
+def _depthwise_padded_bwd(dilation, left, right, residuals, g_BxSxC):
+    x_BxTxC, w_KxC = residuals
+    k = w_KxC.shape[0]
+    reach = (k - 1) * dilation
+    # y[s] = sum_j w[j] x[s + j d - left]. With g' = g zero-padded by (reach - left, reach - right):
+    # dx[t] = sum_j w[K-1-j] g'[t + j d], and dw[K-1-j] = sum_t g'[t + j d] x[t].
+    g_pad = zero_pad_time(g_BxSxC, reach - left, reach - right)
+    dx = depthwise_conv(g_pad, w_KxC[::-1], dilation)
+    dw = _tap_sums(g_pad, x_BxTxC, k, dilation)[::-1]
+    return dx.astype(x_BxTxC.dtype), dw
+
+
+depthwise_conv_padded.defvjp(_depthwise_padded_fwd, _depthwise_padded_bwd)
 
 
 def _tap_sums(x_BxTxC, g_BxSxC, k: int, dilation: int, chunk: int = 512):
@@ -159,7 +199,10 @@ def _tap_sums(x_BxTxC, g_BxSxC, k: int, dilation: int, chunk: int = 512):
 
     def taps(x_chunk, g_chunk):  # -> [B, K, C]: the batch is summed once at the end, so a batch
         n = g_chunk.shape[1]  # sharded over devices needs one all-reduce, not one per chunk and tap
-        return jnp.stack([jnp.sum(x_chunk[:, j * dilation : j * dilation + n] * g_chunk, axis=1) for j in range(k)], 1)
+        g_wide = g_chunk.astype(jnp.float32)
+        return jnp.stack(
+            [jnp.sum(x_chunk[:, j * dilation : j * dilation + n].astype(jnp.float32) * g_wide, axis=1) for j in range(k)], 1
+        )
 
     def body(i, acc_BxKxC):
         x_chunk = lax.dynamic_slice_in_dim(x_BxTxC, i * chunk, chunk + reach, axis=1)
@@ -167,7 +210,7 @@ def _tap_sums(x_BxTxC, g_BxSxC, k: int, dilation: int, chunk: int = 512):
         return acc_BxKxC + taps(x_chunk, g_chunk)
 
     done = n_chunks * chunk
-    acc_BxKxC = jnp.zeros((g_BxSxC.shape[0], k, g_BxSxC.shape[2]), g_BxSxC.dtype)
+    acc_BxKxC = jnp.zeros((g_BxSxC.shape[0], k, g_BxSxC.shape[2]), jnp.float32)
     if n_chunks:
         acc_BxKxC = lax.fori_loop(0, n_chunks, body, acc_BxKxC)
     if done < s_len:
@@ -213,23 +256,34 @@ def _batchnorm_gelu_bwd(residuals, cotangents):
 batchnorm_gelu_train.defvjp(_batchnorm_gelu_fwd, _batchnorm_gelu_bwd)
 
 
+def _matmul(a, b):
+    """a @ b accumulated and returned in float32 (for float32 operands: plain ``a @ b``)."""
+    return jnp.matmul(a, b, preferred_element_type=jnp.float32)
+
+
 @jax.custom_vjp
 def pointwise_conv(x_BxTxCi, w_CixCo):
-    """Conv1d with kernel 1, no bias: a matrix product over channels."""
-    return x_BxTxCi @ w_CixCo
+    """Conv1d with kernel 1, no bias: a matrix product over channels, in ``x``'s dtype, float32 result.
+
+    bfloat16 ``x``: the kernel is cast to bfloat16 and the product accumulates in float32 (as do the
+    gradient products, which take the cotangent in bfloat16).
+    """
+    return _matmul(x_BxTxCi, w_CixCo.astype(x_BxTxCi.dtype))
 
 
 def _pointwise_fwd(x_BxTxCi, w_CixCo):
-    return x_BxTxCi @ w_CixCo, (x_BxTxCi, w_CixCo)
+    return pointwise_conv(x_BxTxCi, w_CixCo), (x_BxTxCi, w_CixCo)
 
 
 def _pointwise_bwd(residuals, g_BxTxCo):
     x_BxTxCi, w_CixCo = residuals
     n = x_BxTxCi.shape[0] * x_BxTxCi.shape[1]
+    g = g_BxTxCo.astype(x_BxTxCi.dtype)
     # An explicit x^T g on the flattened arrays: for autodiff's einsum, XLA writes a transposed copy
     # of the cotangent from inside the BatchNorm-backward fusion, on one thread.
-    dw = x_BxTxCi.reshape(n, -1).T @ g_BxTxCo.reshape(n, -1)
-    return g_BxTxCo @ w_CixCo.T, dw
+    dw = _matmul(x_BxTxCi.reshape(n, -1).T, g.reshape(n, -1))
+    dx = _matmul(g, w_CixCo.astype(x_BxTxCi.dtype).T).astype(x_BxTxCi.dtype)
+    return dx, dw
 
 
 pointwise_conv.defvjp(_pointwise_fwd, _pointwise_bwd)
@@ -282,15 +336,19 @@ def _torch_uniform(rngs: nnx.Rngs, shape, fan_in: int):
 
 
 class DepthwiseConv(nnx.Module):
-    """Depthwise Conv1d without padding; fan_in = kernel size (one input channel per group)."""
+    """Depthwise Conv1d with zero padding ``pad`` = (left, right); fan_in = kernel size (one input channel per group)."""
 
-    def __init__(self, channels: int, kernel_size: int, dilation: int, *, use_bias: bool, rngs: nnx.Rngs):
+    def __init__(self, channels: int, kernel_size: int, dilation: int, *, use_bias: bool, rngs: nnx.Rngs, pad=(0, 0)):
         self.dilation = dilation
+        self.pad = tuple(pad)
         self.kernel = nnx.Param(_torch_uniform(rngs, (kernel_size, channels), kernel_size))
         self.bias = nnx.Param(_torch_uniform(rngs, (channels,), kernel_size)) if use_bias else None
 
     def __call__(self, x_BxTxC):
-        y = depthwise_conv(x_BxTxC, self.kernel[...], self.dilation)
+        if any(self.pad):
+            y = depthwise_conv_padded(x_BxTxC, self.kernel[...], self.dilation, *self.pad)
+        else:
+            y = depthwise_conv(x_BxTxC, self.kernel[...], self.dilation)
         return y if self.bias is None else y + self.bias[...]
 
 
@@ -334,17 +392,19 @@ class BatchNormGELU(nnx.Module):
 class DSCBlock(nnx.Module):
     """Depthwise (K=7, dilated) -> BN -> GELU -> 1x1 -> BN -> GELU -> dropout (SPEC.md 2.2)."""
 
-    def __init__(self, c_in: int, c_out: int, dilation: int, rate: float, *, rngs: nnx.Rngs):
+    def __init__(self, c_in: int, c_out: int, dilation: int, rate: float, *, rngs: nnx.Rngs, dtype=jnp.float32):
         self.depthwise = DepthwiseConv(c_in, KERNEL, dilation, use_bias=False, rngs=rngs)
         self.norm_depthwise = BatchNormGELU(c_in)
         self.pointwise = PointwiseConv(c_in, c_out, use_bias=False, rngs=rngs)
         self.norm_pointwise = BatchNormGELU(c_out)
         self.rate = rate
+        self.dtype = jnp.dtype(dtype)  # of the activations it hands on (ModelConfig.precision)
 
     def __call__(self, x_BxTxC, *, train: bool, key):
-        h = self.norm_depthwise(self.depthwise(x_BxTxC), train=train)
+        h = self.norm_depthwise(self.depthwise(x_BxTxC), train=train).astype(self.dtype)
         h = self.norm_pointwise(self.pointwise(h), train=train)
-        return dropout(key, h, self.rate) if train and self.rate > 0 else h
+        h = dropout(key, h, self.rate) if train and self.rate > 0 else h
+        return h.astype(self.dtype)
 
 
 class LargeKernelAttention(nnx.Module):
@@ -353,18 +413,18 @@ class LargeKernelAttention(nnx.Module):
     ``causal`` puts all the padding on the left, so no output sees a later input.
     """
 
-    def __init__(self, channels: int, *, causal: bool, rngs: nnx.Rngs):
+    def __init__(self, channels: int, *, causal: bool, rngs: nnx.Rngs, dtype=jnp.float32):
         (k1, d1), (k2, d2) = LKA_KERNELS
-        self.depthwise = DepthwiseConv(channels, k1, d1, use_bias=True, rngs=rngs)
-        self.depthwise_dilated = DepthwiseConv(channels, k2, d2, use_bias=True, rngs=rngs)
+        pads = [(r, 0) if causal else (r // 2, r // 2) for r in ((k - 1) * d for k, d in LKA_KERNELS)]
+        self.depthwise = DepthwiseConv(channels, k1, d1, use_bias=True, rngs=rngs, pad=pads[0])
+        self.depthwise_dilated = DepthwiseConv(channels, k2, d2, use_bias=True, rngs=rngs, pad=pads[1])
         self.pointwise = PointwiseConv(channels, channels, use_bias=True, rngs=rngs)
-        reaches = [(k - 1) * d for k, d in LKA_KERNELS]
-        self.pads = tuple((r, 0) if causal else (r // 2, r // 2) for r in reaches)
+        self.dtype = jnp.dtype(dtype)  # of the intermediate features (ModelConfig.precision); the product is float32
 
     def __call__(self, f_BxTxC):
-        a = self.depthwise(zero_pad_time(f_BxTxC, *self.pads[0]))
-        a = self.depthwise_dilated(zero_pad_time(a, *self.pads[1]))
-        return f_BxTxC * self.pointwise(a)
+        a = self.depthwise(f_BxTxC).astype(self.dtype)
+        a = self.depthwise_dilated(a).astype(self.dtype)
+        return f_BxTxC.astype(jnp.float32) * self.pointwise(a)
 
 
 class LGCNet(nnx.Module):
@@ -375,12 +435,12 @@ class LGCNet(nnx.Module):
         self.imu_std = InputStat(jnp.asarray(imu_std_6, jnp.float32))
         self.blocks = nnx.Dict(
             {
-                f"dsc{i + 1}": DSCBlock(c_in, c_out, d, config.dropout, rngs=rngs)
+                f"dsc{i + 1}": DSCBlock(c_in, c_out, d, config.dropout, rngs=rngs, dtype=config.precision)
                 for i, (c_in, c_out, d) in enumerate(zip(CHANNELS[:-1], CHANNELS[1:], DILATIONS))
             }
         )
         self.lka = (
-            LargeKernelAttention(CHANNELS[-1], causal=config.variant == "causal", rngs=rngs)
+            LargeKernelAttention(CHANNELS[-1], causal=config.variant == "causal", rngs=rngs, dtype=config.precision)
             if config.variant != "no_lka"
             else None
         )
@@ -393,8 +453,7 @@ class LGCNet(nnx.Module):
         h = replication_pad_left(x, RECEPTIVE_PAST)
         for i, block in enumerate(self.blocks.values()):
             h = block(h, train=train, key=None if rng is None else jax.random.fold_in(rng, i))
-        if self.lka is not None:
-            h = self.lka(h)
+        h = self.lka(h) if self.lka is not None else h.astype(jnp.float32)
         delta = self.out(h) * jnp.asarray(self.gyro_std_rad, jnp.float32)
         return _calibrate(self.C[...], imu_BxTx6[..., :3]) + delta
 

@@ -203,6 +203,49 @@ def test_fast_depthwise_equals_grouped_conv(k, dilation, t):
         np.testing.assert_allclose(got, want, atol=1e-5 * max(1.0, float(jnp.max(jnp.abs(want)))))
 
 
+@pytest.mark.parametrize("k, dilation, left, right", [(5, 1, 2, 2), (7, 3, 9, 9), (7, 3, 18, 0)])
+def test_padded_depthwise_equals_padding_first(k, dilation, left, right):
+    """The LKA's zero-padded depthwise (no padded copy kept for the backward pass) against pad + valid."""
+    kx, kw, kg = jax.random.split(jax.random.key(k + left), 3)
+    x = jax.random.normal(kx, (2, 1100, 5), jnp.float32)  # 2 chunks of the kernel-gradient loop + a remainder
+    w = jax.random.normal(kw, (k, 5), jnp.float32) / math.sqrt(k)
+    fast, fast_vjp = jax.vjp(lambda x, w: model.depthwise_conv_padded(x, w, dilation, left, right), x, w)
+    plain, plain_vjp = jax.vjp(lambda x, w: model.depthwise_conv(model.zero_pad_time(x, left, right), w, dilation), x, w)
+    np.testing.assert_array_equal(fast, plain)  # the same sums in the same order
+    g = jax.random.normal(kg, fast.shape, jnp.float32)
+    for got, want in zip(fast_vjp(g), plain_vjp(g)):  # the kernel gradient sums in another order
+        np.testing.assert_allclose(got, want, rtol=1e-6, atol=1e-6 * float(jnp.max(jnp.abs(want))))
+
+
+def test_bfloat16_precision_tracks_float32(faithful, x_BxTx6):
+    """precision="bfloat16" against the float32 model with the same weights.
+
+    bfloat16 keeps 8 significant bits (relative rounding <= 2^-9 = 0.2 %); the network output ``delta`` passes
+    ~12 rounded activations, so it may differ by a few percent of its own size, and the gradients, whose
+    cotangents are rounded too, by ~5 % of their size (measured: <= 1 % and 1-4 % per weight; the tolerances
+    leave a factor ~3). Statistics, the output layer and ``A w`` are float32: no error beyond that.
+    """
+    params, state = faithful
+    bf16 = model.ModelConfig(precision="bfloat16")
+    gyro = x_BxTx6[..., :3]
+    calibrated = gyro + gyro @ params["C"].T
+    want = apply_jit(FAITHFUL, params, state, x_BxTx6, train=False)[0]
+    got = apply_jit(bf16, params, state, x_BxTx6, train=False)[0]
+    delta = float(jnp.max(jnp.abs(want - calibrated)))
+    np.testing.assert_allclose(got, want, atol=0.03 * delta)
+
+    def grads(cfg):
+        def loss(p):
+            w, _ = model.apply(cfg, p, state, x_BxTx6, train=True, rng=jax.random.key(2))
+            return jnp.sum(jnp.sin(10.0 * w))
+
+        return jax.jit(jax.grad(loss))(params)
+
+    for g_bf16, g_f32 in zip(jax.tree.leaves(grads(bf16)), jax.tree.leaves(grads(FAITHFUL))):
+        assert g_bf16.dtype == jnp.float32
+        assert float(jnp.linalg.norm(g_bf16 - g_f32)) <= 0.12 * float(jnp.linalg.norm(g_f32))
+
+
 def test_batchnorm_gelu_vjp_and_values():
     z = 3.0 + 2.0 * jax.random.normal(jax.random.key(0), (3, 50, 4), jnp.float32)
     scale = jnp.array([1.0, 0.5, 2.0, -1.0]); bias = jnp.array([0.0, 0.1, -0.2, 0.3])
@@ -231,6 +274,11 @@ def test_pointwise_vjp():
     want = jax.vjp(lambda x, w: jnp.einsum("btc,co->bto", x, w), x, w)[1](g)
     for a, b in zip(got, want):
         np.testing.assert_allclose(a, b, rtol=1e-5, atol=1e-5)
+    # bfloat16 activations: bfloat16 input gradient, float32 kernel gradient, both near the float32 ones.
+    dx, dw = jax.vjp(model.pointwise_conv, x.astype(jnp.bfloat16), w)[1](g)
+    assert (dx.dtype, dw.dtype) == (jnp.bfloat16, jnp.float32)
+    for a, b in zip((dx, dw), want):
+        np.testing.assert_allclose(np.asarray(a, np.float32), b, rtol=2e-2, atol=2e-2 * float(jnp.max(jnp.abs(b))))
 
 
 # --- initialisation ------------------------------------------------------------------------------------------
