@@ -91,7 +91,8 @@ def main() -> None:
 
     common.time_compile(shipped)
     with_filter = common.time_call(shipped, repeats=args.repeats)
-    temp_bytes = correct.lower(params, state, imu_1xTx6).compile().memory_analysis().temp_size_in_bytes
+    compiled = correct.lower(params, state, imu_1xTx6).compile()
+    temp_bytes = compiled.memory_analysis().temp_size_in_bytes
     flops = model.forward_flops(cfg, 1, args.length)
 
     common.report(
@@ -107,8 +108,7 @@ def main() -> None:
             "with_online_bias_s": with_filter["median_s"],
             "with_online_bias_ratio": with_filter["median_s"] / stats["median_s"],
             "gflop": flops / 1e9,
-            "achieved_gflops": flops / stats["median_s"] / 1e9,
-            "matmul_gflops": common.matmul_gflops(),
+            **common.limit_figures(flops, common.bytes_accessed(compiled), stats["median_s"]),
             "xla_temp_mib": temp_bytes / 2**20,
             "peak_rss_mib": common.peak_rss_mib(),
             "allocator": args.allocator,
@@ -116,7 +116,7 @@ def main() -> None:
         args.json,
     )
     if args.profile:
-        hlo_text = correct.lower(params, state, imu_1xTx6).compile().as_text()
+        hlo_text = compiled.as_text()
         common.print_profile(common.profile_ops(lambda: correct(params, state, imu_1xTx6), hlo_text, top=args.profile))
 
 

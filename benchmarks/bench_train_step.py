@@ -83,6 +83,7 @@ def main() -> None:
     stats = common.time_call(run_step, repeats=args.repeats)
     median = stats["median_s"]
     flops = 3 * model.forward_flops(cfg.model, len(seqs), cfg.data.window)
+    compiled = step.lower(cfg, carried["state"], batch, key).compile()
     common.report(
         {
             "devices": jax.device_count(),
@@ -95,15 +96,14 @@ def main() -> None:
             "compile_s": compile_s,
             "compile_cached_s": compile_cached_s,
             "projected_4000_epochs_min": 4000 * median / 60,
-            "achieved_gflops": flops / median / 1e9,
-            "matmul_gflops": common.matmul_gflops(),
+            **common.limit_figures(flops, common.bytes_accessed(compiled), median),
             "peak_rss_mib": common.peak_rss_mib(),
             "allocator": args.allocator,
         },
         args.json,
     )
     if args.profile:
-        hlo_text = step.lower(cfg, carried["state"], batch, key).compile().as_text()
+        hlo_text = compiled.as_text()
         common.print_profile(common.profile_ops(run_step, hlo_text, top=args.profile))
 
 

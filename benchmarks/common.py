@@ -62,6 +62,46 @@ def matmul_gflops(n: int = 2048, repeats: int = 5) -> float:
     return 2.0 * n**3 / stats["median_s"] / 1e9
 
 
+def memory_gbps(mib: int = 512, repeats: int = 5) -> float:
+    """GB/s (10^9 bytes read + written) of XLA streaming a ``mib``-MiB float32 array in place (``x * c``).
+
+    The practical ceiling of memory traffic here: the input is donated, so no page is faulted in the loop.
+    """
+    f = jax.jit(lambda x: x * 1.000001, donate_argnums=0)
+    box = [jnp.ones((mib * 2**18,), jnp.float32)]
+
+    def call():
+        box[0] = f(box[0])
+        return box[0]
+
+    stats = time_call(call, repeats=repeats)
+    return 2 * mib * 2**20 / stats["median_s"] / 1e9
+
+
+def bytes_accessed(compiled) -> float:
+    """XLA's estimate of the bytes a compiled program reads and writes (its cost analysis), 0 if unknown."""
+    cost = compiled.cost_analysis()
+    cost = cost[0] if isinstance(cost, (list, tuple)) else cost
+    return float((cost or {}).get("bytes accessed", 0.0))
+
+
+def limit_figures(flops: float, nbytes: float, seconds: float) -> dict:
+    """The achieved fraction of this machine's limits: FLOP/s against a large float32 matrix product's, bytes
+    moved (``bytes_accessed``) per second against ``memory_gbps``; the larger fraction says which limit binds."""
+    matmul, memory = matmul_gflops(), memory_gbps()
+    return {
+        "achieved_gflops": flops / seconds / 1e9,
+        "matmul_gflops": matmul,
+        "fraction_of_matmul_rate": flops / seconds / 1e9 / matmul,
+        "xla_bytes_accessed_gb": nbytes / 1e9,
+        "achieved_gbps": nbytes / seconds / 1e9,
+        "memory_gbps": memory,
+        "fraction_of_memory_bandwidth": nbytes / seconds / 1e9 / memory,
+        "time_at_matmul_rate_s": flops / (matmul * 1e9),
+        "time_at_memory_bandwidth_s": nbytes / (memory * 1e9),
+    }
+
+
 def profile_ops(call: Callable[[], object], hlo_text: str, runs: int = 3, top: int = 25) -> list[dict]:
     """Where a compiled call spends its time: the ``top`` XLA ops by wall time per call.
 
