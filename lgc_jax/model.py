@@ -153,19 +153,36 @@ def _depthwise_bwd(dilation, residuals, g_BxSxC):
     x_BxTxC, w_KxC = residuals
     reach = (w_KxC.shape[0] - 1) * dilation
     # The input gradient is the full correlation with the flipped kernel: the same shifted-slice sum.
-    dx = depthwise_conv(jnp.pad(g_BxSxC, ((0, 0), (reach, reach), (0, 0))), w_KxC[::-1], dilation)
+    dx = _correlate_padded(g_BxSxC, w_KxC[::-1], dilation, reach, reach)
     return dx.astype(x_BxTxC.dtype), _tap_sums(x_BxTxC, g_BxSxC, w_KxC.shape[0], dilation)
+
+
+def _correlate_padded(x_BxTxC, w_KxC, dilation: int, left: int, right: int):
+    """``depthwise_conv(zero_pad_time(x, left, right), w, dilation)`` without the padded copy.
+
+    XLA's CPU backend fuses no pad into its consumers: it would write the padded input out (~30 ms a
+    128-channel tensor). Computed as [left edge | the valid correlation of x | right edge] instead, the
+    edges from short padded slices: the same sums in the same order, and the concatenation fuses.
+    """
+    reach = (w_KxC.shape[0] - 1) * dilation
+    if x_BxTxC.shape[1] < reach or not (left or right):  # too short for the split, or nothing to pad
+        return depthwise_conv(zero_pad_time(x_BxTxC, left, right), w_KxC, dilation)
+    pieces = [depthwise_conv(x_BxTxC, w_KxC, dilation)]
+    if left:
+        pieces.insert(0, depthwise_conv(zero_pad_time(x_BxTxC[:, :reach], left, 0), w_KxC, dilation))
+    if right:
+        pieces.append(depthwise_conv(zero_pad_time(x_BxTxC[:, x_BxTxC.shape[1] - reach :], 0, right), w_KxC, dilation))
+    return jnp.concatenate(pieces, axis=1) if len(pieces) > 1 else pieces[0]
 
 
 @functools.partial(jax.custom_vjp, nondiff_argnums=(2, 3, 4))
 def depthwise_conv_padded(x_BxTxC, w_KxC, dilation: int, left: int, right: int):
     """``depthwise_conv`` of ``x`` zero-padded by ``left`` / ``right`` samples (the LKA's convolutions).
 
-    The same sums as padding first; the backward pass keeps ``x`` itself, not a padded copy (XLA would
-    materialise one for it: 128-channel copies, ~30 ms of a training step), and gets the kernel gradient
-    from the padded cotangent it builds for the input gradient anyway.
+    No padded copy of ``x`` is written, neither for the forward sums (``_correlate_padded``) nor kept for
+    the backward pass (whose kernel gradient splits the same way into interior and edges).
     """
-    return depthwise_conv(zero_pad_time(x_BxTxC, left, right), w_KxC, dilation)
+    return _correlate_padded(x_BxTxC, w_KxC, dilation, left, right)
 
 
 def _depthwise_padded_fwd(x_BxTxC, w_KxC, dilation, left, right):
@@ -176,24 +193,34 @@ def _depthwise_padded_bwd(dilation, left, right, residuals, g_BxSxC):
     x_BxTxC, w_KxC = residuals
     k = w_KxC.shape[0]
     reach = (k - 1) * dilation
-    # y[s] = sum_j w[j] x[s + j d - left]. With g' = g zero-padded by (reach - left, reach - right):
-    # dx[t] = sum_j w[K-1-j] g'[t + j d], and dw[K-1-j] = sum_t g'[t + j d] x[t].
-    g_pad = zero_pad_time(g_BxSxC, reach - left, reach - right)
-    dx = depthwise_conv(g_pad, w_KxC[::-1], dilation)
-    dw = _tap_sums(g_pad, x_BxTxC, k, dilation)[::-1]
+    t_len, s_len = x_BxTxC.shape[1], g_BxSxC.shape[1]
+    # y[s] = sum_j w[j] x[s + j d - left]: dx is the correlation of g padded by (reach - left, reach - right)
+    # with the flipped kernel, dw[j] = sum_s x_padded[s + j d] g[s]: outputs left <= s < s_len - right
+    # read x unpadded (the interior), the others short padded slices of its ends.
+    dx = _correlate_padded(g_BxSxC, w_KxC[::-1], dilation, reach - left, reach - right)
+    if t_len < reach:
+        dw = _tap_sums(zero_pad_time(x_BxTxC, left, right), g_BxSxC, k, dilation)
+    else:
+        dw = _tap_sums(x_BxTxC, g_BxSxC, k, dilation, g_start=left, s_len=s_len - left - right)
+        if left:
+            dw = dw + _tap_sums(zero_pad_time(x_BxTxC[:, :reach], left, 0), g_BxSxC[:, :left], k, dilation)
+        if right:
+            ends = zero_pad_time(x_BxTxC[:, t_len - reach :], 0, right)
+            dw = dw + _tap_sums(ends, g_BxSxC[:, s_len - right :], k, dilation)
     return dx.astype(x_BxTxC.dtype), dw
 
 
 depthwise_conv_padded.defvjp(_depthwise_padded_fwd, _depthwise_padded_bwd)
 
 
-def _tap_sums(x_BxTxC, g_BxSxC, k: int, dilation: int, chunk: int = 512):
-    """Kernel gradient dw[j, c] = sum_{b,s} x[b, s + j dilation, c] g[b, s, c], chunk by chunk along time.
+def _tap_sums(x_BxTxC, g_BxSxC, k: int, dilation: int, g_start: int = 0, s_len: int | None = None, chunk: int = 512):
+    """Kernel gradient dw[j, c] = sum_{b,s} x[b, s + j dilation, c] g[b, g_start + s, c], s < s_len (default: all
+    of g), chunk by chunk along time.
 
     Summing tap by tap over whole arrays makes XLA's CPU backend materialise every shifted slice and
     read x and g K times from memory; a loop over time chunks reads each chunk K times from cache.
     """
-    s_len = g_BxSxC.shape[1]
+    s_len = g_BxSxC.shape[1] - g_start if s_len is None else s_len
     n_chunks = s_len // chunk
     reach = (k - 1) * dilation
 
@@ -206,7 +233,7 @@ def _tap_sums(x_BxTxC, g_BxSxC, k: int, dilation: int, chunk: int = 512):
 
     def body(i, acc_BxKxC):
         x_chunk = lax.dynamic_slice_in_dim(x_BxTxC, i * chunk, chunk + reach, axis=1)
-        g_chunk = lax.dynamic_slice_in_dim(g_BxSxC, i * chunk, chunk, axis=1)
+        g_chunk = lax.dynamic_slice_in_dim(g_BxSxC, g_start + i * chunk, chunk, axis=1)
         return acc_BxKxC + taps(x_chunk, g_chunk)
 
     done = n_chunks * chunk
@@ -214,7 +241,7 @@ def _tap_sums(x_BxTxC, g_BxSxC, k: int, dilation: int, chunk: int = 512):
     if n_chunks:
         acc_BxKxC = lax.fori_loop(0, n_chunks, body, acc_BxKxC)
     if done < s_len:
-        acc_BxKxC = acc_BxKxC + taps(x_BxTxC[:, done:], g_BxSxC[:, done:])
+        acc_BxKxC = acc_BxKxC + taps(x_BxTxC[:, done : s_len + reach], g_BxSxC[:, g_start + done : g_start + s_len])
     return jnp.sum(acc_BxKxC, axis=0)
 
 
@@ -289,6 +316,19 @@ def _pointwise_bwd(residuals, g_BxTxCo):
 pointwise_conv.defvjp(_pointwise_fwd, _pointwise_bwd)
 
 
+def materialise(x):
+    """``x``, written out to memory once instead of recomputed inside each consumer.
+
+    XLA's CPU backend fuses an elementwise producer into every shifted slice of a depthwise convolution
+    that reads it: the GELU (erf) that ends a DSC block would be evaluated once per kernel tap of the next
+    block. ``lax.optimization_barrier`` does not stop that (XLA drops it before fusion); a conditional is
+    never fused, so ``x`` passes through one whose predicate (``v == v or v is NaN``, for one element v of
+    ``x``) is always true but not known to the compiler. The result is exactly ``x``.
+    """
+    v = x.reshape(-1)[0]
+    return lax.cond((v == v) | jnp.isnan(v), lambda y: y, lambda y: -y, x)
+
+
 def replication_pad_left(x_BxTxC, n: int):
     """Repeats the first sample n times in front (PyTorch ``ReplicationPad1d((n, 0))``)."""
     first = jnp.broadcast_to(x_BxTxC[:, :1], (x_BxTxC.shape[0], n, x_BxTxC.shape[2]))
@@ -355,12 +395,13 @@ class DepthwiseConv(nnx.Module):
 class PointwiseConv(nnx.Module):
     """Conv1d with kernel 1: a matrix product over channels; fan_in = input channels."""
 
-    def __init__(self, c_in: int, c_out: int, *, use_bias: bool, rngs: nnx.Rngs):
+    def __init__(self, c_in: int, c_out: int, *, use_bias: bool, rngs: nnx.Rngs, dtype=jnp.float32):
         self.kernel = nnx.Param(_torch_uniform(rngs, (c_in, c_out), c_in))
         self.bias = nnx.Param(_torch_uniform(rngs, (c_out,), c_in)) if use_bias else None
+        self.dtype = jnp.dtype(dtype)  # of the product's operands (ModelConfig.precision); float32 result
 
     def __call__(self, x_BxTxC):
-        y = pointwise_conv(x_BxTxC, self.kernel[...])
+        y = pointwise_conv(x_BxTxC.astype(self.dtype), self.kernel[...])
         return y if self.bias is None else y + self.bias[...]
 
 
@@ -395,16 +436,17 @@ class DSCBlock(nnx.Module):
     def __init__(self, c_in: int, c_out: int, dilation: int, rate: float, *, rngs: nnx.Rngs, dtype=jnp.float32):
         self.depthwise = DepthwiseConv(c_in, KERNEL, dilation, use_bias=False, rngs=rngs)
         self.norm_depthwise = BatchNormGELU(c_in)
-        self.pointwise = PointwiseConv(c_in, c_out, use_bias=False, rngs=rngs)
+        self.pointwise = PointwiseConv(c_in, c_out, use_bias=False, rngs=rngs, dtype=dtype)
         self.norm_pointwise = BatchNormGELU(c_out)
         self.rate = rate
-        self.dtype = jnp.dtype(dtype)  # of the activations it hands on (ModelConfig.precision)
 
     def __call__(self, x_BxTxC, *, train: bool, key):
-        h = self.norm_depthwise(self.depthwise(x_BxTxC), train=train).astype(self.dtype)
+        h = self.norm_depthwise(self.depthwise(x_BxTxC), train=train)
         h = self.norm_pointwise(self.pointwise(h), train=train)
-        h = dropout(key, h, self.rate) if train and self.rate > 0 else h
-        return h.astype(self.dtype)
+        if train:  # the output is kept for the backward pass, so it is written out anyway
+            h = dropout(key, h, self.rate) if self.rate > 0 else h
+            return h
+        return materialise(h)  # else the next depthwise would evaluate its GELU per tap
 
 
 class LargeKernelAttention(nnx.Module):
@@ -418,13 +460,10 @@ class LargeKernelAttention(nnx.Module):
         pads = [(r, 0) if causal else (r // 2, r // 2) for r in ((k - 1) * d for k, d in LKA_KERNELS)]
         self.depthwise = DepthwiseConv(channels, k1, d1, use_bias=True, rngs=rngs, pad=pads[0])
         self.depthwise_dilated = DepthwiseConv(channels, k2, d2, use_bias=True, rngs=rngs, pad=pads[1])
-        self.pointwise = PointwiseConv(channels, channels, use_bias=True, rngs=rngs)
-        self.dtype = jnp.dtype(dtype)  # of the intermediate features (ModelConfig.precision); the product is float32
+        self.pointwise = PointwiseConv(channels, channels, use_bias=True, rngs=rngs, dtype=dtype)
 
     def __call__(self, f_BxTxC):
-        a = self.depthwise(f_BxTxC).astype(self.dtype)
-        a = self.depthwise_dilated(a).astype(self.dtype)
-        return f_BxTxC.astype(jnp.float32) * self.pointwise(a)
+        return f_BxTxC * self.pointwise(self.depthwise_dilated(self.depthwise(f_BxTxC)))
 
 
 class LGCNet(nnx.Module):
@@ -453,7 +492,8 @@ class LGCNet(nnx.Module):
         h = replication_pad_left(x, RECEPTIVE_PAST)
         for i, block in enumerate(self.blocks.values()):
             h = block(h, train=train, key=None if rng is None else jax.random.fold_in(rng, i))
-        h = self.lka(h) if self.lka is not None else h.astype(jnp.float32)
+        if self.lka is not None:
+            h = self.lka(h)
         delta = self.out(h) * jnp.asarray(self.gyro_std_rad, jnp.float32)
         return _calibrate(self.C[...], imu_BxTx6[..., :3]) + delta
 

@@ -221,9 +221,9 @@ def test_bfloat16_precision_tracks_float32(faithful, x_BxTx6):
     """precision="bfloat16" against the float32 model with the same weights.
 
     bfloat16 keeps 8 significant bits (relative rounding <= 2^-9 = 0.2 %); the network output ``delta`` passes
-    ~12 rounded activations, so it may differ by a few percent of its own size, and the gradients, whose
-    cotangents are rounded too, by ~5 % of their size (measured: <= 1 % and 1-4 % per weight; the tolerances
-    leave a factor ~3). Statistics, the output layer and ``A w`` are float32: no error beyond that.
+    5 rounded products (operands and kernels), so it may differ by a few percent of its own size, and the
+    gradients, whose cotangents enter the products rounded too, by ~5 % of their size (measured: well under
+    1 % and 1-4 % per weight; the tolerances leave a factor ~3). Everything else is float32.
     """
     params, state = faithful
     bf16 = model.ModelConfig(precision="bfloat16")
@@ -244,6 +244,12 @@ def test_bfloat16_precision_tracks_float32(faithful, x_BxTx6):
     for g_bf16, g_f32 in zip(jax.tree.leaves(grads(bf16)), jax.tree.leaves(grads(FAITHFUL))):
         assert g_bf16.dtype == jnp.float32
         assert float(jnp.linalg.norm(g_bf16 - g_f32)) <= 0.12 * float(jnp.linalg.norm(g_f32))
+
+
+def test_materialise_is_the_identity():
+    x = jnp.array([[jnp.nan, 1.0, -0.0], [jnp.inf, 2.0, 3.0]])
+    np.testing.assert_array_equal(jax.jit(model.materialise)(x), x)
+    np.testing.assert_array_equal(jax.jit(model.materialise)(x[::-1]), x[::-1])
 
 
 def test_batchnorm_gelu_vjp_and_values():
