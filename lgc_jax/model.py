@@ -316,17 +316,18 @@ def _pointwise_bwd(residuals, g_BxTxCo):
 pointwise_conv.defvjp(_pointwise_fwd, _pointwise_bwd)
 
 
-def materialise(x):
-    """``x``, written out to memory once instead of recomputed inside each consumer.
+def materialise(fn, x):
+    """``fn(x)``, written out to memory once instead of recomputed inside each of its consumers.
 
     XLA's CPU backend fuses an elementwise producer into every shifted slice of a depthwise convolution
     that reads it: the GELU (erf) that ends a DSC block would be evaluated once per kernel tap of the next
     block. ``lax.optimization_barrier`` does not stop that (XLA drops it before fusion); a conditional is
-    never fused, so ``x`` passes through one whose predicate (``v == v or v is NaN``, for one element v of
-    ``x``) is always true but not known to the compiler. The result is exactly ``x``.
+    never fused, so ``fn`` runs inside one whose predicate (``v == v or v is NaN``, for one element v of
+    ``x``) is always true but not known to the compiler. The result is exactly ``fn(x)``, computed in the
+    branch, so no copy is made either.
     """
     v = x.reshape(-1)[0]
-    return lax.cond((v == v) | jnp.isnan(v), lambda y: y, lambda y: -y, x)
+    return lax.cond((v == v) | jnp.isnan(v), fn, lambda y: -fn(y), x)
 
 
 def replication_pad_left(x_BxTxC, n: int):
@@ -441,12 +442,12 @@ class DSCBlock(nnx.Module):
         self.rate = rate
 
     def __call__(self, x_BxTxC, *, train: bool, key):
-        h = self.norm_depthwise(self.depthwise(x_BxTxC), train=train)
-        h = self.norm_pointwise(self.pointwise(h), train=train)
+        h = self.pointwise(self.norm_depthwise(self.depthwise(x_BxTxC), train=train))
         if train:  # the output is kept for the backward pass, so it is written out anyway
-            h = dropout(key, h, self.rate) if self.rate > 0 else h
-            return h
-        return materialise(h)  # else the next depthwise would evaluate its GELU per tap
+            h = self.norm_pointwise(h, train=True)
+            return dropout(key, h, self.rate) if self.rate > 0 else h
+        # Written out once: else the next block's depthwise would evaluate this GELU once per tap.
+        return materialise(lambda z: self.norm_pointwise(z, train=False), h)
 
 
 class LargeKernelAttention(nnx.Module):

@@ -248,8 +248,8 @@ def test_bfloat16_precision_tracks_float32(faithful, x_BxTx6):
 
 def test_materialise_is_the_identity():
     x = jnp.array([[jnp.nan, 1.0, -0.0], [jnp.inf, 2.0, 3.0]])
-    np.testing.assert_array_equal(jax.jit(model.materialise)(x), x)
-    np.testing.assert_array_equal(jax.jit(model.materialise)(x[::-1]), x[::-1])
+    for v in (x, x[::-1]):  # the first element NaN or not
+        np.testing.assert_array_equal(jax.jit(lambda v: model.materialise(model.gelu, v))(v), model.gelu(v))
 
 
 def test_batchnorm_gelu_vjp_and_values():
