@@ -1,12 +1,16 @@
 """Inference speed: correcting a whole 30,000-sample sequence with the jit-compiled model (eval mode).
 
-Run: ``python -m benchmarks.bench_inference [--json PATH] [--allocator A] [--variant causal] [--profile N]``.
+Run: ``python -m benchmarks.bench_inference [--json PATH] [--allocator A] [--variant causal] [--profile N]
+[--precision P]``.
 Also times what ``lgc-jax correct --weights euroc`` runs by default, the network followed by its online
 bias filter (``lgc_jax.bias``, float64), and prints its ratio to the network alone (issue #12: at most 3).
 
-Prints the compile time, the median time of a compiled call, the number of parameters, the achieved
-GFLOP/s of the convolutions (``model.forward_flops``) beside a large matrix product's GFLOP/s measured
-in the same run, and the peak memory. Target (issue 7): a third of PyTorch's ~63 ms on 2 cores.
+Prints the compile time, the median time of a compiled call, the number of parameters, and the fraction
+of the machine's limits reached (``common.limit_figures``): GFLOP/s of the convolutions
+(``model.forward_flops``) against a 2048^2 float32 matrix product's, and XLA's bytes accessed per second
+against an in-place XLA stream over 16 MiB (the size of its 128-channel tensors), both measured in the
+same run; then the peak memory.
+Targets: issue 7, a third of PyTorch's ~63 ms on 2 cores; issue 15, 10 ms.
 
 Formulations measured for this model (2-core Xeon VM shared with other jobs, jax 0.10.2, default
 glibc malloc unless said; best of several runs; "infer" = eval on 1 x 30,000, "step" = ``jax.grad`` of
@@ -27,6 +31,29 @@ without dropout, 0.470 s with):
                                                                          per 12 M-element mask
     this model, quiet machine                            infer  25 ms   step 0.45 s, compile 3 s
     this model, tuned heap, other jobs on one core      infer  32 ms   (45 ms without)
+
+Issue 15 (jax 0.10.2; the machine was loaded by 4-7 other jobs throughout, so only same-process ratios,
+medians of 21-31 interleaved calls, count; "main" = the model before issue 15):
+    each DSC block's output written once in eval (``model.materialise``, a conditional XLA cannot fuse
+      through; the GELU is no longer evaluated once per tap of the next depthwise)  39.8 -> 30.5 ms
+    + its BatchNorm + GELU inside the conditional (no copy), + the zero-padded LKA correlations as edges +
+      valid interior (``model._correlate_padded``: XLA fuses no pad)   main 220 -> 148 ms (0.67), minima
+      110 -> 60 ms; the output is bit-identical to main's (the shipped weights, every test sequence)
+    the same for the LKA's intermediate feature                    no gain (34 ms against 30): not kept
+    ``precision="bfloat16"`` (1x1 operands rounded, float32 accumulation)   30.5 -> 24.5 ms (0.80); the
+      [30000, 128] x [128, 128] product 6.8 -> 1.8 ms. But the corrected rates move by up to 1e-3 rad/s and
+      the shipped euroc-faithful weights' AOE by 0.011 / 0.003 / 0.002 / 0.016 / 0.011 deg (MH_02, MH_04,
+      V1_01, V2_02, V1_03): over the issue's 0.01 deg, so it is a switch, not the default
+    bfloat16 activations between layers too (GELU outputs stored in bfloat16)   slower (96 against 88 ms):
+      XLA's CPU backend converts f32 <-> bf16 inside its loop fusions slowly (a GELU fusion with a bf16
+      output 2.4x the time of the float32 one; a 183 k-element convert 1.3 ms), so not kept
+AMX: a 2048^3 bfloat16 product (float32 accumulation) runs 4-5x the float32 one (357 against 86 GFLOP/s;
+on one core 214 against 41), more than the 2x AVX512-BF16 (``vdpbf16ps``) could give over float32 FMAs:
+YNNPACK's AMX tiles. Not more direct: this VM has no performance counters (``perf stat``: not supported),
+and the XTILEDATA permission (``arch_prctl(ARCH_GET_XCOMP_PERM)``) is taken at the first product of any dtype.
+Where the float32 time goes now (``--profile``): the 1x1 products, ~45 % (the 128 x 128 one at the float32
+matrix-product rate measured in the same run), then the LKA's depthwise sums and the BatchNorm + GELU
+fusions. 10 ms needs the products on AMX, i.e. bfloat16 operands, which misses the accuracy bar above.
 
 What did not help: ``lax.optimization_barrier`` (XLA's CPU pipeline drops it before fusion);
 saving GELU'(y) and the normalised input for the backward pass instead of recomputing them (XLA
@@ -72,9 +99,10 @@ def main() -> None:
     p = common.parser(__doc__.splitlines()[0])
     p.add_argument("--length", type=int, default=30_000, help="samples in the sequence")
     p.add_argument("--variant", default="faithful", choices=model.VARIANTS)
+    p.add_argument("--precision", default="float32", choices=model.PRECISIONS, help="ModelConfig.precision")
     args = common.parse(p, allocator="tuned")
 
-    cfg = model.ModelConfig(variant=args.variant)
+    cfg = model.ModelConfig(variant=args.variant, precision=args.precision)
     params, state = model.init(cfg, jax.random.key(0), common.EUROC_MEAN, common.EUROC_STD)
     noise = np.asarray(jax.random.normal(jax.random.key(1), (1, args.length, 6)))
     imu_1xTx6 = jnp.asarray(common.EUROC_MEAN + common.EUROC_STD * noise, jnp.float32)
@@ -98,6 +126,7 @@ def main() -> None:
     common.report(
         {
             "variant": args.variant,
+            "precision": args.precision,
             "samples": args.length,
             "params": model.param_count(params),
             "inference_s": stats["median_s"],
@@ -108,7 +137,7 @@ def main() -> None:
             "with_online_bias_s": with_filter["median_s"],
             "with_online_bias_ratio": with_filter["median_s"] / stats["median_s"],
             "gflop": flops / 1e9,
-            **common.limit_figures(flops, common.bytes_accessed(compiled), stats["median_s"]),
+            **common.limit_figures(flops, common.bytes_accessed(compiled), stats["median_s"], stream_mib=16),
             "xla_temp_mib": temp_bytes / 2**20,
             "peak_rss_mib": common.peak_rss_mib(),
             "allocator": args.allocator,

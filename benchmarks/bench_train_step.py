@@ -1,12 +1,16 @@
 """Training speed: one full training step on 6 EuRoC windows of 16,000 samples.
 
-Run: ``python -m benchmarks.bench_train_step [--devices N] [--json PATH] [--allocator A] [--profile N]``.
+Run: ``python -m benchmarks.bench_train_step [--devices N] [--json PATH] [--allocator A] [--profile N]
+[--precision P]``.
 
 The step is the library's own (``lgc_jax.train.train_step``, jit-compiled, state donated): augmentation,
 forward in train mode (batch statistics, dropout), the two-scale loss in float64, backward, Adam update.
-Prints the compile time, the median step time, the projected wall time of the paper's 4,000 epochs, achieved
-GFLOP/s (forward + backward ~ 3x ``model.forward_flops``) beside a large matrix product's GFLOP/s measured in
-the same run, and peak memory. ``--devices 2`` shards the 6 windows over 2 CPU devices (``jax_num_cpu_devices``).
+Prints the compile time, the median step time, the projected wall time of the paper's 4,000 epochs, the
+fraction of the machine's limits reached (``common.limit_figures``: GFLOP/s, forward + backward ~ 3x
+``model.forward_flops``, against a 2048^2 float32 matrix product's, and XLA's bytes accessed per second against
+an in-place XLA stream over 64 MiB, about its 50 MB tensors, both measured in the same run), and peak memory.
+``--devices 2`` shards the 6 windows over 2 CPU devices (``jax_num_cpu_devices``); ``--precision bfloat16``
+times ``ModelConfig.precision``.
 
 By default it runs as training does, with transparent huge pages (``lgc_jax.runtime.use_transparent_hugepages``,
 which restarts the process); ``--allocator default`` / ``tuned`` measure glibc's malloc as it is / with its heap
@@ -26,6 +30,24 @@ GELU + dropout forward and backward of the 128-channel layers ~100 ms, the LKA's
 the kernel-gradient chunk loop ~60 ms; the 128 x 3 output layer's weight gradient 10 ms (not on YNNPACK).
 The step is bound by memory traffic of [6, 16510, C] activations and by XLA running its elementwise
 fusions on one thread, not by arithmetic: 31 GFLOP/s against 286 GFLOP/s for a 2048^2 matrix product.
+
+Issue 15 (jax 0.10.2, machine loaded by 4-7 other jobs: same-process ratios only, medians of 7-9 interleaved
+steps, "main" = before issue 15). XLA's CPU backend does split its large loop fusions over both cores now
+(``outer_dimension_partitions: 2`` on 159 of them in the step's HLO), so "one thread" above holds only for
+reductions and small fusions.
+    zero-padded depthwise correlations without padded copies (``model._correlate_padded`` / ``depthwise_conv_
+      padded``: the LKA's forward and its kept residual, every depthwise input gradient)   main 1.25 ->
+      1.24 s (first half) - within the noise; the profile loses its 30-90 ms ``wrapped_pad`` / pad fusions
+    ``precision="bfloat16"``, activations stored in bfloat16   1.13 -> 1.54 s: slower (converts outside the
+      fusions, ~120-175 ms each for [6, 16000, 128]; a convert hoisted out of the kernel-gradient chunk loop;
+      the bf16 [96000, 128] x [128, 128] product no faster than float32's in this step)
+    ``precision="bfloat16"``, only the 1x1 operands rounded   1.06 -> 1.00 s: within the noise
+    DSC outputs written once (``model.materialise``, what pays in inference)   0.83 -> 0.87 s: no gain (the
+      training forward keeps them for the backward pass anyway): eval only
+The 0.20 s goal is missed. What is left (profile): the 128-channel tensors' BatchNorm + GELU + dropout
+fusions forward and backward, the 1x1 products on [96000, 128], the kernel-gradient chunk loops, the
+output layer's 128 x 3 weight gradient (not on YNNPACK): no single op above ~15 % of the step, each bound
+by memory traffic of [6, 16510, C] float32 tensors at the stream rate (``fraction_of_memory_bandwidth``).
 """
 
 from __future__ import annotations
@@ -61,9 +83,10 @@ def main() -> None:
     p = common.parser(__doc__.splitlines()[0])
     p.add_argument("--devices", type=int, default=1, help="CPU devices to shard the 6 windows over")
     p.add_argument("--data-dir", default=None)
+    p.add_argument("--precision", default="float32", choices=model.PRECISIONS, help="ModelConfig.precision")
     args = common.parse(p, allocator="hugepages")
 
-    cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / "euroc.yaml")
+    cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / "euroc.yaml", {"model": {"precision": args.precision}})
     seqs = data.load_sequences("euroc", "train", args.data_dir)
     place = train.Placement.over_devices(len(seqs))
     source = place.put_batch(data.train_source(seqs, cfg.data.window, cfg.data.max_offset))
@@ -87,6 +110,7 @@ def main() -> None:
     common.report(
         {
             "devices": jax.device_count(),
+            "precision": args.precision,
             "windows": len(seqs),
             "window": cfg.data.window,
             "train_step_s": median,
@@ -96,7 +120,7 @@ def main() -> None:
             "compile_s": compile_s,
             "compile_cached_s": compile_cached_s,
             "projected_4000_epochs_min": 4000 * median / 60,
-            **common.limit_figures(flops, common.bytes_accessed(compiled), median),
+            **common.limit_figures(flops, common.bytes_accessed(compiled), median, stream_mib=64),
             "peak_rss_mib": common.peak_rss_mib(),
             "allocator": args.allocator,
         },

@@ -85,10 +85,13 @@ def bytes_accessed(compiled) -> float:
     return float((cost or {}).get("bytes accessed", 0.0))
 
 
-def limit_figures(flops: float, nbytes: float, seconds: float) -> dict:
+def limit_figures(flops: float, nbytes: float, seconds: float, stream_mib: int) -> dict:
     """The achieved fraction of this machine's limits: FLOP/s against a large float32 matrix product's, bytes
-    moved (``bytes_accessed``) per second against ``memory_gbps``; the larger fraction says which limit binds."""
-    matmul, memory = matmul_gflops(), memory_gbps()
+    moved (``bytes_accessed``) per second against ``memory_gbps(stream_mib)``; the larger fraction says which
+    limit binds. ``stream_mib``: about the size of the program's large tensors, since the rate depends on
+    where they live (2-core VM: ~45 GB/s streaming 16 MiB, which stays in the L3, ~7-13 GB/s for 64 MiB and
+    more, loaded machine)."""
+    matmul, memory = matmul_gflops(), memory_gbps(stream_mib)
     return {
         "achieved_gflops": flops / seconds / 1e9,
         "matmul_gflops": matmul,
@@ -96,6 +99,7 @@ def limit_figures(flops: float, nbytes: float, seconds: float) -> dict:
         "xla_bytes_accessed_gb": nbytes / 1e9,
         "achieved_gbps": nbytes / seconds / 1e9,
         "memory_gbps": memory,
+        "stream_mib": stream_mib,
         "fraction_of_memory_bandwidth": nbytes / seconds / 1e9 / memory,
         "time_at_matmul_rate_s": flops / (matmul * 1e9),
         "time_at_memory_bandwidth_s": nbytes / (memory * 1e9),

@@ -21,7 +21,12 @@ a depthwise convolution is a sum of K shifted slices times per-channel weights, 
 and the BatchNorm + GELU pairs have hand-written VJPs, since the ones autodiff derives make XLA
 materialise a shifted copy of the input per kernel tap and write transposed copies on one thread;
 dropout masks come from an integer hash instead of threefry bits. Being ``jax.custom_vjp`` functions,
-they support reverse-mode differentiation (``jax.grad``, ``jax.vjp``) but not ``jax.jvp``.
+they support reverse-mode differentiation (``jax.grad``, ``jax.vjp``) but not ``jax.jvp``. XLA's CPU
+backend fuses no zero padding into its consumers, so the zero-padded correlations (the LKA's, and every
+depthwise input gradient) are computed as edges + valid interior, concatenated (``_correlate_padded``);
+and in eval mode each DSC block's output is written out once (``materialise``), not recomputed per tap
+of the next depthwise convolution. ``ModelConfig.precision="bfloat16"`` rounds the 1x1 products' operands
+to bfloat16 (float32 accumulation, AMX on CPUs that have it); the default float32 is the faithful recipe.
 """
 
 from __future__ import annotations
@@ -62,11 +67,11 @@ class ModelConfig:
     gyro_std_deg: scale of the network output per gyro axis, deg/s (EuRoC (1, 2, 5); TUM-VI 0.2 each).
     dropout: rate after each DSC block (training only).
     c_init_std: ``C`` of ``A = I + C`` starts as ``c_init_std * N(0, 1)``.
-    precision: "float32" (the faithful recipe, bit for bit) or "bfloat16": the activations between layers
-      (each GELU's output, the LKA's intermediate features) are stored in bfloat16 and the 1x1 products take
-      bfloat16 operands with float32 accumulation; every sum (depthwise taps, BatchNorm statistics, weight
-      gradients) accumulates in float32, BatchNorm, GELU, the LKA product, the output layer and ``A w`` stay
-      float32, the weights float32 (cast at use). See ``benchmarks/bench_train_step.py`` for what it buys.
+    precision: "float32" (the faithful recipe) or "bfloat16": the operands of the 1x1 products of the DSC
+      blocks and the LKA (activations, kernels, and in the backward pass the cotangents) are rounded to
+      bfloat16, the products accumulate in float32; everything else (depthwise sums, BatchNorm, GELU, the
+      output layer, ``A w``, weights, the loss) stays as in float32. Faster inference (~0.8x), but it moves
+      the shipped EuRoC weights' AOE by up to 0.016 deg: see ``benchmarks/bench_inference.py``.
     """
 
     variant: str = "faithful"
@@ -226,10 +231,8 @@ def _tap_sums(x_BxTxC, g_BxSxC, k: int, dilation: int, g_start: int = 0, s_len: 
 
     def taps(x_chunk, g_chunk):  # -> [B, K, C]: the batch is summed once at the end, so a batch
         n = g_chunk.shape[1]  # sharded over devices needs one all-reduce, not one per chunk and tap
-        g_wide = g_chunk.astype(jnp.float32)
-        return jnp.stack(
-            [jnp.sum(x_chunk[:, j * dilation : j * dilation + n].astype(jnp.float32) * g_wide, axis=1) for j in range(k)], 1
-        )
+        x_wide, g_wide = x_chunk.astype(jnp.float32), g_chunk.astype(jnp.float32)
+        return jnp.stack([jnp.sum(x_wide[:, j * dilation : j * dilation + n] * g_wide, axis=1) for j in range(k)], 1)
 
     def body(i, acc_BxKxC):
         x_chunk = lax.dynamic_slice_in_dim(x_BxTxC, i * chunk, chunk + reach, axis=1)
@@ -327,7 +330,7 @@ def materialise(fn, x):
     branch, so no copy is made either.
     """
     v = x.reshape(-1)[0]
-    return lax.cond((v == v) | jnp.isnan(v), fn, lambda y: -fn(y), x)
+    return lax.cond((v == v) | jnp.isnan(v), fn, lambda y: -fn(y), x)  # noqa: PLR0124 (always true, on purpose)
 
 
 def replication_pad_left(x_BxTxC, n: int):
@@ -377,7 +380,7 @@ def _torch_uniform(rngs: nnx.Rngs, shape, fan_in: int):
 
 
 class DepthwiseConv(nnx.Module):
-    """Depthwise Conv1d with zero padding ``pad`` = (left, right); fan_in = kernel size (one input channel per group)."""
+    """Depthwise Conv1d, zero padding ``pad`` = (left, right); fan_in = kernel size (one input channel per group)."""
 
     def __init__(self, channels: int, kernel_size: int, dilation: int, *, use_bias: bool, rngs: nnx.Rngs, pad=(0, 0)):
         self.dilation = dilation

@@ -210,7 +210,8 @@ def test_padded_depthwise_equals_padding_first(k, dilation, left, right):
     x = jax.random.normal(kx, (2, 1100, 5), jnp.float32)  # 2 chunks of the kernel-gradient loop + a remainder
     w = jax.random.normal(kw, (k, 5), jnp.float32) / math.sqrt(k)
     fast, fast_vjp = jax.vjp(lambda x, w: model.depthwise_conv_padded(x, w, dilation, left, right), x, w)
-    plain, plain_vjp = jax.vjp(lambda x, w: model.depthwise_conv(model.zero_pad_time(x, left, right), w, dilation), x, w)
+    padded_first = lambda x, w: model.depthwise_conv(model.zero_pad_time(x, left, right), w, dilation)  # noqa: E731
+    plain, plain_vjp = jax.vjp(padded_first, x, w)
     np.testing.assert_array_equal(fast, plain)  # the same sums in the same order
     g = jax.random.normal(kg, fast.shape, jnp.float32)
     for got, want in zip(fast_vjp(g), plain_vjp(g)):  # the kernel gradient sums in another order
@@ -244,6 +245,11 @@ def test_bfloat16_precision_tracks_float32(faithful, x_BxTx6):
     for g_bf16, g_f32 in zip(jax.tree.leaves(grads(bf16)), jax.tree.leaves(grads(FAITHFUL))):
         assert g_bf16.dtype == jnp.float32
         assert float(jnp.linalg.norm(g_bf16 - g_f32)) <= 0.12 * float(jnp.linalg.norm(g_f32))
+
+
+def test_precision_is_checked():
+    with pytest.raises(ValueError, match="precision"):
+        model.ModelConfig(precision="float16")
 
 
 def test_materialise_is_the_identity():
