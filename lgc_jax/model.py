@@ -142,12 +142,11 @@ def gelu(y):
 def depthwise_conv(x_BxTxC, w_KxC, dilation: int):
     """Valid depthwise cross-correlation (PyTorch ``Conv1d(groups=C)``, no padding, no bias).
 
-    out[b, t, c] = sum_k w[k, c] x[b, t + k dilation, c]; the output is (K - 1) dilation shorter. Sums in
-    the kernel's dtype (float32) whatever ``x``'s (bfloat16 activations are widened tap by tap).
+    out[b, t, c] = sum_k w[k, c] x[b, t + k dilation, c]; the output is (K - 1) dilation shorter.
     """
     k = w_KxC.shape[0]
     t_out = x_BxTxC.shape[1] - (k - 1) * dilation
-    return sum(x_BxTxC[:, j * dilation : j * dilation + t_out].astype(w_KxC.dtype) * w_KxC[j] for j in range(k))
+    return sum(x_BxTxC[:, j * dilation : j * dilation + t_out] * w_KxC[j] for j in range(k))
 
 
 def _depthwise_fwd(x_BxTxC, w_KxC, dilation):
@@ -159,7 +158,7 @@ def _depthwise_bwd(dilation, residuals, g_BxSxC):
     reach = (w_KxC.shape[0] - 1) * dilation
     # The input gradient is the full correlation with the flipped kernel: the same shifted-slice sum.
     dx = _correlate_padded(g_BxSxC, w_KxC[::-1], dilation, reach, reach)
-    return dx.astype(x_BxTxC.dtype), _tap_sums(x_BxTxC, g_BxSxC, w_KxC.shape[0], dilation)
+    return dx, _tap_sums(x_BxTxC, g_BxSxC, w_KxC.shape[0], dilation)
 
 
 def _correlate_padded(x_BxTxC, w_KxC, dilation: int, left: int, right: int):
@@ -212,7 +211,7 @@ def _depthwise_padded_bwd(dilation, left, right, residuals, g_BxSxC):
         if right:
             ends = zero_pad_time(x_BxTxC[:, t_len - reach :], 0, right)
             dw = dw + _tap_sums(ends, g_BxSxC[:, s_len - right :], k, dilation)
-    return dx.astype(x_BxTxC.dtype), dw
+    return dx, dw
 
 
 depthwise_conv_padded.defvjp(_depthwise_padded_fwd, _depthwise_padded_bwd)
@@ -231,8 +230,7 @@ def _tap_sums(x_BxTxC, g_BxSxC, k: int, dilation: int, g_start: int = 0, s_len: 
 
     def taps(x_chunk, g_chunk):  # -> [B, K, C]: the batch is summed once at the end, so a batch
         n = g_chunk.shape[1]  # sharded over devices needs one all-reduce, not one per chunk and tap
-        x_wide, g_wide = x_chunk.astype(jnp.float32), g_chunk.astype(jnp.float32)
-        return jnp.stack([jnp.sum(x_wide[:, j * dilation : j * dilation + n] * g_wide, axis=1) for j in range(k)], 1)
+        return jnp.stack([jnp.sum(x_chunk[:, j * dilation : j * dilation + n] * g_chunk, axis=1) for j in range(k)], 1)
 
     def body(i, acc_BxKxC):
         x_chunk = lax.dynamic_slice_in_dim(x_BxTxC, i * chunk, chunk + reach, axis=1)
@@ -240,7 +238,7 @@ def _tap_sums(x_BxTxC, g_BxSxC, k: int, dilation: int, g_start: int = 0, s_len: 
         return acc_BxKxC + taps(x_chunk, g_chunk)
 
     done = n_chunks * chunk
-    acc_BxKxC = jnp.zeros((g_BxSxC.shape[0], k, g_BxSxC.shape[2]), jnp.float32)
+    acc_BxKxC = jnp.zeros((g_BxSxC.shape[0], k, g_BxSxC.shape[2]), g_BxSxC.dtype)
     if n_chunks:
         acc_BxKxC = lax.fori_loop(0, n_chunks, body, acc_BxKxC)
     if done < s_len:
