@@ -37,8 +37,9 @@ medians of 21-31 interleaved calls, count; "main" = the model before issue 15):
     each DSC block's output written once in eval (``model.materialise``, a conditional XLA cannot fuse
       through; the GELU is no longer evaluated once per tap of the next depthwise)  39.8 -> 30.5 ms
     + its BatchNorm + GELU inside the conditional (no copy), + the zero-padded LKA correlations as edges +
-      valid interior (``model._correlate_padded``: XLA fuses no pad)   main 220 -> 148 ms (0.67), minima
-      110 -> 60 ms; the output is bit-identical to main's (the shipped weights, every test sequence)
+      valid interior (``model._correlate_padded``: XLA fuses no pad)   main 45.2 -> 28.3 ms (0.63), minima
+      41.6 -> 26.1 ms (heavier load: 220 -> 148 ms, 0.67); the output is bit-identical to main's (the
+      shipped weights, every test sequence)
     the same for the LKA's intermediate feature                    no gain (34 ms against 30): not kept
     ``precision="bfloat16"`` (1x1 operands rounded, float32 accumulation)   30.5 -> 24.5 ms (0.80); the
       [30000, 128] x [128, 128] product 6.8 -> 1.8 ms. But the corrected rates move by up to 1e-3 rad/s and
@@ -53,7 +54,9 @@ YNNPACK's AMX tiles. Not more direct: this VM has no performance counters (``per
 and the XTILEDATA permission (``arch_prctl(ARCH_GET_XCOMP_PERM)``) is taken at the first product of any dtype.
 Where the float32 time goes now (``--profile``): the 1x1 products, ~45 % (the 128 x 128 one at the float32
 matrix-product rate measured in the same run), then the LKA's depthwise sums and the BatchNorm + GELU
-fusions. 10 ms needs the products on AMX, i.e. bfloat16 operands, which misses the accuracy bar above.
+fusions. XLA counts 0.47 GB moved per call: 10.6 ms at the 44 GB/s of a 16 MiB stream measured in the
+same run, so 10 ms is also the traffic floor of this program; it needs the products on AMX (bfloat16
+operands, which miss the accuracy bar above) and fewer bytes (cross-layer fusion, a hand-written kernel).
 
 What did not help: ``lax.optimization_barrier`` (XLA's CPU pipeline drops it before fusion);
 saving GELU'(y) and the normalised input for the backward pass instead of recomputing them (XLA

@@ -36,18 +36,23 @@ steps, "main" = before issue 15). XLA's CPU backend does split its large loop fu
 (``outer_dimension_partitions: 2`` on 159 of them in the step's HLO), so "one thread" above holds only for
 reductions and small fusions.
     zero-padded depthwise correlations without padded copies (``model._correlate_padded`` / ``depthwise_conv_
-      padded``: the LKA's forward and its kept residual, every depthwise input gradient)   main 1.25 ->
-      1.24 s (first half) - within the noise; the profile loses its 30-90 ms ``wrapped_pad`` / pad fusions
+      padded``: the LKA's forward and its kept residual, every depthwise input gradient)   main 1.17 ->
+      1.09 s (medians of 15; minima 0.857 -> 0.843 s): a few per cent, near the noise; the profile loses its
+      30-120 ms ``wrapped_pad`` / pad fusions
     ``precision="bfloat16"``, activations stored in bfloat16   1.13 -> 1.54 s: slower (converts outside the
       fusions, ~120-175 ms each for [6, 16000, 128]; a convert hoisted out of the kernel-gradient chunk loop;
       the bf16 [96000, 128] x [128, 128] product no faster than float32's in this step)
     ``precision="bfloat16"``, only the 1x1 operands rounded   1.06 -> 1.00 s: within the noise
     DSC outputs written once (``model.materialise``, what pays in inference)   0.83 -> 0.87 s: no gain (the
       training forward keeps them for the backward pass anyway): eval only
-The 0.20 s goal is missed. What is left (profile): the 128-channel tensors' BatchNorm + GELU + dropout
-fusions forward and backward, the 1x1 products on [96000, 128], the kernel-gradient chunk loops, the
-output layer's 128 x 3 weight gradient (not on YNNPACK): no single op above ~15 % of the step, each bound
-by memory traffic of [6, 16510, C] float32 tensors at the stream rate (``fraction_of_memory_bandwidth``).
+The 0.20 s goal is missed, and it is the floor of the program XLA builds: XLA's cost analysis counts
+7.7 GB read and written per step, 0.198 s at the 39 GB/s of a 64 MiB in-place stream measured in the same
+run (the arithmetic, 17.3 GFLOP, is 0.13 s at that run's 132 GFLOP/s). What is left (profile): the
+128-channel tensors' BatchNorm + GELU + dropout fusions forward and backward, the 1x1 products on
+[96000, 128], the kernel-gradient chunk loops, the output layer's 128 x 3 weight gradient (not on YNNPACK):
+no single op above ~15 % of the step, each moving [6, 16510, C] float32 tensors. Under 0.2 s needs fewer
+bytes: the per-layer chain fused over time tiles (recomputed in the backward pass), which XLA's CPU
+backend does not do; a hand-written kernel (XLA FFI) would.
 """
 
 from __future__ import annotations
