@@ -11,6 +11,7 @@ model:
   gyro_std_deg: [0.2, 0.2, 0.2]
   dropout: 0.1
   c_init_std: 0.05
+  precision: float32  # float32 | bfloat16 (1x1 products' operands; benchmarks/bench_inference.py)
 loss:
   block: 16
   skip_blocks: 5
