@@ -21,7 +21,12 @@ a depthwise convolution is a sum of K shifted slices times per-channel weights, 
 and the BatchNorm + GELU pairs have hand-written VJPs, since the ones autodiff derives make XLA
 materialise a shifted copy of the input per kernel tap and write transposed copies on one thread;
 dropout masks come from an integer hash instead of threefry bits. Being ``jax.custom_vjp`` functions,
-they support reverse-mode differentiation (``jax.grad``, ``jax.vjp``) but not ``jax.jvp``.
+they support reverse-mode differentiation (``jax.grad``, ``jax.vjp``) but not ``jax.jvp``. XLA's CPU
+backend fuses no zero padding into its consumers, so the zero-padded correlations (the LKA's, and every
+depthwise input gradient) are computed as edges + valid interior, concatenated (``_correlate_padded``);
+and in eval mode each DSC block's output is written out once (``materialise``), not recomputed per tap
+of the next depthwise convolution. ``ModelConfig.precision="bfloat16"`` rounds the 1x1 products' operands
+to bfloat16 (float32 accumulation, AMX on CPUs that have it); the default float32 is the faithful recipe.
 """
 
 from __future__ import annotations
@@ -37,6 +42,7 @@ from flax import nnx
 from jax import lax
 
 VARIANTS = ("faithful", "causal", "no_lka", "calibration")
+PRECISIONS = ("float32", "bfloat16")
 
 KERNEL = 7  # depthwise kernel of the DSC blocks
 DILATIONS = (1, 4, 16, 64)
@@ -61,16 +67,24 @@ class ModelConfig:
     gyro_std_deg: scale of the network output per gyro axis, deg/s (EuRoC (1, 2, 5); TUM-VI 0.2 each).
     dropout: rate after each DSC block (training only).
     c_init_std: ``C`` of ``A = I + C`` starts as ``c_init_std * N(0, 1)``.
+    precision: "float32" (the faithful recipe) or "bfloat16": the operands of the 1x1 products of the DSC
+      blocks and the LKA (activations, kernels, and in the backward pass the cotangents) are rounded to
+      bfloat16, the products accumulate in float32; everything else (depthwise sums, BatchNorm, GELU, the
+      output layer, ``A w``, weights, the loss) stays as in float32. Faster inference (~0.8x), but it moves
+      the shipped EuRoC weights' AOE by up to 0.016 deg: see ``benchmarks/bench_inference.py``.
     """
 
     variant: str = "faithful"
     gyro_std_deg: tuple[float, float, float] = (1.0, 2.0, 5.0)
     dropout: float = 0.1
     c_init_std: float = 0.05
+    precision: str = "float32"
 
     def __post_init__(self):
         if self.variant not in VARIANTS:
             raise ValueError(f"unknown model variant {self.variant!r}; expected one of {VARIANTS}")
+        if self.precision not in PRECISIONS:
+            raise ValueError(f"unknown precision {self.precision!r}; expected one of {PRECISIONS}")
         if len(self.gyro_std_deg) != 3:
             raise ValueError(f"gyro_std_deg needs 3 values, got {self.gyro_std_deg!r}")
         if not 0.0 <= self.dropout < 1.0:
@@ -143,17 +157,74 @@ def _depthwise_bwd(dilation, residuals, g_BxSxC):
     x_BxTxC, w_KxC = residuals
     reach = (w_KxC.shape[0] - 1) * dilation
     # The input gradient is the full correlation with the flipped kernel: the same shifted-slice sum.
-    dx = depthwise_conv(jnp.pad(g_BxSxC, ((0, 0), (reach, reach), (0, 0))), w_KxC[::-1], dilation)
+    dx = _correlate_padded(g_BxSxC, w_KxC[::-1], dilation, reach, reach)
     return dx, _tap_sums(x_BxTxC, g_BxSxC, w_KxC.shape[0], dilation)
 
 
-def _tap_sums(x_BxTxC, g_BxSxC, k: int, dilation: int, chunk: int = 512):
-    """Kernel gradient dw[j, c] = sum_{b,s} x[b, s + j dilation, c] g[b, s, c], chunk by chunk along time.
+def _correlate_padded(x_BxTxC, w_KxC, dilation: int, left: int, right: int):
+    """``depthwise_conv(zero_pad_time(x, left, right), w, dilation)`` without the padded copy.
+
+    XLA's CPU backend fuses no pad into its consumers: it would write the padded input out (~30 ms a
+    128-channel tensor). Computed as [left edge | the valid correlation of x | right edge] instead, the
+    edges from short padded slices: the same sums in the same order, and the concatenation fuses.
+    """
+    reach = (w_KxC.shape[0] - 1) * dilation
+    if x_BxTxC.shape[1] < reach or not (left or right):  # too short for the split, or nothing to pad
+        return depthwise_conv(zero_pad_time(x_BxTxC, left, right), w_KxC, dilation)
+    pieces = [depthwise_conv(x_BxTxC, w_KxC, dilation)]
+    if left:
+        pieces.insert(0, depthwise_conv(zero_pad_time(x_BxTxC[:, :reach], left, 0), w_KxC, dilation))
+    if right:
+        pieces.append(depthwise_conv(zero_pad_time(x_BxTxC[:, x_BxTxC.shape[1] - reach :], 0, right), w_KxC, dilation))
+    return jnp.concatenate(pieces, axis=1) if len(pieces) > 1 else pieces[0]
+
+
+@functools.partial(jax.custom_vjp, nondiff_argnums=(2, 3, 4))
+def depthwise_conv_padded(x_BxTxC, w_KxC, dilation: int, left: int, right: int):
+    """``depthwise_conv`` of ``x`` zero-padded by ``left`` / ``right`` samples (the LKA's convolutions).
+
+    No padded copy of ``x`` is written, neither for the forward sums (``_correlate_padded``) nor kept for
+    the backward pass (whose kernel gradient splits the same way into interior and edges).
+    """
+    return _correlate_padded(x_BxTxC, w_KxC, dilation, left, right)
+
+
+def _depthwise_padded_fwd(x_BxTxC, w_KxC, dilation, left, right):
+    return depthwise_conv_padded(x_BxTxC, w_KxC, dilation, left, right), (x_BxTxC, w_KxC)
+
+
+def _depthwise_padded_bwd(dilation, left, right, residuals, g_BxSxC):
+    x_BxTxC, w_KxC = residuals
+    k = w_KxC.shape[0]
+    reach = (k - 1) * dilation
+    t_len, s_len = x_BxTxC.shape[1], g_BxSxC.shape[1]
+    # y[s] = sum_j w[j] x[s + j d - left]: dx is the correlation of g padded by (reach - left, reach - right)
+    # with the flipped kernel, dw[j] = sum_s x_padded[s + j d] g[s]: outputs left <= s < s_len - right
+    # read x unpadded (the interior), the others short padded slices of its ends.
+    dx = _correlate_padded(g_BxSxC, w_KxC[::-1], dilation, reach - left, reach - right)
+    if t_len < reach:
+        dw = _tap_sums(zero_pad_time(x_BxTxC, left, right), g_BxSxC, k, dilation)
+    else:
+        dw = _tap_sums(x_BxTxC, g_BxSxC, k, dilation, g_start=left, s_len=s_len - left - right)
+        if left:
+            dw = dw + _tap_sums(zero_pad_time(x_BxTxC[:, :reach], left, 0), g_BxSxC[:, :left], k, dilation)
+        if right:
+            ends = zero_pad_time(x_BxTxC[:, t_len - reach :], 0, right)
+            dw = dw + _tap_sums(ends, g_BxSxC[:, s_len - right :], k, dilation)
+    return dx, dw
+
+
+depthwise_conv_padded.defvjp(_depthwise_padded_fwd, _depthwise_padded_bwd)
+
+
+def _tap_sums(x_BxTxC, g_BxSxC, k: int, dilation: int, g_start: int = 0, s_len: int | None = None, chunk: int = 512):
+    """Kernel gradient dw[j, c] = sum_{b,s} x[b, s + j dilation, c] g[b, g_start + s, c], s < s_len (default: all
+    of g), chunk by chunk along time.
 
     Summing tap by tap over whole arrays makes XLA's CPU backend materialise every shifted slice and
     read x and g K times from memory; a loop over time chunks reads each chunk K times from cache.
     """
-    s_len = g_BxSxC.shape[1]
+    s_len = g_BxSxC.shape[1] - g_start if s_len is None else s_len
     n_chunks = s_len // chunk
     reach = (k - 1) * dilation
 
@@ -163,7 +234,7 @@ def _tap_sums(x_BxTxC, g_BxSxC, k: int, dilation: int, chunk: int = 512):
 
     def body(i, acc_BxKxC):
         x_chunk = lax.dynamic_slice_in_dim(x_BxTxC, i * chunk, chunk + reach, axis=1)
-        g_chunk = lax.dynamic_slice_in_dim(g_BxSxC, i * chunk, chunk, axis=1)
+        g_chunk = lax.dynamic_slice_in_dim(g_BxSxC, g_start + i * chunk, chunk, axis=1)
         return acc_BxKxC + taps(x_chunk, g_chunk)
 
     done = n_chunks * chunk
@@ -171,7 +242,7 @@ def _tap_sums(x_BxTxC, g_BxSxC, k: int, dilation: int, chunk: int = 512):
     if n_chunks:
         acc_BxKxC = lax.fori_loop(0, n_chunks, body, acc_BxKxC)
     if done < s_len:
-        acc_BxKxC = acc_BxKxC + taps(x_BxTxC[:, done:], g_BxSxC[:, done:])
+        acc_BxKxC = acc_BxKxC + taps(x_BxTxC[:, done : s_len + reach], g_BxSxC[:, g_start + done : g_start + s_len])
     return jnp.sum(acc_BxKxC, axis=0)
 
 
@@ -213,26 +284,51 @@ def _batchnorm_gelu_bwd(residuals, cotangents):
 batchnorm_gelu_train.defvjp(_batchnorm_gelu_fwd, _batchnorm_gelu_bwd)
 
 
+def _matmul(a, b):
+    """a @ b accumulated and returned in float32 (for float32 operands: plain ``a @ b``)."""
+    return jnp.matmul(a, b, preferred_element_type=jnp.float32)
+
+
 @jax.custom_vjp
 def pointwise_conv(x_BxTxCi, w_CixCo):
-    """Conv1d with kernel 1, no bias: a matrix product over channels."""
-    return x_BxTxCi @ w_CixCo
+    """Conv1d with kernel 1, no bias: a matrix product over channels, in ``x``'s dtype, float32 result.
+
+    bfloat16 ``x``: the kernel is cast to bfloat16 and the product accumulates in float32 (as do the
+    gradient products, which take the cotangent in bfloat16).
+    """
+    return _matmul(x_BxTxCi, w_CixCo.astype(x_BxTxCi.dtype))
 
 
 def _pointwise_fwd(x_BxTxCi, w_CixCo):
-    return x_BxTxCi @ w_CixCo, (x_BxTxCi, w_CixCo)
+    return pointwise_conv(x_BxTxCi, w_CixCo), (x_BxTxCi, w_CixCo)
 
 
 def _pointwise_bwd(residuals, g_BxTxCo):
     x_BxTxCi, w_CixCo = residuals
     n = x_BxTxCi.shape[0] * x_BxTxCi.shape[1]
+    g = g_BxTxCo.astype(x_BxTxCi.dtype)
     # An explicit x^T g on the flattened arrays: for autodiff's einsum, XLA writes a transposed copy
     # of the cotangent from inside the BatchNorm-backward fusion, on one thread.
-    dw = x_BxTxCi.reshape(n, -1).T @ g_BxTxCo.reshape(n, -1)
-    return g_BxTxCo @ w_CixCo.T, dw
+    dw = _matmul(x_BxTxCi.reshape(n, -1).T, g.reshape(n, -1))
+    dx = _matmul(g, w_CixCo.astype(x_BxTxCi.dtype).T).astype(x_BxTxCi.dtype)
+    return dx, dw
 
 
 pointwise_conv.defvjp(_pointwise_fwd, _pointwise_bwd)
+
+
+def materialise(fn, x):
+    """``fn(x)``, written out to memory once instead of recomputed inside each of its consumers.
+
+    XLA's CPU backend fuses an elementwise producer into every shifted slice of a depthwise convolution
+    that reads it: the GELU (erf) that ends a DSC block would be evaluated once per kernel tap of the next
+    block. ``lax.optimization_barrier`` does not stop that (XLA drops it before fusion); a conditional is
+    never fused, so ``fn`` runs inside one whose predicate (``v == v or v is NaN``, for one element v of
+    ``x``) is always true but not known to the compiler. The result is exactly ``fn(x)``, computed in the
+    branch, so no copy is made either.
+    """
+    v = x.reshape(-1)[0]
+    return lax.cond((v == v) | jnp.isnan(v), fn, lambda y: -fn(y), x)  # noqa: PLR0124 (always true, on purpose)
 
 
 def replication_pad_left(x_BxTxC, n: int):
@@ -282,27 +378,32 @@ def _torch_uniform(rngs: nnx.Rngs, shape, fan_in: int):
 
 
 class DepthwiseConv(nnx.Module):
-    """Depthwise Conv1d without padding; fan_in = kernel size (one input channel per group)."""
+    """Depthwise Conv1d, zero padding ``pad`` = (left, right); fan_in = kernel size (one input channel per group)."""
 
-    def __init__(self, channels: int, kernel_size: int, dilation: int, *, use_bias: bool, rngs: nnx.Rngs):
+    def __init__(self, channels: int, kernel_size: int, dilation: int, *, use_bias: bool, rngs: nnx.Rngs, pad=(0, 0)):
         self.dilation = dilation
+        self.pad = tuple(pad)
         self.kernel = nnx.Param(_torch_uniform(rngs, (kernel_size, channels), kernel_size))
         self.bias = nnx.Param(_torch_uniform(rngs, (channels,), kernel_size)) if use_bias else None
 
     def __call__(self, x_BxTxC):
-        y = depthwise_conv(x_BxTxC, self.kernel[...], self.dilation)
+        if any(self.pad):
+            y = depthwise_conv_padded(x_BxTxC, self.kernel[...], self.dilation, *self.pad)
+        else:
+            y = depthwise_conv(x_BxTxC, self.kernel[...], self.dilation)
         return y if self.bias is None else y + self.bias[...]
 
 
 class PointwiseConv(nnx.Module):
     """Conv1d with kernel 1: a matrix product over channels; fan_in = input channels."""
 
-    def __init__(self, c_in: int, c_out: int, *, use_bias: bool, rngs: nnx.Rngs):
+    def __init__(self, c_in: int, c_out: int, *, use_bias: bool, rngs: nnx.Rngs, dtype=jnp.float32):
         self.kernel = nnx.Param(_torch_uniform(rngs, (c_in, c_out), c_in))
         self.bias = nnx.Param(_torch_uniform(rngs, (c_out,), c_in)) if use_bias else None
+        self.dtype = jnp.dtype(dtype)  # of the product's operands (ModelConfig.precision); float32 result
 
     def __call__(self, x_BxTxC):
-        y = pointwise_conv(x_BxTxC, self.kernel[...])
+        y = pointwise_conv(x_BxTxC.astype(self.dtype), self.kernel[...])
         return y if self.bias is None else y + self.bias[...]
 
 
@@ -334,17 +435,20 @@ class BatchNormGELU(nnx.Module):
 class DSCBlock(nnx.Module):
     """Depthwise (K=7, dilated) -> BN -> GELU -> 1x1 -> BN -> GELU -> dropout (SPEC.md 2.2)."""
 
-    def __init__(self, c_in: int, c_out: int, dilation: int, rate: float, *, rngs: nnx.Rngs):
+    def __init__(self, c_in: int, c_out: int, dilation: int, rate: float, *, rngs: nnx.Rngs, dtype=jnp.float32):
         self.depthwise = DepthwiseConv(c_in, KERNEL, dilation, use_bias=False, rngs=rngs)
         self.norm_depthwise = BatchNormGELU(c_in)
-        self.pointwise = PointwiseConv(c_in, c_out, use_bias=False, rngs=rngs)
+        self.pointwise = PointwiseConv(c_in, c_out, use_bias=False, rngs=rngs, dtype=dtype)
         self.norm_pointwise = BatchNormGELU(c_out)
         self.rate = rate
 
     def __call__(self, x_BxTxC, *, train: bool, key):
-        h = self.norm_depthwise(self.depthwise(x_BxTxC), train=train)
-        h = self.norm_pointwise(self.pointwise(h), train=train)
-        return dropout(key, h, self.rate) if train and self.rate > 0 else h
+        h = self.pointwise(self.norm_depthwise(self.depthwise(x_BxTxC), train=train))
+        if train:  # the output is kept for the backward pass, so it is written out anyway
+            h = self.norm_pointwise(h, train=True)
+            return dropout(key, h, self.rate) if self.rate > 0 else h
+        # Written out once: else the next block's depthwise would evaluate this GELU once per tap.
+        return materialise(lambda z: self.norm_pointwise(z, train=False), h)
 
 
 class LargeKernelAttention(nnx.Module):
@@ -353,18 +457,15 @@ class LargeKernelAttention(nnx.Module):
     ``causal`` puts all the padding on the left, so no output sees a later input.
     """
 
-    def __init__(self, channels: int, *, causal: bool, rngs: nnx.Rngs):
+    def __init__(self, channels: int, *, causal: bool, rngs: nnx.Rngs, dtype=jnp.float32):
         (k1, d1), (k2, d2) = LKA_KERNELS
-        self.depthwise = DepthwiseConv(channels, k1, d1, use_bias=True, rngs=rngs)
-        self.depthwise_dilated = DepthwiseConv(channels, k2, d2, use_bias=True, rngs=rngs)
-        self.pointwise = PointwiseConv(channels, channels, use_bias=True, rngs=rngs)
-        reaches = [(k - 1) * d for k, d in LKA_KERNELS]
-        self.pads = tuple((r, 0) if causal else (r // 2, r // 2) for r in reaches)
+        pads = [(r, 0) if causal else (r // 2, r // 2) for r in ((k - 1) * d for k, d in LKA_KERNELS)]
+        self.depthwise = DepthwiseConv(channels, k1, d1, use_bias=True, rngs=rngs, pad=pads[0])
+        self.depthwise_dilated = DepthwiseConv(channels, k2, d2, use_bias=True, rngs=rngs, pad=pads[1])
+        self.pointwise = PointwiseConv(channels, channels, use_bias=True, rngs=rngs, dtype=dtype)
 
     def __call__(self, f_BxTxC):
-        a = self.depthwise(zero_pad_time(f_BxTxC, *self.pads[0]))
-        a = self.depthwise_dilated(zero_pad_time(a, *self.pads[1]))
-        return f_BxTxC * self.pointwise(a)
+        return f_BxTxC * self.pointwise(self.depthwise_dilated(self.depthwise(f_BxTxC)))
 
 
 class LGCNet(nnx.Module):
@@ -375,12 +476,12 @@ class LGCNet(nnx.Module):
         self.imu_std = InputStat(jnp.asarray(imu_std_6, jnp.float32))
         self.blocks = nnx.Dict(
             {
-                f"dsc{i + 1}": DSCBlock(c_in, c_out, d, config.dropout, rngs=rngs)
+                f"dsc{i + 1}": DSCBlock(c_in, c_out, d, config.dropout, rngs=rngs, dtype=config.precision)
                 for i, (c_in, c_out, d) in enumerate(zip(CHANNELS[:-1], CHANNELS[1:], DILATIONS))
             }
         )
         self.lka = (
-            LargeKernelAttention(CHANNELS[-1], causal=config.variant == "causal", rngs=rngs)
+            LargeKernelAttention(CHANNELS[-1], causal=config.variant == "causal", rngs=rngs, dtype=config.precision)
             if config.variant != "no_lka"
             else None
         )
