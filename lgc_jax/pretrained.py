@@ -118,6 +118,7 @@ def reship(source: str, name: str, estimator, aoe_deg: Mapping[str, float],
     for file in (WEIGHTS, CONFIG):
         (folder / file).write_bytes((src / file).read_bytes())
     info = json.loads((src / INFO).read_text()) | {"name": name, "shipped_from": source, "selection": note}
+    info.setdefault("recipe", "faithful")  # weights exported before recipes had names were the paper's
     info["aoe_deg"] = {k: float(v) for k, v in aoe_deg.items()}
     for form, aoe in aoe_with_bias.items():
         info[f"aoe_deg_{form}"] = {k: float(v) for k, v in aoe.items()}

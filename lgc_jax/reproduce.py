@@ -250,7 +250,7 @@ def ablation_markdown(
     choices = [(rep.get("recipe", "faithful"), rep["epoch_chosen_by"]) for rep, _ in choices if rep.get("epoch_chosen_by")]
     if choices:
         lines += ["The `train.select_on` switch, measured on the logged validation figures: the epoch each figure "
-                  "would have kept, per seed (the same epochs: the same weights, the same row).", ""]
+                  "would have kept, per seed (where two figures keep the same epochs, they keep the same weights: the same row).", ""]
         lines += [f"- `{recipe}`: " + "; ".join(f"{key} {by[key]}" for key in by) for recipe, by in choices]
         lines.append("")
     return "\n".join(lines)

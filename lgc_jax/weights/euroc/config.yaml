@@ -2,10 +2,9 @@ data:
   dataset: euroc
   train: []
   test: []
-  window: 8000
-  max_offset: 8032
+  window: 16000
+  max_offset: 32
   val_start: 16032
-  windows_per_sequence: 2
 model:
   variant: faithful
   gyro_std_deg:
@@ -19,27 +18,19 @@ loss:
   skip_blocks: 5
   second_scale_weight: 0.5
   dtype: float64
-  long_horizons:
-  - 512
-  - 2048
-  long_weight: 0.5
-  debias: true
 augment:
   gyro_noise_std: 8.0e-05
   acc_noise_std: 0.001
   bias_max: 0.001
 optim:
-  lr: 0.001
-  weight_decay: 0.0001
-  lr_floor: 1.0e-05
+  lr: 0.0008
+  weight_decay: 0.001
+  lr_floor: 0.001
   restart_period: 600
-  period_mult: 1
-  decay_mask: no_bn_inputs
-  ema_decay: 0.99
+  period_mult: 2
 train:
-  epochs: 600
-  seed: 0
-  val_every: 50
-  checkpoint_every: 50
+  epochs: 4000
+  seed: 3
+  val_every: 600
+  checkpoint_every: 200
   log_every: 10
-  select_on: aoe_debiased
