@@ -280,8 +280,10 @@ def test_batchnorm_gelu_vjp_and_values():
 
 
 def test_pointwise_vjp():
-    x = jax.random.normal(jax.random.key(0), (2, 30, 6)); w = jax.random.normal(jax.random.key(1), (6, 4))
-    g = jax.random.normal(jax.random.key(2), (2, 30, 4))
+    # float32 stated: an earlier test may have left x64 on, which would make the defaults float64.
+    x = jax.random.normal(jax.random.key(0), (2, 30, 6), jnp.float32)
+    w = jax.random.normal(jax.random.key(1), (6, 4), jnp.float32)
+    g = jax.random.normal(jax.random.key(2), (2, 30, 4), jnp.float32)
     got = jax.vjp(model.pointwise_conv, x, w)[1](g)
     want = jax.vjp(lambda x, w: jnp.einsum("btc,co->bto", x, w), x, w)[1](g)
     for a, b in zip(got, want):
