@@ -183,6 +183,7 @@ def bias_rows(inputs: Mapping[str, tuple[Method, bias.BiasEstimator]]) -> tuple[
     sources["oracle_bias"] = "not a method: the raw gyro less the best constant fitted to the test ground truth"
     return methods, sources
 
+
 BASELINES: dict[str, Method] = {"raw": raw_gyro, "static_bias": static_bias}
 BASELINE_SOURCES = {
     "raw": "the raw gyro",
@@ -453,18 +454,18 @@ def evaluate_to_dir(
 
 def model_priors(models: Mapping[str, tuple[model.ModelConfig, Weights]], dataset: str, data_dir=None, given=None) -> dict:
     """name -> the bias prior of each model's output (``{"prior", "prior_cov"}``): ``given[name]``, else measured
-    on the training sequences of ``dataset`` (``tuning.training_prior``; with a covariance when the dataset's
-    estimator has one)."""
+    on the training sequences of ``dataset`` (``tuning.refit_prior`` of the dataset's estimator)."""
     from lgc_jax import tuning
 
     given, out, windows = dict(given or {}), {}, None
-    covariance = bool(tuning.load_estimator(dataset).prior_cov)
+    base = tuning.load_estimator(dataset)
     for name, (cfg, weights) in models.items():
         if name in given:
             out[name] = dict(given[name])
             continue
         windows = windows or [evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
-        out[name] = tuning.training_prior(network(cfg, weights), windows, covariance)
+        refit = tuning.refit_prior(base, network(cfg, weights), windows)
+        out[name] = {"prior": refit.prior, "prior_cov": refit.prior_cov}
     return out
 
 

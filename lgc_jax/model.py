@@ -176,7 +176,7 @@ def _correlate_padded(x_BxTxC, w_KxC, dilation: int, left: int, right: int):
         pieces.insert(0, depthwise_conv(zero_pad_time(x_BxTxC[:, :reach], left, 0), w_KxC, dilation))
     if right:
         pieces.append(depthwise_conv(zero_pad_time(x_BxTxC[:, x_BxTxC.shape[1] - reach :], 0, right), w_KxC, dilation))
-    return jnp.concatenate(pieces, axis=1) if len(pieces) > 1 else pieces[0]
+    return jnp.concatenate(pieces, axis=1)
 
 
 @functools.partial(jax.custom_vjp, nondiff_argnums=(2, 3, 4))

@@ -134,7 +134,7 @@ def bias_methods(nets: dict, dataset: str, data_dir=None) -> dict:
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     inputs = {"raw": (evaluate.raw_gyro, base)}
     for name, rates_of in nets.items():
-        inputs[name] = (rates_of, dataclasses.replace(base, **tuning.training_prior(rates_of, windows, bool(base.prior_cov))))
+        inputs[name] = (rates_of, tuning.refit_prior(base, rates_of, windows))
     return evaluate.bias_rows(inputs)[0]
 
 
@@ -210,10 +210,13 @@ def ablation_markdown(
     entries = []  # (mode, name, {seq: cell}, note)
     seqs: list[str] = []
     shown = set()  # rows that do not depend on the recipe (raw+online, oracle_bias, ...): once, from the first report
+    choices = []  # (recipe, epoch_chosen_by) of the reports that logged it
     for path in reports:
         rep = json.loads(Path(path).read_text())
         seqs = seqs or list(rep["lgc_net"])
         recipe = rep.get("recipe", "faithful")
+        if rep.get("epoch_chosen_by"):
+            choices.append((recipe, rep["epoch_chosen_by"]))
         key = VALIDATION_KEY[rep.get("select_on", "loss")]
         chose = "; ".join(f"{b[key]:.4g} @ {b['epoch']}" for b in rep["best_epochs"])
         changed = f"; with {', '.join(rep['settings'])}" if rep.get("settings") else ""
@@ -222,7 +225,7 @@ def ablation_markdown(
             entries.append((evaluate.mode(row), f"{recipe}: {row}", cells,
                             f"{len(rep['seeds'])} seeds x {rep['epochs']} epochs{changed}; {key}: {chose}"))
         for m, aoe in rep.get("single", rep["baselines"]).items():
-            learned = m.startswith("ensemble") or m.startswith("seed")
+            learned = m.startswith(("ensemble", "seed"))
             if not learned and m in shown:
                 continue
             shown.add(m)
@@ -246,8 +249,6 @@ def ablation_markdown(
         lines.append(f"| paper | {column} | " + " | ".join(_cell(paper[column].get(q)) for q in seqs) + " | published |")
     lines += ["", "Modes: online = causal, at most the faithful model's 11 samples of delay; offline = the whole log; "
               "bound = uses the test ground truth (not a method).", ""]
-    choices = [(json.loads(Path(p).read_text()), p) for p in reports]
-    choices = [(rep.get("recipe", "faithful"), rep["epoch_chosen_by"]) for rep, _ in choices if rep.get("epoch_chosen_by")]
     if choices:
         lines += ["The `train.select_on` switch, measured on the logged validation figures: the epoch each figure "
                   "would have kept, per seed (where two figures keep the same epochs, they keep the same weights: the same row).", ""]
@@ -270,7 +271,7 @@ def selection_markdown(dataset: str, candidates: typing.Sequence[str], data_dir=
     for spec in candidates:
         ens = ensemble.load([spec])
         rates_of = evaluate.network(ens.config, ens.members[0])
-        inputs[str(spec)] = (rates_of, dataclasses.replace(base, **tuning.training_prior(rates_of, windows, bool(base.prior_cov))))
+        inputs[str(spec)] = (rates_of, tuning.refit_prior(base, rates_of, windows))
     lines = [f"# Choosing the shipped `{dataset}` model on validation", "",
              f"AOE (deg), mean over the validation tails (samples {start} on) of {', '.join(s.name for s in train_seqs)}.", "",
              "| input | alone | + online | + offline |", "| --- | --- | --- | --- |"]

@@ -65,6 +65,12 @@ def training_prior(rates_of: RatesOf, windows: typing.Sequence[Sequence], covari
     return prior_from(training_fits(rates_of, windows), covariance)
 
 
+def refit_prior(base: bias.BiasEstimator, rates_of: RatesOf, windows: typing.Sequence[Sequence]) -> bias.BiasEstimator:
+    """``base``'s settings with the prior of the input ``rates_of`` measured on ``windows`` (with a covariance
+    when ``base`` has one): the estimator that follows a network's output."""
+    return dataclasses.replace(base, **training_prior(rates_of, windows, covariance=bool(base.prior_cov)))
+
+
 def held_out_priors(fits_Wx3: np.ndarray, covariance: bool) -> list[dict]:
     """Window ``i``'s prior from the other windows' fits: tuning scores each training sequence with a prior
     it did not shape, as a test sequence will be."""
