@@ -4,6 +4,11 @@ Run: ``python -m benchmarks.bench_inference [--json PATH] [--allocator A] [--var
 [--precision P]``.
 Also times what ``lgc-jax correct --weights euroc`` runs by default, the network followed by its online
 bias filter (``lgc_jax.bias``, float64), and prints its ratio to the network alone (issue #12: at most 3).
+The filter's loop body (one block of 25 samples) first compiled to ~140 kernel calls: 35 small ``dot``s
+and two LU solves, each with a pivoting ``while`` of its own. Written as broadcast sums, quaternion prefix
+products and scalar Kalman updates it fuses into a few kernels, with the same output (3e-16 rad/s on the test
+sequences): the filter alone 33 -> 6.3 ms on 30,000 samples, and network + filter 3.41x -> 1.39x the
+network alone (both with two trainings on the machine; a quiet run is in the #12 note).
 
 Prints the compile time, the median time of a compiled call, the number of parameters, and the fraction
 of the machine's limits reached (``common.limit_figures``): GFLOP/s of the convolutions

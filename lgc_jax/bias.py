@@ -258,53 +258,72 @@ class OnlineFilter:
 @jax.jit
 def _scan_blocks(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_KxM):
     """``(core after the K blocks, [K, 3] the bias in use during each block)``."""
+    # The first sample's tilt, refined by the updates that follow.
+    core = core._replace(rot=jnp.where(core.started, core.rot, tilt_from_acc(acc_KxMx3[0, 0])), started=jnp.array(True))
     return jax.lax.scan(lambda s, block: (_filter_block(c, s, *block), s.bias), core, (gyro_KxMx3, acc_KxMx3, dt_KxM))
 
 
-def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> FilterCore:
-    """One block: integrate it, propagate the covariance over it, then the gravity and rest updates."""
-    dtype = s.bias.dtype
-    rot0 = jnp.where(s.started, s.rot, tilt_from_acc(acc_Mx3[0]))  # the first sample's tilt, refined by updates
-    steps = so3.exp((gyro_Mx3 - s.bias) * dt_M[:, None])  # [M, 3, 3]
-    prefix = jax.lax.associative_scan(jnp.matmul, steps)  # steps 0 .. n
-    rots = rot0 @ jnp.concatenate([jnp.eye(3, dtype=dtype)[None], prefix[:-1]])  # attitude at each sample
-    eye3, zero3 = jnp.eye(3, dtype=dtype), jnp.zeros((3, 3), dtype)
-    transition = jnp.einsum("mij,m->ij", rots, dt_M)  # d(tilt at the end) / d(bias): sum of R dt
-    f = jnp.block([[eye3, -transition], [zero3, eye3]])
-    duration = dt_M.sum()
-    q = jnp.diag(jnp.concatenate([jnp.full(3, c.gyro_noise**2 * duration), jnp.full(3, c.bias_walk**2 * duration)]))
-    cov = f @ s.cov @ f.T + q
-    rot = rot0 @ prefix[-1]
+def _matmul(a_IxJ, b_JxK):
+    """A small matrix product as a broadcast sum: XLA on CPU fuses it with its neighbours, where a ``dot`` is
+    a kernel call of its own (the filter's loop body is ~100 such small products; measured in bench_inference)."""
+    return (a_IxJ[:, :, None] * b_JxK[None, :, :]).sum(axis=1)
 
-    mean_force = jnp.einsum("mij,mj->i", rots, acc_Mx3) / dt_M.shape[0]
-    acc_std = acc_Mx3.std(axis=0)
-    # Gravity: the horizontal direction of the mean world specific force, noisier the further |a| is from g.
+
+def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> FilterCore:
+    """One block: integrate it, propagate the covariance over it, then the gravity and rest updates.
+
+    Elementwise work only (quaternion prefix products, broadcast sums, scalar Kalman updates), so that the
+    loop body compiles to a few fused kernels.
+    """
+    dtype = s.bias.dtype
+    steps = so3.quat_exp_wxyz((gyro_Mx3 - s.bias) * dt_M[:, None])  # [M, 4]
+    prefix = jax.lax.associative_scan(so3.quat_multiply_wxyz, steps)  # steps 0 .. n
+    # Attitude at each sample relative to the block's start (identity, then the prefixes), and its sums.
+    relative = so3.quat_to_matrix_wxyz(jnp.concatenate([jnp.array([[1.0, 0, 0, 0]], dtype), prefix[:-1]]))
+    transition = _matmul(s.rot, (relative * dt_M[:, None, None]).sum(axis=0))  # d(end tilt) / d(bias): sum R dt
+    mean_force = (s.rot * (relative * acc_Mx3[:, None, :]).sum(axis=(0, 2))[None, :]).sum(axis=1) / dt_M.shape[0]
+    rot = _matmul(s.rot, so3.quat_to_matrix_wxyz(prefix[-1]))
+
+    # Covariance over the block, F P F^T with F = [[I, -T], [0, I]], P = [[A, B], [B^T, C]].
+    a, b, cc = s.cov[:3, :3], s.cov[:3, 3:], s.cov[3:, 3:]
+    tc = _matmul(transition, cc)
+    tb = _matmul(transition, b.T)
+    a = a - tb - tb.T + _matmul(tc, transition.T)
+    b = b - tc
+    duration = dt_M.sum()
+    cov = jnp.block([[a, b], [b.T, cc]]) + jnp.diag(
+        jnp.concatenate([jnp.full(3, c.gyro_noise**2 * duration), jnp.full(3, c.bias_walk**2 * duration)])
+    )
+
+    # Gravity: the horizontal direction of the mean world specific force, noisier the further |a| is from g;
+    # its rows of H are -e_1 and e_0 of the tilt (_TILT_JACOBIAN_2x3).
     g_norm = jnp.linalg.norm(mean_force)
-    z_g = mean_force[:2] / g_norm
-    sigma_g = c.gravity_std * (1.0 + jnp.abs(g_norm - GRAVITY) / c.gravity_gate + acc_std.max() / c.gravity_gate)
-    h_g = jnp.concatenate([jnp.asarray(_TILT_JACOBIAN_2x3, dtype), jnp.zeros((2, 3), dtype)], axis=1)
-    dx, cov = _kalman(cov, h_g, z_g, sigma_g**2)
+    sigma_g = c.gravity_std * (1.0 + jnp.abs(g_norm - GRAVITY) / c.gravity_gate + acc_Mx3.std(axis=0).max() / c.gravity_gate)
+    dx = jnp.zeros(6, dtype)
+    for row, z in zip(_TILT_JACOBIAN_2x3, mean_force[:2] / g_norm):
+        dx, cov = _kalman_scalar(dx, cov, jnp.asarray(np.concatenate([row, np.zeros(3)]), dtype), z, sigma_g**2)
     bias = s.bias + dx[3:]
-    rot = so3.exp(dx[:3]) @ rot
-    # Rest: the mean gyro measures the bias.
+    rot = _matmul(so3.exp(dx[:3]), rot)
+    # Rest: the mean gyro measures the bias, one axis at a time.
     rest = rest_blocks(c.rest, gyro_Mx3[None], acc_Mx3[None], bias)[0]
-    h_r = jnp.concatenate([zero3, eye3], axis=1)
-    dx_r, cov_r = _kalman(cov, h_r, gyro_Mx3.mean(axis=0) - bias, c.rest_std**2)
+    dx_r, cov_r = jnp.zeros(6, dtype), cov
+    for axis, z in enumerate(gyro_Mx3.mean(axis=0) - bias):
+        dx_r, cov_r = _kalman_scalar(dx_r, cov_r, jnp.zeros(6, dtype).at[3 + axis].set(1.0), z, c.rest_std**2)
     return FilterCore(
-        rot=jnp.where(rest, so3.exp(dx_r[:3]) @ rot, rot),
+        rot=jnp.where(rest, _matmul(so3.exp(dx_r[:3]), rot), rot),
         bias=jnp.where(rest, bias + dx_r[3:], bias),
         cov=jnp.where(rest, cov_r, cov),
-        started=jnp.array(True),
+        started=s.started,
     )
 
 
-def _kalman(cov_6x6, h_Kx6, innovation_K, noise_var):
-    """One Kalman update of an error state at zero: ``(dx [6], cov [6, 6])``, Joseph form."""
-    s = h_Kx6 @ cov_6x6 @ h_Kx6.T + noise_var * jnp.eye(h_Kx6.shape[0], dtype=cov_6x6.dtype)
-    gain = jnp.linalg.solve(s, h_Kx6 @ cov_6x6).T  # cov h^T s^-1 (s and cov symmetric)
-    i_kh = jnp.eye(6, dtype=cov_6x6.dtype) - gain @ h_Kx6
-    cov = i_kh @ cov_6x6 @ i_kh.T + noise_var * gain @ gain.T
-    return gain @ innovation_K, (cov + cov.T) / 2
+def _kalman_scalar(dx_6, cov_6x6, h_6, z, noise_var):
+    """One scalar measurement ``z = h . x + noise`` of the error state ``x`` (estimate ``dx_6`` so far):
+    ``(dx, cov)``. Measurements with independent noise, taken one after another, give the joint update."""
+    ph = (cov_6x6 * h_6[None, :]).sum(axis=1)  # P h
+    gain = ph / ((ph * h_6).sum() + noise_var)
+    cov = cov_6x6 - gain[:, None] * ph[None, :]
+    return dx_6 + gain * (z - (h_6 * dx_6).sum()), (cov + cov.T) / 2
 
 
 # --- the oracle: what a perfect constant bias would score (uses ground truth) ----------------------------------
