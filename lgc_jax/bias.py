@@ -101,6 +101,7 @@ class OfflineConfig:
     gravity_std: float = 0.01  # rad: spread of a window's mean specific-force direction (accelerations)
     rest_std: float = 0.002  # rad/s: spread of the mean gyro over one second of rest
     prior_std: float = 0.01  # rad/s: spread of the bias around the prior, per axis, beyond its measured covariance
+    prior_weight: float = 1.0  # the prior's mean is shrunk to prior_weight * prior (shrunk_prior)
     iterations: int = 15  # Levenberg-Marquardt steps
     tilt_samples: int = 200  # the initial tilt's first guess: the mean accelerometer over these samples
     rest: RestConfig = RestConfig()
@@ -136,6 +137,18 @@ def prior_covariance(prior_std: float, prior_cov_3x3=None, dtype=jnp.float64) ->
     """``[3, 3]`` the bias prior's covariance: the measured ``prior_cov_3x3`` (None: zero) plus ``prior_std^2 I``."""
     cov = jnp.zeros((3, 3), dtype) if prior_cov_3x3 is None else jnp.asarray(prior_cov_3x3, dtype)
     return cov + prior_std**2 * jnp.eye(3, dtype=dtype)
+
+
+def shrunk_prior(prior_3, prior_cov_3x3, weight: float) -> tuple[np.ndarray, np.ndarray]:
+    """``(weight * prior, prior_cov + (1 - weight)^2 prior prior^T)``: the prior's mean pulled towards zero and
+    its covariance grown by the offset, since ``b - w m = (b - m) + (1 - w) m``.
+
+    A mean over a few training sequences can be a worse guess than zero for a gyro that its maker already
+    calibrated (TUM-VI: the raw gyro beats its training sequences' mean bias); the tuning chooses ``weight``.
+    """
+    prior = np.asarray(prior_3, np.float64)
+    cov = np.zeros((3, 3)) if prior_cov_3x3 is None or not len(prior_cov_3x3) else np.asarray(prior_cov_3x3, np.float64)
+    return weight * prior, cov + (1.0 - weight) ** 2 * np.outer(prior, prior)
 
 
 def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prior_cov_3x3=None) -> tuple[jax.Array, dict]:
@@ -190,16 +203,31 @@ def _levenberg_marquardt(residuals, p0, iterations: int):
 @_pytree
 @dataclasses.dataclass(frozen=True)
 class OnlineConfig:
-    """An error-state Kalman filter on ``[world tilt error (3), gyro bias (3)]`` (noise densities per axis)."""
+    """An error-state Kalman filter on ``[world tilt error (3), gyro bias (3), world velocity error (3)]``
+    (noise densities per axis).
+
+    The velocity is the IMU's own dead reckoning, ``v += (R a - g) dt``. A tilt error leaks gravity into it,
+    ``d(dv)/dt = -[R a]x dtheta``. A platform in a room or on a robot moves at bounded speed: with
+    ``velocity_std > 0`` its true horizontal velocity is a Gauss-Markov process (stationary spread
+    ``velocity_std``, correlation time ``velocity_time``), so ``v_{k+1} - phi v_k`` (``phi = exp(-T / tau)``)
+    is white noise, a measurement of every block. It sees the tilt, and through it the horizontal bias, over
+    the seconds a velocity error takes to grow (what the offline fit gets from its 10 s means). Its limits are
+    the two simpler updates: ``tau -> inf`` is the block's mean specific force (the gravity update),
+    ``tau -> 0`` "velocity 0 +- velocity_std" every block.
+    """
 
     block: int = 100  # samples per measurement update (0.5 s at 200 Hz)
     gyro_noise: float = 2e-3  # rad/s/sqrt(Hz): white rate noise, its variance grows the tilt's by gyro_noise^2 dt
     bias_walk: float = 2e-5  # rad/s / sqrt(s): random walk of the bias
     prior_std: float = 2e-3  # rad/s: initial bias uncertainty per axis, beyond the prior's measured covariance
+    prior_weight: float = 1.0  # the prior's mean is shrunk to prior_weight * prior (shrunk_prior)
     tilt_std: float = 0.05  # rad: initial tilt uncertainty (the first sample's accelerometer gives the tilt)
     gravity_std: float = 0.05  # rad: spread of one block's mean specific-force direction in calm motion
     gravity_gate: float = 1.0  # m/s^2: the gravity noise grows with | |mean acc| - g | / gravity_gate
     rest_std: float = 2e-3  # rad/s: spread of one block's mean gyro at rest
+    velocity_std: float = 0.0  # m/s: spread of the platform's horizontal velocity about zero (0: no such update)
+    velocity_time: float = 2.0  # s: correlation time of the platform's velocity
+    acc_noise: float = 0.05  # m/s^2/sqrt(Hz): white specific-force noise, grows the velocity error's variance
     rest: RestConfig = RestConfig()
 
 
@@ -208,7 +236,8 @@ class FilterCore(typing.NamedTuple):
 
     rot: jax.Array  # [3, 3] attitude estimate at the start of the next block (heading arbitrary)
     bias: jax.Array  # [3] rad/s, in use until the next block ends
-    cov: jax.Array  # [6, 6] covariance of [tilt error (world), bias error]
+    vel: jax.Array  # [3] m/s, world velocity by dead reckoning (corrected by the velocity updates)
+    cov: jax.Array  # [9, 9] covariance of [tilt error (world), bias error, velocity error (world)]
     started: jax.Array  # bool: the attitude has been initialised from the first sample
 
 
@@ -233,8 +262,9 @@ class OnlineFilter:
 
     def init(self, prior_3, prior_cov_3x3=None, dtype=jnp.float64) -> FilterState:
         c = self.config
-        cov = jax.scipy.linalg.block_diag(c.tilt_std**2 * jnp.eye(3, dtype=dtype), prior_covariance(c.prior_std, prior_cov_3x3, dtype))
-        core = FilterCore(jnp.eye(3, dtype=dtype), jnp.asarray(prior_3, dtype), cov, jnp.array(False))
+        cov = jax.scipy.linalg.block_diag(c.tilt_std**2 * jnp.eye(3, dtype=dtype), prior_covariance(c.prior_std, prior_cov_3x3, dtype),
+                                          c.velocity_std**2 * jnp.eye(3, dtype=dtype))
+        core = FilterCore(jnp.eye(3, dtype=dtype), jnp.asarray(prior_3, dtype), jnp.zeros(3, dtype), cov, jnp.array(False))
         empty = np.zeros((0, 3), dtype), np.zeros((0, 3), dtype), np.zeros(0, dtype)
         return FilterState(core, empty)
 
@@ -269,8 +299,14 @@ def _matmul(a_IxJ, b_JxK):
     return (a_IxJ[:, :, None] * b_JxK[None, :, :]).sum(axis=1)
 
 
+def _cross_matrix(v_3):
+    """``[v]x``, the matrix of ``v x .``."""
+    zero = jnp.zeros((), v_3.dtype)
+    return jnp.stack([jnp.stack([zero, -v_3[2], v_3[1]]), jnp.stack([v_3[2], zero, -v_3[0]]), jnp.stack([-v_3[1], v_3[0], zero])])
+
+
 def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> FilterCore:
-    """One block: integrate it, propagate the covariance over it, then the gravity and rest updates.
+    """One block: integrate it, propagate the covariance over it, then the gravity, velocity and rest updates.
 
     Elementwise work only (quaternion prefix products, broadcast sums, scalar Kalman updates), so that the
     loop body compiles to a few fused kernels.
@@ -280,50 +316,70 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> Fi
     prefix = jax.lax.associative_scan(so3.quat_multiply_wxyz, steps)  # steps 0 .. n
     # Attitude at each sample relative to the block's start (identity, then the prefixes), and its sums.
     relative = so3.quat_to_matrix_wxyz(jnp.concatenate([jnp.array([[1.0, 0, 0, 0]], dtype), prefix[:-1]]))
-    transition = _matmul(s.rot, (relative * dt_M[:, None, None]).sum(axis=0))  # d(end tilt) / d(bias): sum R dt
-    mean_force = (s.rot * (relative * acc_Mx3[:, None, :]).sum(axis=(0, 2))[None, :]).sum(axis=1) / dt_M.shape[0]
+    relative_dt = relative * dt_M[:, None, None]
+    # Tilt from the bias, integrated up to each sample (exclusive), and d(end velocity) / d(bias): the sum of
+    # [f]x times it (the tilt a bias error builds up leaks gravity into the velocity); the block frame's.
+    tilt_by_bias = jnp.cumsum(relative_dt, axis=0) - relative_dt
+    force_rel = (relative * acc_Mx3[:, None, :]).sum(axis=2)  # [M, 3]: specific force, block-start frame
+    vel_by_bias = (jnp.cross(force_rel[:, :, None], tilt_by_bias, axis=1) * dt_M[:, None, None]).sum(axis=0)
+    transition = _matmul(s.rot, relative_dt.sum(axis=0))  # d(end tilt) / d(bias): sum R dt
+    vel_by_bias = _matmul(s.rot, vel_by_bias)
+    force_dt = _matmul(s.rot, (force_rel * dt_M[:, None]).sum(axis=0)[:, None])[:, 0]  # world, sum f dt
+    vel_by_tilt = -_cross_matrix(force_dt)
+    mean_force = _matmul(s.rot, force_rel.mean(axis=0)[:, None])[:, 0]
     rot = _matmul(s.rot, so3.quat_to_matrix_wxyz(prefix[-1]))
-
-    # Covariance over the block, F P F^T with F = [[I, -T], [0, I]], P = [[A, B], [B^T, C]].
-    a, b, cc = s.cov[:3, :3], s.cov[:3, 3:], s.cov[3:, 3:]
-    tc = _matmul(transition, cc)
-    tb = _matmul(transition, b.T)
-    a = a - tb - tb.T + _matmul(tc, transition.T)
-    b = b - tc
     duration = dt_M.sum()
-    cov = jnp.block([[a, b], [b.T, cc]]) + jnp.diag(
-        jnp.concatenate([jnp.full(3, c.gyro_noise**2 * duration), jnp.full(3, c.bias_walk**2 * duration)])
-    )
+    vel = s.vel + force_dt - jnp.array([0.0, 0.0, GRAVITY], dtype) * duration
+
+    # Covariance over the block, F P F^T, F = [[I, -T, 0], [0, I, 0], [-[sum f dt]x, V, I]].
+    eye3, zero3 = jnp.eye(3, dtype=dtype), jnp.zeros((3, 3), dtype)
+    f = jnp.block([[eye3, -transition, zero3], [zero3, eye3, zero3], [vel_by_tilt, vel_by_bias, eye3]])
+    cov = _matmul(_matmul(f, s.cov), f.T) + jnp.diag(jnp.concatenate(
+        [jnp.full(3, c.gyro_noise**2 * duration), jnp.full(3, c.bias_walk**2 * duration), jnp.full(3, c.acc_noise**2 * duration)]))
 
     # Gravity: the horizontal direction of the mean world specific force, noisier the further |a| is from g;
     # its rows of H are -e_1 and e_0 of the tilt (_TILT_JACOBIAN_2x3).
     g_norm = jnp.linalg.norm(mean_force)
     sigma_g = c.gravity_std * (1.0 + jnp.abs(g_norm - GRAVITY) / c.gravity_gate + acc_Mx3.std(axis=0).max() / c.gravity_gate)
-    dx = jnp.zeros(6, dtype)
+    dx = jnp.zeros(9, dtype)
     for row, z in zip(_TILT_JACOBIAN_2x3, mean_force[:2] / g_norm):
-        dx, cov = _kalman_scalar(dx, cov, jnp.asarray(np.concatenate([row, np.zeros(3)]), dtype), z, sigma_g**2)
-    bias = s.bias + dx[3:]
+        dx, cov = _kalman_scalar(dx, cov, jnp.asarray(np.concatenate([row, np.zeros(6)]), dtype), z, sigma_g**2)
+    # Velocity (OnlineConfig): -(v_hat' - phi v_hat) = dv' - phi dv + w, written in the error state at the
+    # block's start (dv' = dv + C x, C = [vel_by_tilt, vel_by_bias]), then mapped to its end by F^-1.
+    phi = jnp.exp(-duration / c.velocity_time)
+    h_start = jnp.concatenate([vel_by_tilt, vel_by_bias, (1.0 - phi) * eye3], axis=1)
+    f_inv = jnp.block([[eye3, transition, zero3], [zero3, eye3, zero3],
+                       [-vel_by_tilt, -_matmul(vel_by_tilt, transition) - vel_by_bias, eye3]])
+    h_end = _matmul(h_start, f_inv)
+    dx_v, cov_v = dx, cov
+    for axis in range(2):
+        dx_v, cov_v = _kalman_scalar(dx_v, cov_v, h_end[axis], -(vel[axis] - phi * s.vel[axis]),
+                                     c.velocity_std**2 * (1.0 - phi**2))
+    use_velocity = c.velocity_std > 0
+    dx, cov = jnp.where(use_velocity, dx_v, dx), jnp.where(use_velocity, cov_v, cov)
+    bias, vel = s.bias + dx[3:6], vel + dx[6:]
     rot = _matmul(so3.exp(dx[:3]), rot)
     # Rest: the mean gyro measures the bias, one axis at a time.
     rest = rest_blocks(c.rest, gyro_Mx3[None], acc_Mx3[None], bias)[0]
-    dx_r, cov_r = jnp.zeros(6, dtype), cov
+    dx_r, cov_r = jnp.zeros(9, dtype), cov
     for axis, z in enumerate(gyro_Mx3.mean(axis=0) - bias):
-        dx_r, cov_r = _kalman_scalar(dx_r, cov_r, jnp.zeros(6, dtype).at[3 + axis].set(1.0), z, c.rest_std**2)
+        dx_r, cov_r = _kalman_scalar(dx_r, cov_r, jnp.zeros(9, dtype).at[3 + axis].set(1.0), z, c.rest_std**2)
     return FilterCore(
         rot=jnp.where(rest, _matmul(so3.exp(dx_r[:3]), rot), rot),
-        bias=jnp.where(rest, bias + dx_r[3:], bias),
+        bias=jnp.where(rest, bias + dx_r[3:6], bias),
+        vel=jnp.where(rest, vel + dx_r[6:], vel),
         cov=jnp.where(rest, cov_r, cov),
         started=s.started,
     )
 
 
-def _kalman_scalar(dx_6, cov_6x6, h_6, z, noise_var):
-    """One scalar measurement ``z = h . x + noise`` of the error state ``x`` (estimate ``dx_6`` so far):
+def _kalman_scalar(dx_S, cov_SxS, h_S, z, noise_var):
+    """One scalar measurement ``z = h . x + noise`` of the error state ``x`` (estimate ``dx_S`` so far):
     ``(dx, cov)``. Measurements with independent noise, taken one after another, give the joint update."""
-    ph = (cov_6x6 * h_6[None, :]).sum(axis=1)  # P h
-    gain = ph / ((ph * h_6).sum() + noise_var)
-    cov = cov_6x6 - gain[:, None] * ph[None, :]
-    return dx_6 + gain * (z - (h_6 * dx_6).sum()), (cov + cov.T) / 2
+    ph = (cov_SxS * h_S[None, :]).sum(axis=1)  # P h
+    gain = ph / ((ph * h_S).sum() + noise_var)
+    cov = cov_SxS - gain[:, None] * ph[None, :]
+    return dx_S + gain * (z - (h_S * dx_S).sum()), (cov + cov.T) / 2
 
 
 # --- the oracle: what a perfect constant bias would score (uses ground truth) ----------------------------------
@@ -373,19 +429,21 @@ class BiasEstimator:
         if self.prior_cov and np.linalg.eigvalsh(np.asarray(self.prior_cov)).min() < -1e-15:
             raise ValueError(f"prior_cov: not a covariance (negative eigenvalue): {self.prior_cov}")
 
-    def _prior(self) -> tuple[jax.Array, jax.Array | None]:
-        return jnp.asarray(self.prior, jnp.float64), (jnp.asarray(self.prior_cov, jnp.float64) if self.prior_cov else None)
+    def _prior(self, weight: float) -> tuple[jax.Array, jax.Array | None]:
+        if weight == 1.0:
+            return jnp.asarray(self.prior, jnp.float64), (jnp.asarray(self.prior_cov, jnp.float64) if self.prior_cov else None)
+        return tuple(jnp.asarray(x) for x in shrunk_prior(self.prior, self.prior_cov, weight))
 
     def online_rates(self, rates_Nx3, acc_Nx3, dt_N) -> np.ndarray:
         """``[N, 3]`` float64: ``rates - b_n``, the bias filtered from the past alone."""
         with jax.enable_x64(True):
-            return np.asarray(OnlineFilter(self.online).rates(rates_Nx3, acc_Nx3, dt_N, *self._prior()))
+            return np.asarray(OnlineFilter(self.online).rates(rates_Nx3, acc_Nx3, dt_N, *self._prior(self.online.prior_weight)))
 
     def offline_rates(self, rates_Nx3, acc_Np1x3, dt_N) -> np.ndarray:
         """``[N, 3]`` float64: ``rates - b``, one constant from the whole log."""
         with jax.enable_x64(True):
             args = [jnp.asarray(x, jnp.float64) for x in (rates_Nx3, acc_Np1x3, dt_N)]
-            return np.asarray(args[0] - _offline_jit(self.offline, *args, *self._prior())[0])
+            return np.asarray(args[0] - _offline_jit(self.offline, *args, *self._prior(self.offline.prior_weight))[0])
 
 
 _offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile per input length

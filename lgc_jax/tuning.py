@@ -24,21 +24,25 @@ RatesOf = typing.Callable[[Sequence], np.ndarray]
 
 # The values tried per setting; dotted names reach into RestConfig. One sweep changes one setting at a time.
 ONLINE_SPACE = {
-    "block": (25, 50, 100, 200),
-    "gravity_std": (0.01, 0.02, 0.05, 0.1),
+    "block": (10, 25, 50, 100, 200),
+    "gravity_std": (0.01, 0.02, 0.05, 0.1, 0.3, 1.0),  # the largest: almost no gravity update
     "gravity_gate": (0.3, 1.0, 3.0),
-    "prior_std": (0.0005, 0.001, 0.002, 0.005),
+    "prior_std": (0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005),  # the smallest: almost the prior alone
+    "prior_weight": (0.0, 0.5, 1.0),
     "bias_walk": (2e-6, 2e-5, 1e-4, 3e-4),
     "gyro_noise": (5e-4, 2e-3, 5e-3),
     "rest_std": (0.001, 0.002, 0.005),
     "rest.gyro_std": (0.01, 0.02, 0.04),
     "rest.bias_range": (0.003, 0.005, 0.01, 0.02),
+    "velocity_std": (0.0, 0.5, 1.0, 2.0),  # 0: no velocity update
+    "velocity_time": (0.3, 1.0, 3.0, 10.0),
 }
 OFFLINE_SPACE = {
-    "window": (1000, 2000, 4000),
-    "gravity_std": (0.003, 0.01, 0.03),
+    "window": (500, 1000, 2000, 4000),
+    "gravity_std": (0.003, 0.01, 0.03, 0.1),
     "rest_std": (0.001, 0.002, 0.005, 0.01),
     "prior_std": (0.001, 0.002, 0.005, 0.01, 0.03),
+    "prior_weight": (0.0, 0.5, 1.0),
     "rest.gyro_std": (0.01, 0.02, 0.04),
     "rest.bias_range": (0.003, 0.005, 0.01, 0.02),
     "rest.acc_std": (0.15, 0.3, 0.6),

@@ -17,9 +17,11 @@ BIAS = np.array([1.5e-3, -2.0e-3, 0.8e-3])  # rad/s
 G = bias.GRAVITY
 
 
-def synthetic(seconds: float, tilting: bool, rest_seconds: float = 0.0, seed: int = 0, gyro_noise: float = 1e-3):
+def synthetic(seconds: float, tilting: bool, rest_seconds: float = 0.0, seed: int = 0, gyro_noise: float = 1e-3,
+              speed: float = 0.0):
     """``(gyro [N, 3], acc [N + 1, 3], dt [N], rots [N + 1])``: a smooth rotation, gyro = rate + BIAS + noise,
-    acc = R^T (0, 0, g) + noise (no linear acceleration), the first ``rest_seconds`` at rest."""
+    acc = R^T (a + (0, 0, g)) + noise, the first ``rest_seconds`` at rest. The world acceleration ``a`` moves
+    the platform back and forth, ``speed`` (m/s) its horizontal velocity's amplitude (0: none)."""
     rng = np.random.default_rng(seed)
     n = int(seconds * RATE_HZ)
     t = np.arange(n) / RATE_HZ
@@ -32,7 +34,11 @@ def synthetic(seconds: float, tilting: bool, rest_seconds: float = 0.0, seed: in
     for w, d in zip(rates, dt):
         rots.append(rots[-1] * Rotation.from_rotvec(w * d))
     matrices = np.stack([r.as_matrix() for r in rots])
-    acc = np.einsum("nji,j->ni", matrices, [0.0, 0.0, G]) + rng.normal(0, 0.02, (n + 1, 3))
+    t1 = np.arange(n + 1) / RATE_HZ
+    freq = np.array([0.13, 0.09])  # Hz: v = speed sin(2 pi f t) per horizontal axis
+    force = np.zeros((n + 1, 3)) + [0.0, 0.0, G]
+    force[:, :2] += speed * 2 * np.pi * freq * np.cos(2 * np.pi * freq * t1[:, None])
+    acc = np.einsum("nji,nj->ni", matrices, force) + rng.normal(0, 0.02, (n + 1, 3))
     gyro = rates + BIAS + rng.normal(0, gyro_noise, (n, 3))
     return gyro, acc, dt, matrices
 
@@ -80,7 +86,7 @@ def test_rest_gives_all_three_components_at_once(x64):
 
 def test_online_filter_converges_and_streams_its_batch_output(x64, tilting):
     gyro, acc, dt, _ = tilting
-    filt = bias.OnlineFilter(bias.OnlineConfig(prior_std=5e-3))
+    filt = bias.OnlineFilter(bias.OnlineConfig(prior_std=5e-3, velocity_std=1.0))
     batch = np.asarray(filt.rates(gyro, acc[:-1], dt, np.zeros(3)))
     state, pieces = filt.init(np.zeros(3)), []
     for a, b in [(0, 1), (1, 250), (250, 7001), (7001, len(dt))]:  # chunk sizes 1, 249, 6751, rest
@@ -91,6 +97,21 @@ def test_online_filter_converges_and_streams_its_batch_output(x64, tilting):
     estimated = gyro - batch  # b_n, the bias in use at each sample
     np.testing.assert_allclose(estimated[-1], BIAS, atol=1e-4)
     assert np.abs(estimated[-1] - BIAS).max() < 0.1 * np.abs(estimated[100] - BIAS).max()
+
+
+def test_velocity_update_sees_the_horizontal_bias_through_accelerations(x64):
+    """Level, yawing, moving back and forth at up to 1.5 m/s, so that each block's mean specific force is
+    off the vertical by up to 0.13 rad: with the gravity update switched off (its noise 100 rad), the velocity
+    update alone (the platform's velocity bounded) recovers the two bias components gravity sees; without it
+    they stay at the prior (zero)."""
+    gyro, acc, dt, _ = synthetic(240.0, tilting=False, speed=1.5)
+    blind = bias.OnlineConfig(block=25, prior_std=5e-3, gravity_std=100.0)
+    for tau in (3.0, 30.0):  # a short and a long correlation time (the second near the gravity update)
+        moving = dataclasses.replace(blind, velocity_std=1.5, velocity_time=tau)
+        with_velocity = (gyro - np.asarray(bias.OnlineFilter(moving).rates(gyro, acc[:-1], dt, np.zeros(3))))[-1]
+        np.testing.assert_allclose(with_velocity[:2], BIAS[:2], atol=2.5e-4)
+    without = (gyro - np.asarray(bias.OnlineFilter(blind).rates(gyro, acc[:-1], dt, np.zeros(3))))[-1]
+    assert np.abs(without[:2]).max() < 1e-4
 
 
 def test_a_correlated_prior_carries_what_gravity_sees_to_what_it_cannot(x64):
@@ -110,6 +131,20 @@ def test_a_correlated_prior_carries_what_gravity_sees_to_what_it_cannot(x64):
     np.testing.assert_allclose(online, BIAS, atol=1.5e-4)
     alone = (gyro - base.offline_rates(gyro, acc, dt)).mean(axis=0)
     assert abs(alone[2] - BIAS[2]) > 0.9e-3
+
+
+def test_prior_weight_shrinks_the_prior_mean(x64):
+    """Level, yawing (gravity blind to z): a prior at twice the true bias, halved by ``prior_weight=0.5``, puts z
+    at the truth; unshrunk, z stays at the prior's, 0.8 mrad/s off. The shrunk covariance grows along the
+    prior (rank one), where gravity measures no disagreement, so z keeps the shrunk mean."""
+    gyro, acc, dt, _ = synthetic(120.0, tilting=False)
+    online, offline = bias.OnlineConfig(prior_std=1e-5), bias.OfflineConfig(prior_std=1e-5)
+    full = bias.BiasEstimator(prior=tuple(2 * BIAS), online=online, offline=offline)
+    half = dataclasses.replace(full, online=dataclasses.replace(online, prior_weight=0.5),
+                               offline=dataclasses.replace(offline, prior_weight=0.5))
+    np.testing.assert_allclose((gyro - half.offline_rates(gyro, acc, dt)).mean(axis=0), BIAS, atol=5e-5)
+    np.testing.assert_allclose((gyro - half.online_rates(gyro, acc[:-1], dt))[-1], BIAS, atol=1.5e-4)
+    assert abs((gyro - full.offline_rates(gyro, acc, dt)).mean(axis=0)[2] - BIAS[2]) > 0.7e-3
 
 
 def test_prior_covariance_must_be_a_covariance():
