@@ -71,8 +71,8 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
             cfg, weights, _ = pretrained.load(args.weights)
             sources = {"lgc_net": f"shipped weights {args.weights!r} (lgc_jax/weights/{args.weights})"}
             shipped = pretrained.load_estimator(args.weights)
-            if shipped is not None:  # its prior, measured at export on the training sequences
-                priors["lgc_net"] = {"prior": shipped.prior, "prior_cov": shipped.prior_cov}
+            if shipped is not None:  # its own estimator, measured at export on the training sequences
+                priors["lgc_net"] = evaluate.estimator_fields(shipped)
         models = {"lgc_net": (cfg.model, weights)}
         for spec in args.extra_run:
             name, sep, run_dir = spec.partition("=")

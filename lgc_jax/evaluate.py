@@ -430,8 +430,8 @@ def evaluate_to_dir(
 
     With ``with_bias``, every input (the raw gyro and each model) is also followed by the dataset's bias
     estimator (``lgc_jax/configs/bias_<dataset>.yaml``) in both forms, rows ``<input>+online`` and
-    ``<input>+offline``; a model's estimator starts from its own prior (``priors[name]``: the estimator's
-    ``prior`` and ``prior_cov`` fields; else measured on the training sequences), and the ``oracle_bias`` row
+    ``<input>+offline``; a model's estimator is its own (``priors[name]``: ``estimator_fields``; else measured
+    on the training sequences, ``model_priors``), and the ``oracle_bias`` row
     bounds them all.
     """
     from lgc_jax import tuning  # imports this module
@@ -452,8 +452,15 @@ def evaluate_to_dir(
     return write_report(results, out_dir, dataset, sources)
 
 
+def estimator_fields(estimator: bias.BiasEstimator) -> dict:
+    """The fields that make an estimator a model's own (``dataclasses.replace(base, **fields)`` rebuilds it): its
+    prior and its two forms' settings (for a refit, the dataset's with ``prior_weight`` chosen for the model's
+    output: ``tuning.refit_prior``)."""
+    return {"prior": estimator.prior, "prior_cov": estimator.prior_cov, "online": estimator.online, "offline": estimator.offline}
+
+
 def model_priors(models: Mapping[str, tuple[model.ModelConfig, Weights]], dataset: str, data_dir=None, given=None) -> dict:
-    """name -> the bias prior of each model's output (``{"prior", "prior_cov"}``): ``given[name]``, else measured
+    """name -> the estimator fields of each model's output (``estimator_fields``): ``given[name]``, else measured
     on the training sequences of ``dataset`` (``tuning.refit_prior`` of the dataset's estimator)."""
     from lgc_jax import tuning
 
@@ -464,8 +471,7 @@ def model_priors(models: Mapping[str, tuple[model.ModelConfig, Weights]], datase
             out[name] = dict(given[name])
             continue
         windows = windows or [evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
-        refit = tuning.refit_prior(base, network(cfg, weights), windows)
-        out[name] = {"prior": refit.prior, "prior_cov": refit.prior_cov}
+        out[name] = estimator_fields(tuning.refit_prior(base, network(cfg, weights), windows))
     return out
 
 

@@ -70,9 +70,17 @@ def training_prior(rates_of: RatesOf, windows: typing.Sequence[Sequence], covari
 
 
 def refit_prior(base: bias.BiasEstimator, rates_of: RatesOf, windows: typing.Sequence[Sequence]) -> bias.BiasEstimator:
-    """``base``'s settings with the prior of the input ``rates_of`` measured on ``windows`` (with a covariance
-    when ``base`` has one): the estimator that follows a network's output."""
-    return dataclasses.replace(base, **training_prior(rates_of, windows, covariance=bool(base.prior_cov)))
+    """``base``'s settings for the input ``rates_of`` (a network's output): its prior measured on ``windows``
+    (with a covariance when ``base`` has one), and each form's ``prior_weight`` chosen again on their held-out
+    score. The shrinkage tuned for the raw gyro's prior need not suit a network's."""
+    inputs = {w.name: np.asarray(rates_of(w), np.float64) for w in windows}
+    fits = training_fits(lambda w: inputs[w.name], windows)
+    covariance = bool(base.prior_cov)
+    objectives = held_out_objectives(windows, [inputs[w.name] for w in windows], fits, covariance, base)
+    weights = ONLINE_SPACE["prior_weight"]
+    chosen = {form: min((dataclasses.replace(getattr(base, form), prior_weight=w) for w in weights), key=objectives[form])
+              for form in objectives}
+    return dataclasses.replace(base, **prior_from(fits, covariance), **chosen)
 
 
 def held_out_priors(fits_Wx3: np.ndarray, covariance: bool) -> list[dict]:
@@ -122,30 +130,39 @@ def mean_aoe(windows: typing.Sequence[Sequence], rates: typing.Sequence[np.ndarr
     return float(np.mean([evaluate.score(evaluate.reference(w), evaluate.attitude(w, r))["aoe_deg"] for w, r in zip(windows, rates)]))
 
 
+def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Sequence[np.ndarray], fits_Wx3: np.ndarray,
+                        covariance: bool, start: bias.BiasEstimator) -> dict:
+    """``{"online": f, "offline": f}``, ``f(config) -> mean AOE`` over ``windows`` of ``start`` with that form's
+    config, each window's input (``inputs``) corrected with the prior of the other windows (``held_out_priors``)."""
+    held_out = [dataclasses.replace(start, **prior) for prior in held_out_priors(fits_Wx3, covariance)]
+    dts = [np.diff(w.t) for w in windows]
+
+    def objective(form: str):
+        def score(cfg) -> float:
+            ests = [dataclasses.replace(e, **{form: cfg}) for e in held_out]
+            if form == "online":
+                rates = [e.online_rates(x, w.acc[:-1], d) for e, x, w, d in zip(ests, inputs, windows, dts)]
+            else:
+                rates = [e.offline_rates(x, w.acc, d) for e, x, w, d in zip(ests, inputs, windows, dts)]
+            return mean_aoe(windows, rates)
+
+        return score
+
+    return {form: objective(form) for form in ("online", "offline")}
+
+
 def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
          sweeps: int = 2, log=print, start: bias.BiasEstimator = bias.BiasEstimator()):
     """``(BiasEstimator, {"online": trace, "offline": trace})``: each form searched on ``windows`` from
     ``start``'s settings, every window scored with its held-out prior (``held_out_priors``); the estimator's
     prior is ``prior_from`` all the fits."""
     inputs = [np.asarray(rates_of(w), np.float64) for w in windows]
-    acc = [w.acc.astype(np.float64) for w in windows]
-    dts = [np.diff(w.t) for w in windows]
-    held_out = [dataclasses.replace(start, **prior) for prior in held_out_priors(fits_Wx3, covariance)]
-
-    def online(cfg):
-        ests = [dataclasses.replace(e, online=cfg) for e in held_out]
-        return mean_aoe(windows, [e.online_rates(x, a[:-1], d) for e, x, a, d in zip(ests, inputs, acc, dts)])
-
-    def offline(cfg):
-        ests = [dataclasses.replace(e, offline=cfg) for e in held_out]
-        return mean_aoe(windows, [e.offline_rates(x, a, d) for e, x, a, d in zip(ests, inputs, acc, dts)])
-
-    log("online:")
-    online_cfg, online_trace = coordinate_search(online, start.online, ONLINE_SPACE, sweeps, log)
-    log("offline:")
-    offline_cfg, offline_trace = coordinate_search(offline, start.offline, OFFLINE_SPACE, sweeps, log)
-    estimator = dataclasses.replace(start, **prior_from(fits_Wx3, covariance), online=online_cfg, offline=offline_cfg)
-    return estimator, {"online": online_trace, "offline": offline_trace}
+    objectives = held_out_objectives(windows, inputs, fits_Wx3, covariance, start)
+    chosen, traces = {}, {}
+    for form, space in (("online", ONLINE_SPACE), ("offline", OFFLINE_SPACE)):
+        log(f"{form}:")
+        chosen[form], traces[form] = coordinate_search(objectives[form], getattr(start, form), space, sweeps, log)
+    return dataclasses.replace(start, **prior_from(fits_Wx3, covariance), **chosen), traces
 
 
 # --- files ---------------------------------------------------------------------------------------------------
