@@ -13,10 +13,11 @@ initial tilt is estimated from the accelerometer; the heading does not matter fo
 * ``offline_bias``: the whole log at once; one constant bias (and the initial tilt) by Gauss-Newton
   through ``integrate.integrate`` on the gravity residuals of ``window``-sample means, the mean gyro over
   detected rest, and a prior.
-* ``OnlineFilter``: causal, recursive, constant memory: an error-state Kalman filter on ``[tilt, bias]``
-  propagated and updated every ``block`` samples with the block's mean world-frame specific force (gravity)
-  and, when the block is at rest, its mean gyro. ``step`` takes chunks of any size and gives the batch
-  output; its memory is one block of samples.
+* ``OnlineFilter``: causal, recursive, constant memory: an error-state Kalman filter on ``[tilt, bias,
+  velocity]`` propagated and updated every ``block`` samples with the block's mean world-frame specific force
+  (gravity), the bounded speed of the platform (its dead-reckoned velocity, ``OnlineConfig``) and, when the
+  block is at rest, its mean gyro. ``step`` takes chunks of any size and gives the batch output; its memory is
+  one block of samples.
 
 Both take a Gaussian prior on the bias: its mean ``prior_3`` (rad/s, per axis: the mean bias of the training
 sequences, or about zero when a network already learned that mean) and a covariance ``prior_cov_3x3`` (the
@@ -317,13 +318,13 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> Fi
     # Attitude at each sample relative to the block's start (identity, then the prefixes), and its sums.
     relative = so3.quat_to_matrix_wxyz(jnp.concatenate([jnp.array([[1.0, 0, 0, 0]], dtype), prefix[:-1]]))
     relative_dt = relative * dt_M[:, None, None]
-    # Tilt from the bias, integrated up to each sample (exclusive), and d(end velocity) / d(bias): the sum of
-    # [f]x times it (the tilt a bias error builds up leaks gravity into the velocity); the block frame's.
+    # d(tilt at each sample) / d(bias) (sum of R dt before it), and d(end velocity) / d(bias): the sum of
+    # [f]x dt times it (the tilt a bias error builds up leaks gravity into the velocity). [R0 f]x R0 = R0 [f]x,
+    # so both are summed in the block-start frame and rotated once.
     tilt_by_bias = jnp.cumsum(relative_dt, axis=0) - relative_dt
     force_rel = (relative * acc_Mx3[:, None, :]).sum(axis=2)  # [M, 3]: specific force, block-start frame
-    vel_by_bias = (jnp.cross(force_rel[:, :, None], tilt_by_bias, axis=1) * dt_M[:, None, None]).sum(axis=0)
+    vel_by_bias = _matmul(s.rot, (jnp.cross(force_rel[:, :, None], tilt_by_bias, axis=1) * dt_M[:, None, None]).sum(axis=0))
     transition = _matmul(s.rot, relative_dt.sum(axis=0))  # d(end tilt) / d(bias): sum R dt
-    vel_by_bias = _matmul(s.rot, vel_by_bias)
     force_dt = _matmul(s.rot, (force_rel * dt_M[:, None]).sum(axis=0)[:, None])[:, 0]  # world, sum f dt
     vel_by_tilt = -_cross_matrix(force_dt)
     mean_force = _matmul(s.rot, force_rel.mean(axis=0)[:, None])[:, 0]
