@@ -3,7 +3,9 @@
 Run: ``python -m benchmarks.bench_inference [--json PATH] [--allocator A] [--variant causal] [--profile N]
 [--precision P]``.
 Also times what ``lgc-jax correct --weights euroc`` runs by default, the network followed by its online
-bias filter (``lgc_jax.bias``, float64), and prints its ratio to the network alone (issue #12: at most 3).
+bias filter (``lgc_jax.bias``, float64; the weights' bias.yaml), and the same with the dataset's filter
+(``lgc_jax/configs/bias_euroc.yaml``, with the velocity update), and prints their ratios to the network alone
+(issue #12: at most 3).
 The filter's loop body (one block of 25 samples) first compiled to ~140 kernel calls: 35 small ``dot``s
 and two LU solves, each with a pivoting ``while`` of its own. Written as broadcast sums, quaternion prefix
 products and scalar Kalman updates it fuses into a few kernels, with the same output (3e-16 rad/s on the test
@@ -99,8 +101,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from benchmarks import common
-from lgc_jax import model, tuning
-
+from lgc_jax import model, pretrained, tuning
 
 
 def main() -> None:
@@ -118,15 +119,17 @@ def main() -> None:
     correct = jax.jit(lambda params, state, imu: model.apply(cfg, params, state, imu, train=False)[0])
     compile_s = common.time_compile(lambda: correct(params, state, imu_1xTx6))
     stats = common.time_call(lambda: correct(params, state, imu_1xTx6), repeats=args.repeats)
-    estimator = tuning.load_estimator("euroc")
     acc = np.asarray(imu_1xTx6[0, :, 3:], np.float64)
     dt = np.full(args.length, 1 / 200.0)
 
-    def shipped():  # the network, then the filter on its output (as lgc-jax correct: --bias online)
-        return estimator.online_rates(np.asarray(correct(params, state, imu_1xTx6)[0], np.float64), acc, dt)
+    def then_filter(estimator):  # the network, then the filter on its output (as lgc-jax correct: --bias online)
+        return lambda: estimator.online_rates(np.asarray(correct(params, state, imu_1xTx6)[0], np.float64), acc, dt)
 
-    common.time_compile(shipped)
-    with_filter = common.time_call(shipped, repeats=args.repeats)
+    timed = {}
+    # The shipped euroc's own estimator (its bias.yaml), and the dataset's (lgc-jax correct --no-network's).
+    for name, estimator in (("with_online_bias", pretrained.load_estimator("euroc")), ("with_dataset_filter", tuning.load_estimator("euroc"))):
+        common.time_compile(then_filter(estimator))
+        timed[name] = common.time_call(then_filter(estimator), repeats=args.repeats)["median_s"]
     compiled = correct.lower(params, state, imu_1xTx6).compile()
     temp_bytes = compiled.memory_analysis().temp_size_in_bytes
     flops = model.forward_flops(cfg, 1, args.length)
@@ -142,8 +145,8 @@ def main() -> None:
             "inference_max_s": stats["max_s"],
             "runs": stats["runs"],
             "compile_s": compile_s,
-            "with_online_bias_s": with_filter["median_s"],
-            "with_online_bias_ratio": with_filter["median_s"] / stats["median_s"],
+            **{f"{name}_s": t for name, t in timed.items()},
+            **{f"{name}_ratio": t / stats["median_s"] for name, t in timed.items()},
             "gflop": flops / 1e9,
             **common.limit_figures(flops, common.bytes_accessed(compiled), stats["median_s"], stream_mib=16),
             "xla_temp_mib": temp_bytes / 2**20,

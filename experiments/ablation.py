@@ -23,7 +23,8 @@ def main(argv: list[str] | None = None) -> int:
     reports = [path for path in (root / ds / "reproduce.json", root / f"{ds}-beyond" / "reproduce.json") if path.exists()]
     reports += sorted(root.glob(f"{ds}-beyond-*/reproduce.json"))
     singles = [
-        (root / f"{ds}-faithful-bias" / "results.json", "faithful (shipped)", ["lgc_net+online", "lgc_net+offline"]),
+        (root / f"{ds}-faithful-bias" / "results.json", "faithful network", ["lgc_net+online", "lgc_net+offline"]),
+        (root / f"{ds}-shipped" / "results.json", f"shipped {ds} (its own estimator)", ["lgc_net+online", "lgc_net+offline"]),
         (root / "baselines" / ds / "results.json", "classical", ["fusion_offset", "mahony_bias"]),
     ]
     results = [entry for entry in singles if entry[0].exists()]
