@@ -1,7 +1,7 @@
 """Choose the bias estimator's prior and settings on the training sequences of a dataset, and write them.
 
     python -m experiments.tune_bias --dataset euroc|tumvi [--weights NAME | --run RUN] [--out YAML]
-        [--report MD] [--data-dir D] [--sweeps 2] [--no-prior-cov] [--start YAML]
+        [--report MD] [--data-dir D] [--sweeps 2] [--no-prior-cov] [--start YAML] [--with-tails]
 
 Without --weights / --run the input is the raw gyro and the result is lgc_jax/configs/bias_<dataset>.yaml,
 what the ``raw+online`` / ``raw+offline`` rows and the networks' estimators start from.
@@ -27,6 +27,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--prior-cov", action=argparse.BooleanOptionalAction, default=True,
                    help="a prior with the covariance of the training sequences' biases (default), or per-axis only")
     p.add_argument("--start", type=Path, default=None, help="an estimator YAML whose settings the search starts from")
+    p.add_argument("--with-tails", action="store_true",
+                   help="score the training sequences' validation tails too (segments that start in motion)")
     args = p.parse_args(argv)
     from lgc_jax import runtime
 
@@ -36,7 +38,7 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out or tuning.default_config_path(args.dataset)
     report = args.report or Path("reports") / "bias" / f"{args.dataset}.md"
     tuning.tune_and_write(args.dataset, out, report, args.weights, args.run, args.data_dir, args.sweeps,
-                          args.prior_cov, args.start)
+                          args.prior_cov, args.start, args.with_tails)
     print(f"wrote {out} and {report}")
     return 0
 

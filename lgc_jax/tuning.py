@@ -76,7 +76,7 @@ def refit_prior(base: bias.BiasEstimator, rates_of: RatesOf, windows: typing.Seq
     inputs = {w.name: np.asarray(rates_of(w), np.float64) for w in windows}
     fits = training_fits(lambda w: inputs[w.name], windows)
     covariance = bool(base.prior_cov)
-    objectives = held_out_objectives(windows, [inputs[w.name] for w in windows], fits, covariance, base)
+    objectives = held_out_objectives(windows, [inputs[w.name] for w in windows], held_out_priors(fits, covariance), base)
     weights = ONLINE_SPACE["prior_weight"]
     chosen = {form: min((dataclasses.replace(getattr(base, form), prior_weight=w) for w in weights), key=objectives[form])
               for form in objectives}
@@ -130,11 +130,11 @@ def mean_aoe(windows: typing.Sequence[Sequence], rates: typing.Sequence[np.ndarr
     return float(np.mean([evaluate.score(evaluate.reference(w), evaluate.attitude(w, r))["aoe_deg"] for w, r in zip(windows, rates)]))
 
 
-def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Sequence[np.ndarray], fits_Wx3: np.ndarray,
-                        covariance: bool, start: bias.BiasEstimator) -> dict:
+def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Sequence[np.ndarray], priors: typing.Sequence[dict],
+                        start: bias.BiasEstimator) -> dict:
     """``{"online": f, "offline": f}``, ``f(config) -> mean AOE`` over ``windows`` of ``start`` with that form's
-    config, each window's input (``inputs``) corrected with the prior of the other windows (``held_out_priors``)."""
-    held_out = [dataclasses.replace(start, **prior) for prior in held_out_priors(fits_Wx3, covariance)]
+    config, each window's input (``inputs``) corrected with its own prior (``priors``: ``held_out_priors``)."""
+    held_out = [dataclasses.replace(start, **prior) for prior in priors]
     dts = [np.diff(w.t) for w in windows]
 
     def objective(form: str):
@@ -152,12 +152,17 @@ def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Seque
 
 
 def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
-         sweeps: int = 2, log=print, start: bias.BiasEstimator = bias.BiasEstimator()):
+         sweeps: int = 2, log=print, start: bias.BiasEstimator = bias.BiasEstimator(), tails_from: int | None = None):
     """``(BiasEstimator, {"online": trace, "offline": trace})``: each form searched on ``windows`` from
     ``start``'s settings, every window scored with its held-out prior (``held_out_priors``); the estimator's
-    prior is ``prior_from`` all the fits."""
-    inputs = [np.asarray(rates_of(w), np.float64) for w in windows]
-    objectives = held_out_objectives(windows, inputs, fits_Wx3, covariance, start)
+    prior is ``prior_from`` all the fits. With ``tails_from``, each window's tail from that sample (a segment
+    that starts in motion, as the validation tails do) is scored too, with its window's prior."""
+    scored, priors = list(windows), held_out_priors(fits_Wx3, covariance)
+    if tails_from is not None:
+        scored += [evaluate.evaluation_window(w.slice(tails_from, w.n)) for w in windows]
+        priors += priors
+    inputs = [np.asarray(rates_of(w), np.float64) for w in scored]
+    objectives = held_out_objectives(scored, inputs, priors, start)
     chosen, traces = {}, {}
     for form, space in (("online", ONLINE_SPACE), ("offline", OFFLINE_SPACE)):
         log(f"{form}:")
@@ -201,9 +206,11 @@ def _trace_markdown(title: str, traces: dict, estimator: bias.BiasEstimator) -> 
 
 
 def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = None, run: Path | None = None,
-                   data_dir=None, sweeps: int = 2, covariance: bool = True, start: Path | None = None) -> bias.BiasEstimator:
-    """Prior and settings for the raw gyro (or a model's output) of ``dataset``, chosen on its training split,
-    the search started from the settings in ``start`` (YAML; default: the dataclasses' defaults)."""
+                   data_dir=None, sweeps: int = 2, covariance: bool = True, start: Path | None = None,
+                   with_tails: bool = False) -> bias.BiasEstimator:
+    """Prior and settings for the raw gyro (or a model's output) of ``dataset``, chosen on its training split
+    (with ``with_tails`` their validation tails scored too: ``tune``), the search started from the settings in
+    ``start`` (YAML; default: the dataclasses' defaults)."""
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     if weights or run:
         model_cfg, model_weights = (pretrained.load(weights)[:2] if weights else runs.load_best_weights(run))
@@ -212,9 +219,11 @@ def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = 
         rates_of, what = evaluate.raw_gyro, "the raw gyro"
     fits = training_fits(rates_of, windows)
     initial = load_estimator(start) if start else bias.BiasEstimator()
-    estimator, traces = tune(rates_of, windows, fits, covariance, sweeps, start=initial)
+    tails_from = config_lib.ExperimentConfig().data.val_start if with_tails else None
+    estimator, traces = tune(rates_of, windows, fits, covariance, sweeps, start=initial, tails_from=tails_from)
     names = ", ".join(w.name for w in windows)
-    how = f"--dataset {dataset}" + ("" if covariance else " --no-prior-cov") + (f" --start {start}" if start else "")
+    how = (f"--dataset {dataset}" + ("" if covariance else " --no-prior-cov") + (f" --start {start}" if start else "")
+           + (" --with-tails" if with_tails else ""))
     header = (f"Bias estimator for {what} on {dataset}, chosen on the training sequences only ({names}),\n"
               f"each scored with the prior of the others, by `python -m experiments.tune_bias {how}`; the search: {report}.")
     write_estimator(estimator, out, header)
