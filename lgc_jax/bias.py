@@ -430,9 +430,7 @@ class BiasEstimator:
         if self.prior_cov and np.linalg.eigvalsh(np.asarray(self.prior_cov)).min() < -1e-15:
             raise ValueError(f"prior_cov: not a covariance (negative eigenvalue): {self.prior_cov}")
 
-    def _prior(self, weight: float) -> tuple[jax.Array, jax.Array | None]:
-        if weight == 1.0:
-            return jnp.asarray(self.prior, jnp.float64), (jnp.asarray(self.prior_cov, jnp.float64) if self.prior_cov else None)
+    def _prior(self, weight: float) -> tuple[jax.Array, jax.Array]:
         return tuple(jnp.asarray(x) for x in shrunk_prior(self.prior, self.prior_cov, weight))
 
     def online_rates(self, rates_Nx3, acc_Nx3, dt_N) -> np.ndarray:

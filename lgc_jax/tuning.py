@@ -48,6 +48,7 @@ OFFLINE_SPACE = {
     "rest.acc_std": (0.15, 0.3, 0.6),
     "rest.acc_norm": (0.05, 0.1, 0.2),
 }
+SPACES = {"online": ONLINE_SPACE, "offline": OFFLINE_SPACE}
 
 
 def training_fits(rates_of: RatesOf, windows: typing.Sequence[Sequence]) -> np.ndarray:
@@ -64,11 +65,6 @@ def prior_from(fits_Wx3: np.ndarray, covariance: bool) -> dict:
             "prior_cov": () if cov is None else tuple(tuple(float(x) for x in row) for row in cov)}
 
 
-def training_prior(rates_of: RatesOf, windows: typing.Sequence[Sequence], covariance: bool) -> dict:
-    """``prior_from`` the fits of the input on ``windows`` (the training sequences)."""
-    return prior_from(training_fits(rates_of, windows), covariance)
-
-
 def refit_prior(base: bias.BiasEstimator, rates_of: RatesOf, windows: typing.Sequence[Sequence]) -> bias.BiasEstimator:
     """``base``'s settings for the input ``rates_of`` (a network's output): its prior measured on ``windows``
     (with a covariance when ``base`` has one), and each form's ``prior_weight`` chosen again on their held-out
@@ -77,9 +73,8 @@ def refit_prior(base: bias.BiasEstimator, rates_of: RatesOf, windows: typing.Seq
     fits = training_fits(lambda w: inputs[w.name], windows)
     covariance = bool(base.prior_cov)
     objectives = held_out_objectives(windows, [inputs[w.name] for w in windows], held_out_priors(fits, covariance), base)
-    weights = ONLINE_SPACE["prior_weight"]
-    chosen = {form: min((dataclasses.replace(getattr(base, form), prior_weight=w) for w in weights), key=objectives[form])
-              for form in objectives}
+    chosen = {form: min((dataclasses.replace(getattr(base, form), prior_weight=w) for w in SPACES[form]["prior_weight"]),
+                        key=objectives[form]) for form in objectives}
     return dataclasses.replace(base, **prior_from(fits, covariance), **chosen)
 
 
@@ -164,7 +159,7 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
     inputs = [np.asarray(rates_of(w), np.float64) for w in scored]
     objectives = held_out_objectives(scored, inputs, priors, start)
     chosen, traces = {}, {}
-    for form, space in (("online", ONLINE_SPACE), ("offline", OFFLINE_SPACE)):
+    for form, space in SPACES.items():
         log(f"{form}:")
         chosen[form], traces[form] = coordinate_search(objectives[form], getattr(start, form), space, sweeps, log)
     return dataclasses.replace(start, **prior_from(fits_Wx3, covariance), **chosen), traces
