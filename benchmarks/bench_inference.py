@@ -5,7 +5,8 @@ Run: ``python -m benchmarks.bench_inference [--json PATH] [--allocator A] [--var
 Also times what ``lgc-jax correct --weights euroc`` runs by default, the network followed by its online
 bias filter (``lgc_jax.bias``, float64; the weights' bias.yaml), and the same with the dataset's filter
 (``lgc_jax/configs/bias_euroc.yaml``, with the velocity update), and prints their ratios to the network alone
-(issue #12: at most 3).
+(issue #12: at most 3); and the offline smoother after the network (``--bias smoother``: the filter forwards,
+the Rauch-Tung-Striebel pass backwards, one 9 x 9 solve per block).
 The filter's loop body (one block of 25 samples) first compiled to ~140 kernel calls: 35 small ``dot``s
 and two LU solves, each with a pivoting ``while`` of its own. Written as broadcast sums, quaternion prefix
 products and scalar Kalman updates it fuses into a few kernels, with the same output (3e-16 rad/s on the test
@@ -122,14 +123,18 @@ def main() -> None:
     acc = np.asarray(imu_1xTx6[0, :, 3:], np.float64)
     dt = np.full(args.length, 1 / 200.0)
 
-    def then_filter(estimator):  # the network, then the filter on its output (as lgc-jax correct: --bias online)
-        return lambda: estimator.online_rates(np.asarray(correct(params, state, imu_1xTx6)[0], np.float64), acc, dt)
+    def then(estimator, form):  # the network, then a bias form on its output (as lgc-jax correct: --bias FORM)
+        remove_bias = getattr(estimator, f"{form}_rates")
+        return lambda: remove_bias(np.asarray(correct(params, state, imu_1xTx6)[0], np.float64), acc, dt)
 
     timed = {}
-    # The shipped euroc's own estimator (its bias.yaml), and the dataset's (lgc-jax correct --no-network's).
-    for name, estimator in (("with_online_bias", pretrained.load_estimator("euroc")), ("with_dataset_filter", tuning.load_estimator("euroc"))):
-        common.time_compile(then_filter(estimator))
-        timed[name] = common.time_call(then_filter(estimator), repeats=args.repeats)["median_s"]
+    # The shipped euroc's own estimator (its bias.yaml), the dataset's (lgc-jax correct --no-network's), and the
+    # shipped smoother (offline: --bias smoother).
+    shipped = pretrained.load_estimator("euroc")
+    for name, estimator, form in (("with_online_bias", shipped, "online"), ("with_dataset_filter", tuning.load_estimator("euroc"), "online"),
+                                  ("with_smoother", shipped, "smoother")):
+        common.time_compile(then(estimator, form))
+        timed[name] = common.time_call(then(estimator, form), repeats=args.repeats)["median_s"]
     compiled = correct.lower(params, state, imu_1xTx6).compile()
     temp_bytes = compiled.memory_analysis().temp_size_in_bytes
     flops = model.forward_flops(cfg, 1, args.length)

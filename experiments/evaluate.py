@@ -31,7 +31,7 @@ def parser(prog: str = "python -m experiments.evaluate") -> argparse.ArgumentPar
     p.add_argument("--recipe", default="faithful", help="with --export: the recipe the run was trained with, for info.json")
     p.add_argument(
         "--bias", action=argparse.BooleanOptionalAction, default=True,
-        help="also score every input followed by the bias estimator, online and offline, and the oracle bound "
+        help="also score every input followed by the bias estimator, online and offline (fit and smoother), and the oracle bound "
         "(default: on; a model's prior is its shipped one, or measured on the training sequences)",
     )  # fmt: skip
     p.add_argument("--sequences", nargs="+", default=None, help="default: the test split of the dataset")
@@ -94,7 +94,7 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
             estimator, with_bias = None, None
             if args.bias:
                 estimator = dataclasses.replace(tuning.load_estimator(dataset), **priors["lgc_net"])
-                with_bias = {form: aoe[f"lgc_net+{form}"] for form in ("online", "offline")}
+                with_bias = {form: aoe[f"lgc_net+{form}"] for form in evaluate.BIAS_FORMS}
             if args.run:
                 folder = pretrained.export(args.run, args.export, aoe["lgc_net"], estimator=estimator,
                                            aoe_with_bias=with_bias, recipe=args.recipe, selection=args.selection)

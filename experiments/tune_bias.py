@@ -2,6 +2,7 @@
 
     python -m experiments.tune_bias --dataset euroc|tumvi [--weights NAME | --run RUN] [--out YAML]
         [--report MD] [--data-dir D] [--sweeps 2] [--no-prior-cov] [--start YAML] [--with-tails]
+        [--forms online offline smoother]
 
 Without --weights / --run the input is the raw gyro and the result is lgc_jax/configs/bias_<dataset>.yaml,
 what the ``raw+online`` / ``raw+offline`` rows and the networks' estimators start from.
@@ -29,6 +30,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--start", type=Path, default=None, help="an estimator YAML whose settings the search starts from")
     p.add_argument("--with-tails", action="store_true",
                    help="score the training sequences' validation tails too (segments that start in motion)")
+    p.add_argument("--forms", nargs="+", choices=("online", "offline", "smoother"), default=None,
+                   help="the forms to search (default: all); the others keep the --start settings")
     args = p.parse_args(argv)
     from lgc_jax import runtime
 
@@ -38,7 +41,7 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out or tuning.default_config_path(args.dataset)
     report = args.report or Path("reports") / "bias" / f"{args.dataset}.md"
     tuning.tune_and_write(args.dataset, out, report, args.weights, args.run, args.data_dir, args.sweeps,
-                          args.prior_cov, args.start, args.with_tails)
+                          args.prior_cov, args.start, args.with_tails, args.forms or tuple(tuning.SPACES))
     print(f"wrote {out} and {report}")
     return 0
 

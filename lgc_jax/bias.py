@@ -7,7 +7,7 @@ is gravity ``(0, 0, g)`` (the platform's accelerations average out: their mean i
 drift of that average away from the vertical measures the horizontal part of ``b``. The vertical part
 (heading drift) is seen by gravity only as far as the body tilts; rest (zero true rate) sees all three.
 
-Two forms, both pure JAX functions of the IMU, neither uses ground truth nor the initial attitude (the
+Three forms, all pure JAX functions of the IMU, none uses ground truth nor the initial attitude (the
 initial tilt is estimated from the accelerometer; the heading does not matter for gravity):
 
 * ``offline_bias``: the whole log at once; one constant bias (and the initial tilt) by Gauss-Newton
@@ -18,8 +18,11 @@ initial tilt is estimated from the accelerometer; the heading does not matter fo
   (gravity), the bounded speed of the platform (its dead-reckoned velocity, ``OnlineConfig``) and, when the
   block is at rest, its mean gyro. ``step`` takes chunks of any size and gives the batch output; its memory is
   one block of samples.
+* ``OnlineFilter.smoothed_rates``: offline, the same filter followed by a Rauch-Tung-Striebel pass backwards,
+  so that every block's bias is estimated from the whole log (the first seconds get what the filter learns
+  later); unlike ``offline_bias`` the bias may drift.
 
-Both take a Gaussian prior on the bias: its mean ``prior_3`` (rad/s, per axis: the mean bias of the training
+All take a Gaussian prior on the bias: its mean ``prior_3`` (rad/s, per axis: the mean bias of the training
 sequences, or about zero when a network already learned that mean) and a covariance ``prior_cov_3x3`` (the
 spread of the training sequences' biases; default zero), to which each form adds its isotropic
 ``prior_std ** 2``. The biases of one IMU move together from day to day (temperature), so with a measured
@@ -285,13 +288,56 @@ class OnlineFilter:
         """``[N, 3]`` corrected rates of a whole log (``acc_Nx3``: the specific force at each period's start)."""
         return self.step(self.init(prior_3, prior_cov_3x3, dtype), gyro_Nx3, acc_Nx3, dt_N)[1]
 
+    def smoothed_rates(self, gyro_Nx3, acc_Nx3, dt_N, prior_3, prior_cov_3x3=None, dtype=jnp.float64) -> np.ndarray:
+        """``[N, 3]`` an offline form: ``gyro_n - b_n`` with ``b_n`` the smoothed bias of sample ``n``'s block,
+        estimated from the whole log (``_smooth_blocks``); the samples after the last full block get the final
+        estimate. Not causal."""
+        m, core = self.config.block, self.init(prior_3, prior_cov_3x3, dtype).core
+        gyro, acc, dt = (np.asarray(x, dtype) for x in (gyro_Nx3, acc_Nx3, dt_N))
+        k = len(dt) // m
+        if not k:
+            return gyro - np.asarray(core.bias)
+        core, smoothed = _smooth_blocks(self.config, core, *(x[: k * m].reshape(k, m, *x.shape[1:]) for x in (gyro, acc, dt)))
+        return gyro - np.concatenate([np.repeat(np.asarray(smoothed), m, axis=0), np.tile(np.asarray(core.bias), (len(dt) - k * m, 1))])
+
+
+def _started(core: FilterCore, acc_3) -> FilterCore:
+    """The first sample's tilt, refined by the updates that follow."""
+    return core._replace(rot=jnp.where(core.started, core.rot, tilt_from_acc(acc_3)), started=jnp.array(True))
+
 
 @jax.jit
 def _scan_blocks(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_KxM):
     """``(core after the K blocks, [K, 3] the bias in use during each block)``."""
-    # The first sample's tilt, refined by the updates that follow.
-    core = core._replace(rot=jnp.where(core.started, core.rot, tilt_from_acc(acc_KxMx3[0, 0])), started=jnp.array(True))
-    return jax.lax.scan(lambda s, block: (_filter_block(c, s, *block), s.bias), core, (gyro_KxMx3, acc_KxMx3, dt_KxM))
+    return jax.lax.scan(lambda s, block: (_filter_block(c, s, *block)[0], s.bias), _started(core, acc_KxMx3[0, 0]),
+                        (gyro_KxMx3, acc_KxMx3, dt_KxM))
+
+
+@jax.jit
+def _smooth_blocks(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_KxM):
+    """``(core after the K blocks, [K, 3] the smoothed bias of each block)``: the filter forwards, then a
+    Rauch-Tung-Striebel pass backwards on its error state, each block's estimate informed by the whole log.
+
+    The error at a block's start relative to the filter's state there, ``e_k``, follows from the one after
+    it: ``e_k = C_k (e_{k+1} + u_k)`` with ``C_k = P_k F_k^T (F_k P_k F_k^T + Q_k)^-1`` and ``u_k`` the
+    update the filter applied at the block's end (``e_{k+1} + u_k`` is the error relative to the prediction);
+    the last block's end is the filter's own estimate (``e = 0``).
+    """
+
+    def forward(s, block):
+        new, step = _filter_block(c, s, *block)
+        return new, (s.bias, s.cov, step)
+
+    core, (bias_Kx3, cov_Kx9x9, steps) = jax.lax.scan(forward, _started(core, acc_KxMx3[0, 0]), (gyro_KxMx3, acc_KxMx3, dt_KxM))
+
+    def backward(error_next, block):
+        bias_3, cov, step = block
+        gain = jnp.linalg.solve(step.predicted_cov, _matmul(step.transition, cov)).T  # P F^T (F P F^T + Q)^-1
+        error = gain @ (error_next + step.update)
+        return error, bias_3 + error[3:6]
+
+    _, smoothed_Kx3 = jax.lax.scan(backward, jnp.zeros(9, core.bias.dtype), (bias_Kx3, cov_Kx9x9, steps), reverse=True)
+    return core, smoothed_Kx3
 
 
 def _matmul(a_IxJ, b_JxK):
@@ -306,7 +352,15 @@ def _cross_matrix(v_3):
     return jnp.stack([jnp.stack([zero, -v_3[2], v_3[1]]), jnp.stack([v_3[2], zero, -v_3[0]]), jnp.stack([-v_3[1], v_3[0], zero])])
 
 
-def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> FilterCore:
+class BlockStep(typing.NamedTuple):
+    """What a smoother needs of one block: the error state's transition over it, and the filter's update."""
+
+    transition: jax.Array  # [9, 9] F: error at the block's end (before its update) = F @ error at its start
+    predicted_cov: jax.Array  # [9, 9] F P F^T + Q
+    update: jax.Array  # [9] the correction the block's updates applied to the state (tilt, bias, velocity)
+
+
+def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tuple[FilterCore, BlockStep]:
     """One block: integrate it, propagate the covariance over it, then the gravity, velocity and rest updates.
 
     Elementwise work only (quaternion prefix products, broadcast sums, scalar Kalman updates), so that the
@@ -337,6 +391,7 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> Fi
     f = jnp.block([[eye3, -transition, zero3], [zero3, eye3, zero3], [vel_by_tilt, vel_by_bias, eye3]])
     cov = _matmul(_matmul(f, s.cov), f.T) + jnp.diag(jnp.concatenate(
         [jnp.full(3, c.gyro_noise**2 * duration), jnp.full(3, c.bias_walk**2 * duration), jnp.full(3, c.acc_noise**2 * duration)]))
+    predicted_cov = cov
 
     # Gravity: the horizontal direction of the mean world specific force, noisier the further |a| is from g;
     # its rows of H are -e_1 and e_0 of the tilt (_TILT_JACOBIAN_2x3).
@@ -365,13 +420,14 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> Fi
     dx_r, cov_r = jnp.zeros(9, dtype), cov
     for axis, z in enumerate(gyro_Mx3.mean(axis=0) - bias):
         dx_r, cov_r = _kalman_scalar(dx_r, cov_r, jnp.zeros(9, dtype).at[3 + axis].set(1.0), z, c.rest_std**2)
-    return FilterCore(
+    core = FilterCore(
         rot=jnp.where(rest, _matmul(so3.exp(dx_r[:3]), rot), rot),
         bias=jnp.where(rest, bias + dx_r[3:6], bias),
         vel=jnp.where(rest, vel + dx_r[6:], vel),
         cov=jnp.where(rest, cov_r, cov),
         started=s.started,
     )
+    return core, BlockStep(f, predicted_cov, jnp.where(rest, dx + dx_r, dx))
 
 
 def _kalman_scalar(dx_S, cov_SxS, h_S, z, noise_var):
@@ -411,7 +467,7 @@ def best_constant_bias(rates_Nx3, dt_N, rots_gt_Np1x3x3, valid_Np1, every: int =
 
 @dataclasses.dataclass(frozen=True)
 class BiasEstimator:
-    """What the ``online`` and ``offline`` rows of the evaluation (and ``lgc-jax correct``) apply.
+    """What the ``online``, ``offline`` and ``smoother`` rows of the evaluation (and ``lgc-jax correct``) apply.
 
     ``prior`` is the mean best constant bias (``best_constant_bias``) of the input over the training
     sequences: for the raw gyro the IMU's typical bias, for a network's output what it leaves on average;
@@ -423,6 +479,7 @@ class BiasEstimator:
     prior_cov: tuple[tuple[float, float, float], ...] = ()
     online: OnlineConfig = OnlineConfig()
     offline: OfflineConfig = OfflineConfig()
+    smoother: OnlineConfig = OnlineConfig()  # the filter the offline smoother runs (its settings tuned for it)
 
     def __post_init__(self):
         if len(self.prior_cov) not in (0, 3):
@@ -443,6 +500,11 @@ class BiasEstimator:
         with jax.enable_x64(True):
             args = [jnp.asarray(x, jnp.float64) for x in (rates_Nx3, acc_Np1x3, dt_N)]
             return np.asarray(args[0] - _offline_jit(self.offline, *args, *self._prior(self.offline.prior_weight))[0])
+
+    def smoother_rates(self, rates_Nx3, acc_Nx3, dt_N) -> np.ndarray:
+        """``[N, 3]`` float64: ``rates - b_n``, the bias of the ``smoother`` filter smoothed over the whole log."""
+        with jax.enable_x64(True):
+            return np.asarray(OnlineFilter(self.smoother).smoothed_rates(rates_Nx3, acc_Nx3, dt_N, *self._prior(self.smoother.prior_weight)))
 
 
 _offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile per input length

@@ -178,15 +178,16 @@ def correct_parser() -> argparse.ArgumentParser:
         "to the log's timestamps (default: when the log's rate is more than 2 %% off the weights')",
     )  # fmt: skip
     p.add_argument(
-        "--bias", choices=("online", "offline", "none"), default=None,
+        "--bias", choices=("online", "offline", "smoother", "none"), default=None,
         help="follow the network with its bias estimator (lgc_jax.bias; the weights' bias.yaml): online = causal, "
-        "what a robot would run; offline = one constant bias fitted on the whole log (default: online when the "
+        "what a robot would run; offline = one constant bias fitted on the whole log; smoother = the online "
+        "filter's bias smoothed over the whole log (time-varying, not causal) (default: online when the "
         "weights carry an estimator, as euroc and tumvi do; none otherwise)",
     )  # fmt: skip
     p.add_argument(
         "--network", action=argparse.BooleanOptionalAction, default=True,
         help="--no-network: no network, the raw gyro followed by the bias estimator of the weights' dataset for the "
-        "raw gyro (lgc_jax/configs/bias_<dataset>.yaml; --bias online by default, or offline)",
+        "raw gyro (lgc_jax/configs/bias_<dataset>.yaml; --bias online by default, or offline or smoother)",
     )  # fmt: skip
     p.add_argument("--topic", default=None, help="a bag's sensor_msgs/Imu topic (default: its only one)")
     p.add_argument(
@@ -232,7 +233,7 @@ def _estimator(spec: str, mode: str | None, dataset: str, network: bool = True):
 
     if not network:
         if mode == "none":
-            raise ValueError("--no-network --bias none would leave the log as it is: choose --bias online or offline")
+            raise ValueError("--no-network --bias none would leave the log as it is: choose --bias online, offline or smoother")
         return tuning.load_estimator(dataset)
     if mode == "none":
         return None
@@ -253,6 +254,8 @@ def _remove_bias(estimator, mode: str, log, rates_Nx3):
     acc = log.imu_Nx6[:, 3:].astype(np.float64)
     if mode == "online":
         return estimator.online_rates(rates_Nx3, acc, dt_N)
+    if mode == "smoother":
+        return estimator.smoother_rates(rates_Nx3, acc, dt_N)
     return estimator.offline_rates(rates_Nx3, np.concatenate([acc, acc[-1:]]), dt_N)
 
 

@@ -140,6 +140,19 @@ def with_offline_bias(method: Method, estimator: bias.BiasEstimator) -> Method:
     return rates
 
 
+BIAS_FORMS = ("online", "offline", "smoother")  # the rows <input>+<form> of bias_rows
+
+
+def with_smoothed_bias(method: Method, estimator: bias.BiasEstimator) -> Method:
+    """``method`` less the bias of the estimator's ``smoother`` filter smoothed over the whole sequence
+    (``bias.OnlineFilter.smoothed_rates``): offline."""
+
+    def rates(seq: Sequence) -> np.ndarray:
+        return estimator.smoother_rates(method(seq), seq.acc[:-1].astype(np.float64), np.diff(seq.t))
+
+    return rates
+
+
 def ensemble(methods: typing.Sequence[Method]) -> Method:
     """The mean corrected rate of several methods (a seed ensemble of networks)."""
 
@@ -171,14 +184,16 @@ def oracle_constant_bias(seq: Sequence) -> np.ndarray:
 
 
 def bias_rows(inputs: Mapping[str, tuple[Method, bias.BiasEstimator]]) -> tuple[dict[str, Method], dict[str, str]]:
-    """``(methods, sources)``: ``<name>+online`` and ``<name>+offline`` of every input (its method followed by
-    its estimator), and the ``oracle_bias`` bound."""
+    """``(methods, sources)``: ``<name>+online``, ``<name>+offline`` and ``<name>+smoother`` of every input (its
+    method followed by its estimator's three forms), and the ``oracle_bias`` bound."""
     methods, sources = {}, {}
     for name, (method, estimator) in inputs.items():
         methods[f"{name}+online"] = with_online_bias(method, estimator)
         methods[f"{name}+offline"] = with_offline_bias(method, estimator)
+        methods[f"{name}+smoother"] = with_smoothed_bias(method, estimator)
         sources[f"{name}+online"] = f"`{name}` followed by the causal bias filter (lgc_jax.bias.OnlineFilter)"
         sources[f"{name}+offline"] = f"`{name}` less one constant bias fitted on the whole sequence (offline)"
+        sources[f"{name}+smoother"] = f"`{name}` less the filter's bias smoothed over the whole sequence (offline)"
     methods["oracle_bias"] = oracle_constant_bias
     sources["oracle_bias"] = "not a method: the raw gyro less the best constant fitted to the test ground truth"
     return methods, sources
@@ -429,8 +444,8 @@ def evaluate_to_dir(
     by ``write_report``. ``sources`` says where each model came from.
 
     With ``with_bias``, every input (the raw gyro and each model) is also followed by the dataset's bias
-    estimator (``lgc_jax/configs/bias_<dataset>.yaml``) in both forms, rows ``<input>+online`` and
-    ``<input>+offline``; a model's estimator is its own (``priors[name]``: ``estimator_fields``; else measured
+    estimator (``lgc_jax/configs/bias_<dataset>.yaml``) in its three forms, rows ``<input>+online``,
+    ``<input>+offline`` and ``<input>+smoother``; a model's estimator is its own (``priors[name]``: ``estimator_fields``; else measured
     on the training sequences, ``model_priors``), and the ``oracle_bias`` row
     bounds them all.
     """
@@ -454,9 +469,9 @@ def evaluate_to_dir(
 
 def estimator_fields(estimator: bias.BiasEstimator) -> dict:
     """The fields that make an estimator a model's own (``dataclasses.replace(base, **fields)`` rebuilds it): its
-    prior and its two forms' settings (for a refit, the dataset's with ``prior_weight`` chosen for the model's
+    prior and its forms' settings (for a refit, the dataset's with ``prior_weight`` chosen for the model's
     output: ``tuning.refit_prior``)."""
-    return {"prior": estimator.prior, "prior_cov": estimator.prior_cov, "online": estimator.online, "offline": estimator.offline}
+    return {f.name: getattr(estimator, f.name) for f in dataclasses.fields(estimator)}
 
 
 def model_priors(models: Mapping[str, tuple[model.ModelConfig, Weights]], dataset: str, data_dir=None, given=None) -> dict:
@@ -480,6 +495,6 @@ def mode(method: str) -> str:
     "offline" (the whole log) or "bound" (uses the test ground truth)."""
     if method == "oracle_bias":
         return "bound"
-    if method.endswith("+offline") or method == "static_bias":
+    if method.endswith(("+offline", "+smoother")) or method == "static_bias":
         return "offline"
     return "online"

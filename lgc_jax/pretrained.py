@@ -117,7 +117,9 @@ def reship(source: str, name: str, estimator, aoe_deg: Mapping[str, float],
     folder.mkdir(parents=True, exist_ok=True)
     for file in (WEIGHTS, CONFIG):
         (folder / file).write_bytes((src / file).read_bytes())
-    info = json.loads((src / INFO).read_text()) | {"name": name, "shipped_from": source, "selection": note}
+    info = json.loads((src / INFO).read_text())
+    # Shipped again in place (a new estimator beside the same weights), they keep where they came from.
+    info |= {"name": name, "shipped_from": info.get("shipped_from", source) if source == name else source, "selection": note}
     info.setdefault("recipe", "faithful")  # weights exported before recipes had names were the paper's
     info["aoe_deg"] = {k: float(v) for k, v in aoe_deg.items()}
     for form, aoe in aoe_with_bias.items():

@@ -81,7 +81,8 @@ def reproduce(
     ``out_dir/reproduce.json`` and ``reproduce.md``; returns the JSON table.
 
     With ``with_bias`` every seed (and the seed ensemble, the mean of their corrections) is also scored
-    followed by the bias estimator, online and offline, beside the estimator on the raw gyro and the oracle.
+    followed by the bias estimator, online and offline (fit and smoother), beside the estimator on the raw gyro
+    and the oracle.
     """
     dataset = cfg.data.dataset
     run_dirs = train_seeds(cfg, seeds, runs_root, data_dir, quiet, jobs, recipe)
@@ -122,11 +123,11 @@ def reproduce(
     return result
 
 
-FORMS = ("online", "offline")
+FORMS = evaluate.BIAS_FORMS
 
 
 def bias_methods(nets: dict, dataset: str, data_dir=None) -> dict:
-    """``<name>+online`` / ``<name>+offline`` for the raw gyro and every network (each with its own training
+    """``<name>+<form>`` (``FORMS``) for the raw gyro and every network (each with its own training
     prior), and the oracle bound."""
     from lgc_jax import tuning
 
@@ -154,6 +155,39 @@ def epoch_chosen_by(run_dirs: typing.Sequence[Path]) -> dict[str, list[int]]:
     (the ``train.select_on`` switch measured without training again)."""
     logged = [key for key in VALIDATION_KEY if all(any(VALIDATION_KEY[key] in m for m in runs.read_metrics(d)) for d in run_dirs)]
     return {key: [_best(d, key)["epoch"] for d in run_dirs] for key in logged}
+
+
+def ranked_by_validation(run_dirs: typing.Iterable[Path], select_on: str = "aoe_debiased") -> list[tuple[Path, float]]:
+    """``(run, figure)`` sorted by each run's best validation ``select_on`` figure (the one that chose its
+    weights), lowest first: the ranking a validation-chosen ensemble takes its members from."""
+    key = VALIDATION_KEY[select_on]
+    return sorted(((Path(d), _best(Path(d), select_on)[key]) for d in run_dirs), key=lambda r: r[1])
+
+
+def score_validation_ensemble(run_dirs: typing.Sequence[Path], k: int, dataset: str, out_dir, data_dir=None,
+                              select_on: str = "aoe_debiased") -> dict:
+    """The ensemble of the ``k`` runs of ``run_dirs`` with the lowest validation figure (``ranked_by_validation``),
+    chosen without test data, scored on the test split alone and followed by its bias estimator in each form
+    (``bias_methods``), beside the raw gyro's rows; written by ``evaluate.write_report`` with the ranking in
+    ``ranking.json``. Returns the summary."""
+    from lgc_jax import ensemble
+
+    ranking = ranked_by_validation(run_dirs, select_on)
+    members = [d for d, _ in ranking[:k]]
+    ens = ensemble.load(members)
+    nets = {"ensemble": evaluate.ensemble([evaluate.network(ens.config, w) for w in ens.members])}
+    methods = dict(evaluate.BASELINES) | nets | bias_methods(nets, dataset, data_dir)
+    chosen = ", ".join(d.name for d in members)
+    sources = evaluate.BASELINE_SOURCES | {m: f"the mean correction of the {k} runs of lowest {select_on} ({chosen})"
+                                             + (f", followed by its estimator ({m.partition('+')[2]})" if "+" in m else "")
+                                             for m in methods if m.startswith("ensemble")}
+    sources |= {m: f"the raw gyro followed by the dataset's estimator ({m.partition('+')[2]})" for m in methods if m.startswith("raw+")}
+    sources["oracle_bias"] = "not a method: the raw gyro less the best constant fitted to the test ground truth"
+    seqs = data.load_sequences(dataset, "test", data_dir)
+    summary = evaluate.write_report(evaluate.evaluate(methods, seqs), out_dir, dataset, sources)
+    table = [{"run": str(d), select_on: float(v), "member": i < k} for i, (d, v) in enumerate(ranking)]
+    (Path(out_dir) / "ranking.json").write_text(json.dumps(table, indent=1))
+    return summary
 
 
 def _cell(v) -> str:
@@ -236,7 +270,8 @@ def ablation_markdown(
         table = json.loads(Path(path).read_text())
         for m in methods:
             cells = {q: _cell(table[m][q]["aoe_deg"]) for q in seqs}
-            entries.append((evaluate.mode(m), f"{label}: {m}", cells, "one model" if "lgc_net" in m else "gains chosen on the training sequences"))
+            note = "one model" if "lgc_net" in m else "members chosen on validation" if m.startswith("ensemble") else "gains chosen on the training sequences"
+            entries.append((evaluate.mode(m), f"{label}: {m}", cells, note))
     paper = evaluate.PAPER_AOE_DEG[dataset]
     order = ("online", "offline", "bound")
     lines = [f"# Ablation on {dataset}: AOE (deg) on the test sequences", "",
@@ -259,7 +294,8 @@ def ablation_markdown(
 
 def selection_markdown(dataset: str, candidates: typing.Sequence[str], data_dir=None) -> str:
     """Validation AOE (deg, mean over the tails of the training sequences) of each candidate alone and followed
-    by its bias estimator, online and offline; the raw gyro's rows for reference. Uses no test data."""
+    by its bias estimator in each form (online, offline fit, smoother); the raw gyro's rows for reference.
+    Uses no test data."""
     from lgc_jax import ensemble, tuning
 
     train_seqs = data.load_sequences(dataset, "train", data_dir)
@@ -274,9 +310,10 @@ def selection_markdown(dataset: str, candidates: typing.Sequence[str], data_dir=
         inputs[str(spec)] = (rates_of, tuning.refit_prior(base, rates_of, windows))
     lines = [f"# Choosing the shipped `{dataset}` model on validation", "",
              f"AOE (deg), mean over the validation tails (samples {start} on) of {', '.join(s.name for s in train_seqs)}.", "",
-             "| input | alone | + online | + offline |", "| --- | --- | --- | --- |"]
+             "| input | alone | + online | + offline | + smoother |", "| --- | --- | --- | --- | --- |"]
     for name, (rates_of, est) in inputs.items():
         cells = [tuning.mean_aoe(tails, [method(t) for t in tails]) for method in (
-            rates_of, evaluate.with_online_bias(rates_of, est), evaluate.with_offline_bias(rates_of, est))]
+            rates_of, evaluate.with_online_bias(rates_of, est), evaluate.with_offline_bias(rates_of, est),
+            evaluate.with_smoothed_bias(rates_of, est))]
         lines.append(f"| `{name}` | " + " | ".join(f"{c:.2f}" for c in cells) + " |")
     return "\n".join(lines + [""])

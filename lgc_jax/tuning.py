@@ -1,7 +1,7 @@
 """Choosing a bias estimator's settings on the training sequences only (issue #12: no test data in any choice).
 
     fits = training_fits(rates_of, train_windows)                    # best constant bias of the input, per window
-    estimator, trace = tune(rates_of, train_windows, fits, covariance=True)  # coordinate search, online and offline
+    estimator, trace = tune(rates_of, train_windows, fits, covariance=True)  # coordinate search of each form
 
 ``rates_of(window) -> [N, 3]`` is the input the estimator will follow: the raw gyro, or a network's output.
 The objective is the mean AOE over the training windows (SPEC.md section 5), as the test will score it.
@@ -30,12 +30,12 @@ ONLINE_SPACE = {
     "prior_std": (0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005),  # the smallest: almost the prior alone
     "prior_weight": (0.0, 0.5, 1.0),
     "bias_walk": (2e-6, 2e-5, 1e-4, 3e-4),
-    "gyro_noise": (5e-4, 2e-3, 5e-3),
+    "gyro_noise": (2e-4, 5e-4, 2e-3, 5e-3),
     "rest_std": (0.001, 0.002, 0.005),
     "rest.gyro_std": (0.01, 0.02, 0.04),
     "rest.bias_range": (0.003, 0.005, 0.01, 0.02),
     "velocity_std": (0.0, 0.5, 1.0, 2.0),  # 0: no velocity update
-    "velocity_time": (0.3, 1.0, 3.0, 10.0),
+    "velocity_time": (0.1, 0.3, 1.0, 3.0, 10.0),
 }
 OFFLINE_SPACE = {
     "window": (500, 1000, 2000, 4000),
@@ -48,7 +48,7 @@ OFFLINE_SPACE = {
     "rest.acc_std": (0.15, 0.3, 0.6),
     "rest.acc_norm": (0.05, 0.1, 0.2),
 }
-SPACES = {"online": ONLINE_SPACE, "offline": OFFLINE_SPACE}
+SPACES = {"online": ONLINE_SPACE, "offline": OFFLINE_SPACE, "smoother": ONLINE_SPACE}
 
 
 def training_fits(rates_of: RatesOf, windows: typing.Sequence[Sequence]) -> np.ndarray:
@@ -135,23 +135,25 @@ def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Seque
     def objective(form: str):
         def score(cfg) -> float:
             ests = [dataclasses.replace(e, **{form: cfg}) for e in held_out]
-            if form == "online":
-                rates = [e.online_rates(x, w.acc[:-1], d) for e, x, w, d in zip(ests, inputs, windows, dts)]
-            else:
+            if form == "offline":
                 rates = [e.offline_rates(x, w.acc, d) for e, x, w, d in zip(ests, inputs, windows, dts)]
+            else:
+                rates = [getattr(e, f"{form}_rates")(x, w.acc[:-1], d) for e, x, w, d in zip(ests, inputs, windows, dts)]
             return mean_aoe(windows, rates)
 
         return score
 
-    return {form: objective(form) for form in ("online", "offline")}
+    return {form: objective(form) for form in SPACES}
 
 
 def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
-         sweeps: int = 2, log=print, start: bias.BiasEstimator = bias.BiasEstimator(), tails_from: int | None = None):
-    """``(BiasEstimator, {"online": trace, "offline": trace})``: each form searched on ``windows`` from
-    ``start``'s settings, every window scored with its held-out prior (``held_out_priors``); the estimator's
-    prior is ``prior_from`` all the fits. With ``tails_from``, each window's tail from that sample (a segment
-    that starts in motion, as the validation tails do) is scored too, with its window's prior."""
+         sweeps: int = 2, log=print, start: bias.BiasEstimator = bias.BiasEstimator(), tails_from: int | None = None,
+         forms: typing.Sequence[str] = tuple(SPACES)):
+    """``(BiasEstimator, {form: trace})``: each of ``forms`` (default all: ``SPACES``) searched on ``windows``
+    from ``start``'s settings, every window scored with its held-out prior (``held_out_priors``); the other
+    forms keep ``start``'s. The estimator's prior is ``prior_from`` all the fits. With ``tails_from``, each
+    window's tail from that sample (a segment that starts in motion, as the validation tails do) is scored
+    too, with its window's prior."""
     scored, priors = list(windows), held_out_priors(fits_Wx3, covariance)
     if tails_from is not None:
         scored += [evaluate.evaluation_window(w.slice(tails_from, w.n)) for w in windows]
@@ -159,9 +161,9 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
     inputs = [np.asarray(rates_of(w), np.float64) for w in scored]
     objectives = held_out_objectives(scored, inputs, priors, start)
     chosen, traces = {}, {}
-    for form, space in SPACES.items():
+    for form in forms:
         log(f"{form}:")
-        chosen[form], traces[form] = coordinate_search(objectives[form], getattr(start, form), space, sweeps, log)
+        chosen[form], traces[form] = coordinate_search(objectives[form], getattr(start, form), SPACES[form], sweeps, log)
     return dataclasses.replace(start, **prior_from(fits_Wx3, covariance), **chosen), traces
 
 
@@ -202,10 +204,10 @@ def _trace_markdown(title: str, traces: dict, estimator: bias.BiasEstimator) -> 
 
 def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = None, run: Path | None = None,
                    data_dir=None, sweeps: int = 2, covariance: bool = True, start: Path | None = None,
-                   with_tails: bool = False) -> bias.BiasEstimator:
+                   with_tails: bool = False, forms: typing.Sequence[str] = tuple(SPACES)) -> bias.BiasEstimator:
     """Prior and settings for the raw gyro (or a model's output) of ``dataset``, chosen on its training split
-    (with ``with_tails`` their validation tails scored too: ``tune``), the search started from the settings in
-    ``start`` (YAML; default: the dataclasses' defaults)."""
+    (with ``with_tails`` their validation tails scored too: ``tune``), the search of ``forms`` started from
+    the settings in ``start`` (YAML; default: the dataclasses' defaults)."""
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     if weights or run:
         model_cfg, model_weights = (pretrained.load(weights)[:2] if weights else runs.load_best_weights(run))
@@ -215,10 +217,10 @@ def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = 
     fits = training_fits(rates_of, windows)
     initial = load_estimator(start) if start else bias.BiasEstimator()
     tails_from = config_lib.ExperimentConfig().data.val_start if with_tails else None
-    estimator, traces = tune(rates_of, windows, fits, covariance, sweeps, start=initial, tails_from=tails_from)
+    estimator, traces = tune(rates_of, windows, fits, covariance, sweeps, start=initial, tails_from=tails_from, forms=forms)
     names = ", ".join(w.name for w in windows)
     how = (f"--dataset {dataset}" + ("" if covariance else " --no-prior-cov") + (f" --start {start}" if start else "")
-           + (" --with-tails" if with_tails else ""))
+           + (" --with-tails" if with_tails else "") + ("" if tuple(forms) == tuple(SPACES) else f" --forms {' '.join(forms)}"))
     header = (f"Bias estimator for {what} on {dataset}, chosen on the training sequences only ({names}),\n"
               f"each scored with the prior of the others, by `python -m experiments.tune_bias {how}`; the search: {report}.")
     write_estimator(estimator, out, header)

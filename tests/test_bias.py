@@ -99,6 +99,26 @@ def test_online_filter_converges_and_streams_its_batch_output(x64, tilting):
     assert np.abs(estimated[-1] - BIAS).max() < 0.1 * np.abs(estimated[100] - BIAS).max()
 
 
+def test_smoother_carries_the_whole_log_back_to_its_start(x64, tilting):
+    """The offline smoother (``OnlineFilter.smoothed_rates``): at the first block, where the filter still has
+    only its prior (2 mrad/s off), the smoothed bias is within 1e-4 rad/s already. With no bias walk the bias
+    is a constant, and a smoothed constant is the filter's last estimate at every block (the linear RTS
+    identity; the EKF's relinearisation leaves ~5e-7 rad/s)."""
+    gyro, acc, dt, _ = tilting
+    estimates = {}
+    for walk in (0.0, 2e-5):
+        filt = bias.OnlineFilter(bias.OnlineConfig(prior_std=5e-3, velocity_std=1.0, bias_walk=walk))
+        filtered = gyro - np.asarray(filt.rates(gyro, acc[:-1], dt, np.zeros(3)))
+        smoothed = gyro - filt.smoothed_rates(gyro, acc[:-1], dt, np.zeros(3))
+        assert np.abs(filtered[50]).max() == 0.0  # the first block: the prior
+        np.testing.assert_allclose(smoothed[[0, -1]], [BIAS, BIAS], atol=1e-4)
+        estimates[walk] = filtered, smoothed
+    filtered, smoothed = estimates[0.0]
+    assert np.ptp(smoothed, axis=0).max() < 1e-12
+    np.testing.assert_allclose(smoothed[0], filtered[-1], atol=2e-6)
+    assert np.ptp(estimates[2e-5][1], axis=0).max() > 1e-7  # with a walk it may move
+
+
 def test_velocity_update_sees_the_horizontal_bias_through_accelerations(x64):
     """Level, yawing, moving back and forth at up to 1.5 m/s, so that each block's mean specific force is
     off the vertical by up to 0.13 rad: with the gravity update switched off (its noise 100 rad), the velocity
@@ -164,6 +184,23 @@ def test_held_out_priors_leave_each_window_out():
         np.testing.assert_allclose(prior["prior_cov"], np.cov(others.T), rtol=1e-12)
         bias.BiasEstimator(**prior)  # a valid estimator prior
     assert tuning.prior_from(fits, covariance=False)["prior_cov"] == ()
+
+
+def test_coordinate_search_moves_one_setting_at_a_time_to_the_minimum():
+    """A separable bowl with its minimum on the grid (block 50, gravity_std 0.1, rest.gyro_std 0.04): reached in
+    the first sweep, confirmed by the second; every configuration tried is in the trace."""
+    from lgc_jax import tuning
+
+    def objective(c):
+        return (c.block - 50) ** 2 / 1e3 + (np.log(c.gravity_std) - np.log(0.1)) ** 2 + 1e3 * (c.rest.gyro_std - 0.04) ** 2
+    space = {"block": (10, 25, 50, 100), "gravity_std": (0.01, 0.1, 1.0), "rest.gyro_std": (0.01, 0.02, 0.04)}
+    best, trace = tuning.coordinate_search(objective, bias.OnlineConfig(), space, sweeps=3, log=lambda _: None)
+    assert (best.block, best.gravity_std, best.rest.gyro_std) == (50, 0.1, 0.04)
+    assert trace[0] == ("start", None, objective(bias.OnlineConfig()))
+    # Two sweeps (the second improves nothing), each trying every value but the one in use at that moment. From
+    # the defaults (block 100, gravity_std 0.05, off the grid, rest.gyro_std 0.02): block 10, 25, 50 (each better)
+    # and then 100, 3 gravity values, 2 rest values; then 3 + 2 + 2.
+    assert len(trace) == 1 + 9 + 7
 
 
 def test_best_constant_bias_finds_the_bias_from_ground_truth(x64):

@@ -329,11 +329,16 @@ def test_no_network_is_the_raw_gyro_and_the_datasets_estimator(capsys, seq, asl_
     from lgc_jax import tuning
 
     imu_csv = asl_dir / "mav0" / "imu0" / "data.csv"
-    rc, out, err = correct(capsys, imu_csv, "--weights", "euroc", "--no-network", "--bias", "offline", "--out", tmp_path / "o.csv")
-    assert rc == 0, err
+    estimator = tuning.load_estimator("euroc")
     dt = np.diff(seq.t)
-    acc = seq.acc.astype(np.float64)
-    expected = tuning.load_estimator("euroc").offline_rates(seq.gyro.astype(np.float64), np.concatenate([acc, acc[-1:]]), np.append(dt, dt[-1]))
-    np.testing.assert_allclose(read_output(tmp_path / "o.csv")[2], expected, rtol=0, atol=1e-8)
+    dt = np.append(dt, dt[-1])
+    acc, gyro = seq.acc.astype(np.float64), seq.gyro.astype(np.float64)
+    expected = {"offline": estimator.offline_rates(gyro, np.concatenate([acc, acc[-1:]]), dt),
+                "smoother": estimator.smoother_rates(gyro, acc, dt)}
+    for mode, rates in expected.items():
+        rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--no-network", "--bias", mode, "--out", tmp_path / "o.csv")
+        assert rc == 0, err
+        np.testing.assert_allclose(read_output(tmp_path / "o.csv")[2], rates, rtol=0, atol=1e-8)
+    assert np.abs(expected["offline"] - expected["smoother"]).max() > 1e-6  # two different estimates
     rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--no-network", "--bias", "none", "--out", tmp_path / "n.csv")
     assert rc == 2 and "--no-network --bias none" in err and not (tmp_path / "n.csv").exists()

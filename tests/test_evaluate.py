@@ -124,13 +124,15 @@ def test_flatten_round_trip():
 
 def assert_reproduces_recorded_aoe(shipped: pretrained.Pretrained, data_dir, estimator=None):
     """The issue's check of shipped weights: evaluated again, they give the AOE recorded at export (0.01 deg),
-    alone and, where they carry a bias estimator, followed by it online and offline."""
+    alone and, where they carry a bias estimator, followed by it in each form recorded."""
     seqs = data.load_sequences(shipped.info["dataset"], list(shipped.info["aoe_deg"]), data_dir)
     net = evaluate.network(shipped.config.model, shipped.weights)
     methods, recorded = {"lgc_net": net}, {"lgc_net": shipped.info["aoe_deg"]}
     if estimator is not None:
-        methods |= {"online": evaluate.with_online_bias(net, estimator), "offline": evaluate.with_offline_bias(net, estimator)}
-        recorded |= {form: shipped.info[f"aoe_deg_{form}"] for form in ("online", "offline")}
+        forms = {"online": evaluate.with_online_bias, "offline": evaluate.with_offline_bias, "smoother": evaluate.with_smoothed_bias}
+        recorded |= {form: shipped.info[f"aoe_deg_{form}"] for form in forms if f"aoe_deg_{form}" in shipped.info}
+        assert {"online", "offline"} <= set(recorded)
+        methods |= {form: forms[form](net, estimator) for form in recorded if form in forms}
     for r in evaluate.evaluate(methods, seqs):
         for name in methods:
             got = r.estimates[name].metrics["aoe_deg"]
@@ -167,18 +169,20 @@ def test_shipped_weights_reproduce_their_recorded_aoe(data_dir, name):
 
 
 def test_bias_rows_on_a_real_sequence(fake_run, tmp_path, data_dir):
-    """Every input followed by the estimator, online and offline, and the oracle, as named rows with their mode;
-    on MH_04 the estimator takes the raw gyro from 130 deg to a few, and the oracle is lower still."""
+    """Every input followed by the estimator, online and offline (fit and smoother), and the oracle, as named
+    rows with their mode; on MH_04 the estimator takes the raw gyro from 130 deg to a few, and the oracle is
+    lower still."""
     cfg, weights = runs.load_best_weights(fake_run)
     with jax.enable_x64(True):
         table = evaluate.evaluate_to_dir(tmp_path, "euroc", {"lgc_net": (cfg.model, weights)}, {"lgc_net": "random"},
                                          [CLI_SEQUENCE], data_dir, priors={"lgc_net": {"prior": (0.0, 0.0, 0.0)}})  # fmt: skip
     rows = [m for m in table if m != "paper"]
-    assert rows == ["raw", "static_bias", "lgc_net", "raw+online", "raw+offline", "lgc_net+online", "lgc_net+offline", "oracle_bias"]
-    assert [evaluate.mode(m) for m in rows] == ["online", "offline", "online", "online", "offline", "online", "offline", "bound"]
+    forms = ("online", "offline", "smoother")
+    assert rows == ["raw", "static_bias", "lgc_net", *(f"{x}+{f}" for x in ("raw", "lgc_net") for f in forms), "oracle_bias"]
+    assert [evaluate.mode(m) for m in rows] == ["online", "offline", "online", *(("online", "offline", "offline") * 2), "bound"]
     aoe = {m: table[m][CLI_SEQUENCE]["aoe_deg"] for m in rows}
-    assert aoe["raw"] > 100 and aoe["raw+online"] < 10 and aoe["raw+offline"] < 10
-    assert aoe["oracle_bias"] < min(aoe["raw+online"], aoe["raw+offline"])
+    assert aoe["raw"] > 100 and max(aoe[f"raw+{f}"] for f in forms) < 10
+    assert aoe["oracle_bias"] < min(aoe[f"raw+{f}"] for f in forms)
     md = (tmp_path / "results.md").read_text()
     assert "| `raw+offline` | offline |" in md and "| `oracle_bias` | bound |" in md
 

@@ -28,6 +28,17 @@ def one_job(tmp_path_factory, data_dir):
         return tmp_path, reproduce.reproduce(QUICK, [0, 1], tmp_path / "runs", tmp_path / "report", data_dir, quiet=True)
 
 
+def test_runs_ranked_by_their_validation_figure(one_job):
+    """What a validation-chosen ensemble takes its members from: each run's best logged figure, lowest first."""
+    from lgc_jax import runs
+
+    _, result = one_job
+    best = {d: min(m["val_loss"] for m in runs.read_metrics(d) if "val_loss" in m) for d in result["runs"]}
+    ranked = reproduce.ranked_by_validation(result["runs"], "loss")
+    assert [str(d) for d, _ in ranked] == sorted(best, key=best.get)
+    assert [v for _, v in ranked] == sorted(best.values()) and ranked[0][1] < ranked[1][1]
+
+
 def test_two_seeds_reported_with_mean_and_spread(one_job, data_dir):
     tmp_path, result = one_job
     stats = result["lgc_net"]["MH_04_difficult"]
