@@ -2,10 +2,12 @@
 
     python -m experiments.tune_bias --dataset euroc|tumvi [--weights NAME | --run RUN] [--out YAML]
         [--report MD] [--data-dir D] [--sweeps 2] [--no-prior-cov] [--start YAML] [--with-tails]
-        [--forms online offline smoother]
+        [--forms online offline smoother] [--nested]
 
 Without --weights / --run the input is the raw gyro and the result is lgc_jax/configs/bias_<dataset>.yaml,
-what the ``raw+online`` / ``raw+offline`` rows and the networks' estimators start from.
+what the ``raw+online`` / ``raw+offline`` rows and the networks' estimators start from. With --nested it writes
+nothing but reports/bias/<dataset>-nested.md: each training sequence scored with the settings a search on the
+others chose (what a sequence that shaped no choice can expect of the search).
 """
 
 from __future__ import annotations
@@ -32,16 +34,24 @@ def main(argv: list[str] | None = None) -> int:
                    help="score the training sequences' validation tails too (segments that start in motion)")
     p.add_argument("--forms", nargs="+", choices=("online", "offline", "smoother"), default=None,
                    help="the forms to search (default: all); the others keep the --start settings")
+    p.add_argument("--nested", action="store_true",
+                   help="leave one training sequence out around the whole search, for each (writes a report only)")
     args = p.parse_args(argv)
     from lgc_jax import runtime
 
     runtime.configure(devices=1, x64=True)
     from lgc_jax import tuning
 
+    forms = args.forms or tuple(tuning.SPACES)
+    if args.nested:
+        report = args.report or Path("reports") / "bias" / f"{args.dataset}-nested.md"
+        tuning.nested_and_write(args.dataset, report, forms, args.sweeps, args.start, args.data_dir)
+        print(report.read_text())
+        return 0
     out = args.out or tuning.default_config_path(args.dataset)
     report = args.report or Path("reports") / "bias" / f"{args.dataset}.md"
     tuning.tune_and_write(args.dataset, out, report, args.weights, args.run, args.data_dir, args.sweeps,
-                          args.prior_cov, args.start, args.with_tails, args.forms or tuple(tuning.SPACES))
+                          args.prior_cov, args.start, args.with_tails, forms)
     print(f"wrote {out} and {report}")
     return 0
 

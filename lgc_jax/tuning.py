@@ -10,6 +10,7 @@ The objective is the mean AOE over the training windows (SPEC.md section 5), as 
 from __future__ import annotations
 
 import dataclasses
+import json
 import typing
 from pathlib import Path
 
@@ -49,6 +50,7 @@ OFFLINE_SPACE = {
     "rest.acc_norm": (0.05, 0.1, 0.2),
 }
 SPACES = {"online": ONLINE_SPACE, "offline": OFFLINE_SPACE, "smoother": ONLINE_SPACE}
+DEFAULTS = bias.BiasEstimator()  # where a search starts unless told (frozen: safe to share)
 
 
 def training_fits(rates_of: RatesOf, windows: typing.Sequence[Sequence]) -> np.ndarray:
@@ -147,7 +149,7 @@ def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Seque
 
 
 def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
-         sweeps: int = 2, log=print, start: bias.BiasEstimator = bias.BiasEstimator(), tails_from: int | None = None,
+         sweeps: int = 2, log=print, start: bias.BiasEstimator = DEFAULTS, tails_from: int | None = None,
          forms: typing.Sequence[str] = tuple(SPACES)):
     """``(BiasEstimator, {form: trace})``: each of ``forms`` (default all: ``SPACES``) searched on ``windows``
     from ``start``'s settings, every window scored with its held-out prior (``held_out_priors``); the other
@@ -165,6 +167,30 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
         log(f"{form}:")
         chosen[form], traces[form] = coordinate_search(objectives[form], getattr(start, form), SPACES[form], sweeps, log)
     return dataclasses.replace(start, **prior_from(fits_Wx3, covariance), **chosen), traces
+
+
+def nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
+                  forms: typing.Sequence[str] = tuple(SPACES), sweeps: int = 2, start: bias.BiasEstimator = DEFAULTS,
+                  log=print) -> dict:
+    """Leave-one-sequence-out around the whole search: ``{form: {window: AOE}}``, window ``i`` scored with the
+    settings that ``tune`` chose on the *other* windows (from ``start``) and the prior of the other windows.
+
+    ``tune``'s own score is held out only for the prior: every window also chose the settings it is scored
+    with, so a search over a dozen settings on a few sequences flatters itself. This score does not, and is
+    what a test sequence can expect of the search; it tells the forms apart without test data.
+    """
+    priors = held_out_priors(fits_Wx3, covariance)
+    scores: dict[str, dict[str, float]] = {form: {} for form in forms}
+    for i, window in enumerate(windows):
+        others = [w for j, w in enumerate(windows) if j != i]
+        log(f"without {window.name}:")
+        chosen, _ = tune(rates_of, others, np.delete(fits_Wx3, i, axis=0), covariance, sweeps, log=lambda _: None,
+                         start=start, forms=forms)
+        objectives = held_out_objectives([window], [np.asarray(rates_of(window), np.float64)], [priors[i]], chosen)
+        for form in forms:
+            scores[form][window.name] = objectives[form](getattr(chosen, form))
+            log(f"  {form}: {scores[form][window.name]:.3f}")
+    return scores
 
 
 # --- files ---------------------------------------------------------------------------------------------------
@@ -227,3 +253,32 @@ def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = 
     report.parent.mkdir(parents=True, exist_ok=True)
     report.write_text(_trace_markdown(f"Bias estimator search: {what}, {dataset}", traces, estimator))
     return estimator
+
+
+def nested_and_write(dataset: str, report: Path, forms: typing.Sequence[str] = tuple(SPACES), sweeps: int = 2,
+                     start: Path | None = None, data_dir=None, log=print) -> dict:
+    """``nested_scores`` of the raw gyro on the training split of ``dataset``, beside the score that ``tune``
+    gives the shipped estimator (``lgc_jax/configs/bias_<dataset>.yaml``: prior held out, settings not), written
+    to ``report`` (markdown) and ``report`` with ``.json``. Returns the scores."""
+    windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
+    fits = training_fits(evaluate.raw_gyro, windows)
+    initial = load_estimator(start) if start else bias.BiasEstimator()
+    nested = nested_scores(evaluate.raw_gyro, windows, fits, True, forms, sweeps, initial, log)
+    shipped = load_estimator(dataset)
+    objectives = held_out_objectives(windows, [evaluate.raw_gyro(w) for w in windows], held_out_priors(fits, True), shipped)
+    in_sample = {form: objectives[form](getattr(shipped, form)) for form in forms}
+    names = [w.name for w in windows]
+    lines = [f"# Leave-one-sequence-out around the estimator search: the raw gyro, {dataset}", "",
+             "Mean AOE (deg) of each training sequence with the settings a search on the *other* training sequences "
+             f"chose (`tuning.nested_scores`, {sweeps} sweep(s) from {start or 'the defaults'}), and its prior from "
+             "them; beside it the figure the search reports for the shipped settings, which every sequence helped "
+             "choose. Made by `python -m experiments.tune_bias --dataset " + dataset + " --nested`.", "",
+             "| form | " + " | ".join(names) + " | mean | shipped, in-sample |", "|" + " --- |" * (len(names) + 3)]
+    for form in forms:
+        cells = [f"{nested[form][n]:.2f}" for n in names]
+        lines.append(f"| {form} | " + " | ".join(cells) + f" | {np.mean(list(nested[form].values())):.3f} | {in_sample[form]:.3f} |")
+    report.parent.mkdir(parents=True, exist_ok=True)
+    report.write_text("\n".join(lines) + "\n")
+    report.with_suffix(".json").write_text(json.dumps({"nested": nested, "in_sample": in_sample, "sweeps": sweeps,
+                                                       "start": str(start) if start else None}, indent=1))
+    return nested

@@ -203,6 +203,30 @@ def test_coordinate_search_moves_one_setting_at_a_time_to_the_minimum():
     assert len(trace) == 1 + 9 + 7
 
 
+def test_nested_scores_leave_each_window_out_of_its_search(x64, data_dir, monkeypatch):
+    """``tuning.nested_scores`` on a one-setting space (the offline prior weight, 1 or 0): window i is scored with
+    the weight of lowest held-out mean over the *other* windows, recomputed here, and with the prior of those
+    windows. Zero is a poor prior mean for EuRoC's raw gyro (78 mrad/s on z), so every fold keeps 1."""
+    from lgc_jax import data, evaluate, tuning
+
+    seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0]
+    windows = [evaluate.evaluation_window(dataclasses.replace(seq.slice(a, a + 3000), name=f"w{k}"))
+               for k, a in enumerate((0, 6000, 12000))]
+    monkeypatch.setattr(tuning, "SPACES", {"offline": {"prior_weight": (0.0, 1.0)}})
+    fits = tuning.training_fits(evaluate.raw_gyro, windows)
+    nested = tuning.nested_scores(evaluate.raw_gyro, windows, fits, True, forms=("offline",), log=lambda _: None)["offline"]
+    priors = tuning.held_out_priors(fits, True)
+    for i, window in enumerate(windows):
+        others = [j for j in range(3) if j != i]
+        inner = tuning.held_out_objectives([windows[j] for j in others], [evaluate.raw_gyro(windows[j]) for j in others],
+                                           tuning.held_out_priors(fits[others], True), bias.BiasEstimator())["offline"]
+        weight = min((0.0, 1.0), key=lambda w: inner(bias.OfflineConfig(prior_weight=w)))
+        assert weight == 1.0
+        own = tuning.held_out_objectives([window], [evaluate.raw_gyro(window)], [priors[i]], bias.BiasEstimator())["offline"]
+        assert nested[window.name] == pytest.approx(own(bias.OfflineConfig(prior_weight=weight)), abs=1e-9)
+        assert nested[window.name] < own(bias.OfflineConfig(prior_weight=0.0))
+
+
 def test_best_constant_bias_finds_the_bias_from_ground_truth(x64):
     gyro, _, dt, rots = synthetic(30.0, tilting=True, gyro_noise=0.0)
     valid = np.ones(len(rots), bool)
