@@ -58,7 +58,7 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
 
     runtime.tune_malloc()  # before JAX allocates: see its docstring
     runtime.configure(devices=1, x64=True)
-    from lgc_jax import baselines, evaluate, pretrained, runs, tuning
+    from lgc_jax import baselines, bias, evaluate, pretrained, runs, tuning
     from lgc_jax.config import ConfigError
     from lgc_jax.data import DataError, DataNotFoundError
 
@@ -94,7 +94,7 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
             estimator, with_bias = None, None
             if args.bias:
                 estimator = dataclasses.replace(tuning.load_estimator(dataset), **priors["lgc_net"])
-                with_bias = {form: aoe[f"lgc_net+{form}"] for form in evaluate.BIAS_FORMS}
+                with_bias = {form: aoe[f"lgc_net+{form}"] for form in bias.FORMS}
             if args.run:
                 folder = pretrained.export(args.run, args.export, aoe["lgc_net"], estimator=estimator,
                                            aoe_with_bias=with_bias, recipe=args.recipe, selection=args.selection)

@@ -111,10 +111,10 @@ class OfflineConfig:
     rest: RestConfig = RestConfig()
 
 
-def _blocks(x_NxK: jax.Array, m: int) -> jax.Array:
-    """``[N, K] -> [N // m, m, K]``, the tail that does not fill a block dropped."""
-    n = x_NxK.shape[0] // m * m
-    return x_NxK[:n].reshape(-1, m, x_NxK.shape[-1])
+def _blocks(x_Nx_, m: int):
+    """``[N, ...] -> [N // m, m, ...]``, the tail that does not fill a block dropped."""
+    n = x_Nx_.shape[0] // m * m
+    return x_Nx_[:n].reshape(-1, m, *x_Nx_.shape[1:])
 
 
 def _offline_residuals(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prior_chol_3x3, rot_init, rest_mean_3, rest_seconds):
@@ -278,9 +278,9 @@ class OnlineFilter:
         k = len(dt) // m
         core, biases = state.core, np.zeros((0, 3), dtype)
         if k:
-            core, biases = _scan_blocks(self.config, state.core, *(x[: k * m].reshape(k, m, *x.shape[1:]) for x in (gyro, acc, dt)))
+            core, biases = _scan_blocks(self.config, state.core, *(_blocks(x, m) for x in (gyro, acc, dt)))
         # The bias in use at every sample: its block's, then the newest for the samples still pending.
-        per_sample = np.concatenate([np.repeat(np.asarray(biases), m, axis=0), np.tile(np.asarray(core.bias), (len(dt) - k * m, 1))])
+        per_sample = _per_sample(biases, core.bias, m, len(dt))
         done = len(state.pending[2])
         return FilterState(core, (gyro[k * m :], acc[k * m :], dt[k * m :])), gyro[done:] - per_sample[done:]
 
@@ -294,11 +294,15 @@ class OnlineFilter:
         estimate. Not causal."""
         m, core = self.config.block, self.init(prior_3, prior_cov_3x3, dtype).core
         gyro, acc, dt = (np.asarray(x, dtype) for x in (gyro_Nx3, acc_Nx3, dt_N))
-        k = len(dt) // m
-        if not k:
-            return gyro - np.asarray(core.bias)
-        core, smoothed = _smooth_blocks(self.config, core, *(x[: k * m].reshape(k, m, *x.shape[1:]) for x in (gyro, acc, dt)))
-        return gyro - np.concatenate([np.repeat(np.asarray(smoothed), m, axis=0), np.tile(np.asarray(core.bias), (len(dt) - k * m, 1))])
+        smoothed = np.zeros((0, 3), dtype)
+        if len(dt) >= m:
+            core, smoothed = _smooth_blocks(self.config, core, *(_blocks(x, m) for x in (gyro, acc, dt)))
+        return gyro - _per_sample(smoothed, core.bias, m, len(dt))
+
+
+def _per_sample(block_bias_Kx3, last_3, m: int, n: int) -> np.ndarray:
+    """``[n, 3]``: each of the ``K`` blocks' bias for its ``m`` samples, then ``last_3`` for the rest."""
+    return np.concatenate([np.repeat(np.asarray(block_bias_Kx3), m, axis=0), np.tile(np.asarray(last_3), (n - len(block_bias_Kx3) * m, 1))])
 
 
 def _started(core: FilterCore, acc_3) -> FilterCore:
@@ -506,5 +510,17 @@ class BiasEstimator:
         with jax.enable_x64(True):
             return np.asarray(OnlineFilter(self.smoother).smoothed_rates(rates_Nx3, acc_Nx3, dt_N, *self._prior(self.smoother.prior_weight)))
 
+    def rates(self, form: str, rates_Nx3, acc_Np1x3, dt_N) -> np.ndarray:
+        """``[N, 3]`` float64: ``rates`` less the bias of one of the forms (``FORMS``); ``acc_Np1x3`` is the
+        specific force at the ``N + 1`` samples (the filter and the smoother take the first ``N``)."""
+        if form == "online":
+            return self.online_rates(rates_Nx3, acc_Np1x3[:-1], dt_N)
+        if form == "offline":
+            return self.offline_rates(rates_Nx3, acc_Np1x3, dt_N)
+        if form == "smoother":
+            return self.smoother_rates(rates_Nx3, acc_Np1x3[:-1], dt_N)
+        raise ValueError(f"unknown bias form {form!r}; known: {', '.join(FORMS)}")
 
+
+FORMS = ("online", "offline", "smoother")  # what BiasEstimator.rates applies: the rows <input>+<form>
 _offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile per input length

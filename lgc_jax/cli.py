@@ -252,11 +252,7 @@ def _remove_bias(estimator, mode: str, log, rates_Nx3):
     dt = np.diff(log.t_s)
     dt_N = np.append(dt, dt[-1])
     acc = log.imu_Nx6[:, 3:].astype(np.float64)
-    if mode == "online":
-        return estimator.online_rates(rates_Nx3, acc, dt_N)
-    if mode == "smoother":
-        return estimator.smoother_rates(rates_Nx3, acc, dt_N)
-    return estimator.offline_rates(rates_Nx3, np.concatenate([acc, acc[-1:]]), dt_N)
+    return estimator.rates(mode, rates_Nx3, np.concatenate([acc, acc[-1:]]), dt_N)
 
 
 def _attitude_wxyz(t_s_N, rates_Nx3, q0_wxyz):

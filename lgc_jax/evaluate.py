@@ -122,35 +122,22 @@ def network(model_config: model.ModelConfig, weights: Weights) -> Method:
     return rates
 
 
-def with_online_bias(method: Method, estimator: bias.BiasEstimator) -> Method:
-    """``method`` followed by the causal bias filter (``bias.OnlineFilter``): an online method when ``method`` is."""
+def with_bias(method: Method, estimator: bias.BiasEstimator, form: str) -> Method:
+    """``method`` followed by one of the estimator's forms (``bias.FORMS``: ``BiasEstimator.rates``): the causal
+    filter (an online method when ``method`` is), the constant fitted on the whole sequence, or the filter's bias
+    smoothed over it (both offline)."""
 
     def rates(seq: Sequence) -> np.ndarray:
-        return estimator.online_rates(method(seq), seq.acc[:-1].astype(np.float64), np.diff(seq.t))
+        return estimator.rates(form, method(seq), seq.acc.astype(np.float64), np.diff(seq.t))
 
     return rates
 
 
-def with_offline_bias(method: Method, estimator: bias.BiasEstimator) -> Method:
-    """``method`` less one constant bias fitted on the whole sequence (``bias.offline_bias``): offline."""
-
-    def rates(seq: Sequence) -> np.ndarray:
-        return estimator.offline_rates(method(seq), seq.acc.astype(np.float64), np.diff(seq.t))
-
-    return rates
-
-
-BIAS_FORMS = ("online", "offline", "smoother")  # the rows <input>+<form> of bias_rows
-
-
-def with_smoothed_bias(method: Method, estimator: bias.BiasEstimator) -> Method:
-    """``method`` less the bias of the estimator's ``smoother`` filter smoothed over the whole sequence
-    (``bias.OnlineFilter.smoothed_rates``): offline."""
-
-    def rates(seq: Sequence) -> np.ndarray:
-        return estimator.smoother_rates(method(seq), seq.acc[:-1].astype(np.float64), np.diff(seq.t))
-
-    return rates
+BIAS_SOURCES = {
+    "online": "followed by the causal bias filter (lgc_jax.bias.OnlineFilter)",
+    "offline": "less one constant bias fitted on the whole sequence (offline)",
+    "smoother": "less the filter's bias smoothed over the whole sequence (offline)",
+}
 
 
 def ensemble(methods: typing.Sequence[Method]) -> Method:
@@ -188,12 +175,9 @@ def bias_rows(inputs: Mapping[str, tuple[Method, bias.BiasEstimator]]) -> tuple[
     method followed by its estimator's three forms), and the ``oracle_bias`` bound."""
     methods, sources = {}, {}
     for name, (method, estimator) in inputs.items():
-        methods[f"{name}+online"] = with_online_bias(method, estimator)
-        methods[f"{name}+offline"] = with_offline_bias(method, estimator)
-        methods[f"{name}+smoother"] = with_smoothed_bias(method, estimator)
-        sources[f"{name}+online"] = f"`{name}` followed by the causal bias filter (lgc_jax.bias.OnlineFilter)"
-        sources[f"{name}+offline"] = f"`{name}` less one constant bias fitted on the whole sequence (offline)"
-        sources[f"{name}+smoother"] = f"`{name}` less the filter's bias smoothed over the whole sequence (offline)"
+        for form in bias.FORMS:
+            methods[f"{name}+{form}"] = with_bias(method, estimator, form)
+            sources[f"{name}+{form}"] = f"`{name}` {BIAS_SOURCES[form]}"
     methods["oracle_bias"] = oracle_constant_bias
     sources["oracle_bias"] = "not a method: the raw gyro less the best constant fitted to the test ground truth"
     return methods, sources

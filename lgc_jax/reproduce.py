@@ -17,8 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
+from lgc_jax import bias, data, distributed, evaluate, runs, train
 from lgc_jax import config as config_lib
-from lgc_jax import data, distributed, evaluate, runs, train
 from lgc_jax.config import ExperimentConfig
 
 PAPER_METHOD = "LGC-Net"
@@ -123,7 +123,7 @@ def reproduce(
     return result
 
 
-FORMS = evaluate.BIAS_FORMS
+FORMS = bias.FORMS
 
 
 def bias_methods(nets: dict, dataset: str, data_dir=None) -> dict:
@@ -312,8 +312,7 @@ def selection_markdown(dataset: str, candidates: typing.Sequence[str], data_dir=
              f"AOE (deg), mean over the validation tails (samples {start} on) of {', '.join(s.name for s in train_seqs)}.", "",
              "| input | alone | + online | + offline | + smoother |", "| --- | --- | --- | --- | --- |"]
     for name, (rates_of, est) in inputs.items():
-        cells = [tuning.mean_aoe(tails, [method(t) for t in tails]) for method in (
-            rates_of, evaluate.with_online_bias(rates_of, est), evaluate.with_offline_bias(rates_of, est),
-            evaluate.with_smoothed_bias(rates_of, est))]
+        methods = [rates_of, *(evaluate.with_bias(rates_of, est, form) for form in FORMS)]
+        cells = [tuning.mean_aoe(tails, [method(t) for t in tails]) for method in methods]
         lines.append(f"| `{name}` | " + " | ".join(f"{c:.2f}" for c in cells) + " |")
     return "\n".join(lines + [""])

@@ -137,11 +137,7 @@ def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Seque
     def objective(form: str):
         def score(cfg) -> float:
             ests = [dataclasses.replace(e, **{form: cfg}) for e in held_out]
-            if form == "offline":
-                rates = [e.offline_rates(x, w.acc, d) for e, x, w, d in zip(ests, inputs, windows, dts)]
-            else:
-                rates = [getattr(e, f"{form}_rates")(x, w.acc[:-1], d) for e, x, w, d in zip(ests, inputs, windows, dts)]
-            return mean_aoe(windows, rates)
+            return mean_aoe(windows, [e.rates(form, x, w.acc, d) for e, x, w, d in zip(ests, inputs, windows, dts)])
 
         return score
 
@@ -180,13 +176,18 @@ def nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx
     what a test sequence can expect of the search; it tells the forms apart without test data.
     """
     priors = held_out_priors(fits_Wx3, covariance)
+    inputs = {w.name: np.asarray(rates_of(w), np.float64) for w in windows}  # once, not once per fold
+
+    def input_of(w: Sequence) -> np.ndarray:
+        return inputs[w.name]
+
     scores: dict[str, dict[str, float]] = {form: {} for form in forms}
     for i, window in enumerate(windows):
         others = [w for j, w in enumerate(windows) if j != i]
         log(f"without {window.name}:")
-        chosen, _ = tune(rates_of, others, np.delete(fits_Wx3, i, axis=0), covariance, sweeps, log=lambda _: None,
+        chosen, _ = tune(input_of, others, np.delete(fits_Wx3, i, axis=0), covariance, sweeps, log=lambda _: None,
                          start=start, forms=forms)
-        objectives = held_out_objectives([window], [np.asarray(rates_of(window), np.float64)], [priors[i]], chosen)
+        objectives = held_out_objectives([window], [inputs[window.name]], [priors[i]], chosen)
         for form in forms:
             scores[form][window.name] = objectives[form](getattr(chosen, form))
             log(f"  {form}: {scores[form][window.name]:.3f}")
@@ -241,7 +242,7 @@ def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = 
     else:
         rates_of, what = evaluate.raw_gyro, "the raw gyro"
     fits = training_fits(rates_of, windows)
-    initial = load_estimator(start) if start else bias.BiasEstimator()
+    initial = load_estimator(start) if start else DEFAULTS
     tails_from = config_lib.ExperimentConfig().data.val_start if with_tails else None
     estimator, traces = tune(rates_of, windows, fits, covariance, sweeps, start=initial, tails_from=tails_from, forms=forms)
     names = ", ".join(w.name for w in windows)
@@ -262,7 +263,7 @@ def nested_and_write(dataset: str, report: Path, forms: typing.Sequence[str] = t
     to ``report`` (markdown) and ``report`` with ``.json``. Returns the scores."""
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     fits = training_fits(evaluate.raw_gyro, windows)
-    initial = load_estimator(start) if start else bias.BiasEstimator()
+    initial = load_estimator(start) if start else DEFAULTS
     nested = nested_scores(evaluate.raw_gyro, windows, fits, True, forms, sweeps, initial, log)
     shipped = load_estimator(dataset)
     objectives = held_out_objectives(windows, [evaluate.raw_gyro(w) for w in windows], held_out_priors(fits, True), shipped)

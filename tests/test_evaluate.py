@@ -13,8 +13,18 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
+from lgc_jax import (
+    bias,
+    data,
+    evaluate,
+    metrics,
+    model,
+    pretrained,
+    runs,
+    so3,
+    trajectory,
+)
 from lgc_jax import config as config_lib
-from lgc_jax import data, evaluate, metrics, model, pretrained, runs, so3, trajectory
 from lgc_jax.checkpoint import Checkpoints
 from lgc_jax.config import ExperimentConfig
 
@@ -129,10 +139,9 @@ def assert_reproduces_recorded_aoe(shipped: pretrained.Pretrained, data_dir, est
     net = evaluate.network(shipped.config.model, shipped.weights)
     methods, recorded = {"lgc_net": net}, {"lgc_net": shipped.info["aoe_deg"]}
     if estimator is not None:
-        forms = {"online": evaluate.with_online_bias, "offline": evaluate.with_offline_bias, "smoother": evaluate.with_smoothed_bias}
-        recorded |= {form: shipped.info[f"aoe_deg_{form}"] for form in forms if f"aoe_deg_{form}" in shipped.info}
+        recorded |= {form: shipped.info[f"aoe_deg_{form}"] for form in bias.FORMS if f"aoe_deg_{form}" in shipped.info}
         assert {"online", "offline"} <= set(recorded)
-        methods |= {form: forms[form](net, estimator) for form in recorded if form in forms}
+        methods |= {form: evaluate.with_bias(net, estimator, form) for form in bias.FORMS if form in recorded}
     for r in evaluate.evaluate(methods, seqs):
         for name in methods:
             got = r.estimates[name].metrics["aoe_deg"]
