@@ -2,12 +2,14 @@
 
     python -m experiments.tune_bias --dataset euroc|tumvi [--weights NAME | --run RUN] [--out YAML]
         [--report MD] [--data-dir D] [--sweeps 2] [--no-prior-cov] [--start YAML] [--with-tails]
-        [--forms online offline smoother] [--nested]
+        [--forms online offline smoother] [--rest-offset] [--nested]
 
 Without --weights / --run the input is the raw gyro and the result is lgc_jax/configs/bias_<dataset>.yaml,
 what the ``raw+online`` / ``raw+offline`` rows and the networks' estimators start from. With --nested it writes
 nothing but reports/bias/<dataset>-nested.md: each training sequence scored with the settings a search on the
-others chose (what a sequence that shaped no choice can expect of the search).
+others chose (what a sequence that shaped no choice can expect of the search). With --rest-offset every setting
+tried has its forms' rest offset (the gyro at rest less the bias in motion) measured on the other training
+sequences, and the result carries the offset of all of them.
 """
 
 from __future__ import annotations
@@ -34,6 +36,9 @@ def main(argv: list[str] | None = None) -> int:
                    help="score the training sequences' validation tails too (segments that start in motion)")
     p.add_argument("--forms", nargs="+", choices=("online", "offline", "smoother"), default=None,
                    help="the forms to search (default: all); the others keep the --start settings")
+    p.add_argument("--rest-offset", action="store_true",
+                   help="measure each config's rest offset (the gyro at rest less the bias in motion) on the training "
+                        "sequences, held out, and apply it (tuning.rest_offsets)")
     p.add_argument("--nested", action="store_true",
                    help="leave one training sequence out around the whole search, for each (writes a report only)")
     args = p.parse_args(argv)
@@ -45,13 +50,14 @@ def main(argv: list[str] | None = None) -> int:
     forms = args.forms or tuple(tuning.SPACES)
     if args.nested:
         report = args.report or Path("reports") / "bias" / f"{args.dataset}-nested.md"
-        tuning.nested_and_write(args.dataset, report, forms, args.sweeps, args.start, args.data_dir)
+        tuning.nested_and_write(args.dataset, report, forms, args.sweeps, args.start, args.data_dir,
+                                rest_offset=args.rest_offset)
         print(report.read_text())
         return 0
     out = args.out or tuning.default_config_path(args.dataset)
     report = args.report or Path("reports") / "bias" / f"{args.dataset}.md"
     tuning.tune_and_write(args.dataset, out, report, args.weights, args.run, args.data_dir, args.sweeps,
-                          args.prior_cov, args.start, args.with_tails, forms)
+                          args.prior_cov, args.start, args.with_tails, forms, args.rest_offset)
     print(f"wrote {out} and {report}")
     return 0
 

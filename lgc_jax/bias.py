@@ -27,6 +27,11 @@ sequences, or about zero when a network already learned that mean) and a covaria
 spread of the training sequences' biases; default zero), to which each form adds its isotropic
 ``prior_std ** 2``. The biases of one IMU move together from day to day (temperature), so with a measured
 covariance the axes gravity sees also inform the vertical one it cannot see.
+
+Rest is not always the state the bias is wanted in: on EuRoC's MAV the gyro at rest (before take-off, or
+on the ground with the rotors turning) reads about (0.3, -0.8, 1.3) mrad/s more than the bias that best fits
+the flight that follows, the same sign on every training sequence (measured by ``tuning.rest_offsets``). Each
+form's ``RestConfig.offset`` takes that offset from the rest measurement; zero, rest is taken as it comes.
 """
 
 from __future__ import annotations
@@ -75,23 +80,29 @@ def tilt_from_acc(acc_3: jax.Array) -> jax.Array:
 @dataclasses.dataclass(frozen=True)
 class RestConfig:
     """A block of samples is at rest when its gyro hardly varies, its gyro mean is near the expected bias,
-    and its specific force is gravity alone (rotor vibration passes: it averages out within a block)."""
+    and its specific force is gravity alone (rotor vibration passes: it averages out within a block).
+
+    At rest the mean gyro measures the bias in motion plus ``offset``, measured on the training sequences
+    (``tuning.rest_offsets``): on EuRoC's MAV the bias at rest is not the bias in flight.
+    """
 
     block: int = 100  # samples per decision (0.5 s at 200 Hz)
     gyro_std: float = 0.02  # rad/s: largest per-axis standard deviation of the gyro samples in a block
     acc_std: float = 0.3  # m/s^2: largest per-axis standard deviation of the accelerometer samples
     acc_norm: float = 0.1  # m/s^2: largest | |mean acc| - g |
     bias_range: float = 0.005  # rad/s: largest per-axis distance of the mean gyro from the expected bias
+    offset: tuple[float, float, float] = (0.0, 0.0, 0.0)  # rad/s: the mean gyro at rest less the bias in motion
 
 
 def rest_blocks(config: RestConfig, gyro_BxMx3: jax.Array, acc_BxMx3: jax.Array, expected_3: jax.Array) -> jax.Array:
-    """``[B]`` bool: which blocks of ``M`` samples are at rest (``RestConfig``)."""
+    """``[B]`` bool: which blocks of ``M`` samples are at rest (``RestConfig``), ``expected_3`` the bias in
+    motion."""
     mean_acc = acc_BxMx3.mean(axis=-2)
     return (
         (gyro_BxMx3.std(axis=-2).max(axis=-1) < config.gyro_std)
         & (acc_BxMx3.std(axis=-2).max(axis=-1) < config.acc_std)
         & (jnp.abs(jnp.linalg.norm(mean_acc, axis=-1) - GRAVITY) < config.acc_norm)
-        & (jnp.abs(gyro_BxMx3.mean(axis=-2) - expected_3).max(axis=-1) < config.bias_range)
+        & (jnp.abs(gyro_BxMx3.mean(axis=-2) - expected_3 - jnp.asarray(config.offset)).max(axis=-1) < config.bias_range)
     )
 
 
@@ -170,8 +181,8 @@ def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prio
     gyro_blocks, acc_blocks = _blocks(gyro_Nx3, m), _blocks(acc_Np1x3[:-1], m)
     rest = rest_blocks(config.rest, gyro_blocks, acc_blocks, prior_3)
     n_rest = rest.sum()
-    rest_mean = jnp.where(
-        n_rest > 0, (gyro_blocks.mean(axis=1) * rest[:, None]).sum(axis=0) / jnp.maximum(n_rest, 1), prior_3
+    rest_mean = jnp.where(  # of the bias in motion
+        n_rest > 0, (gyro_blocks.mean(axis=1) * rest[:, None]).sum(axis=0) / jnp.maximum(n_rest, 1) - jnp.asarray(config.rest.offset), prior_3
     )
     rest_seconds = n_rest * m * dt_N.mean()  # 0 when no rest: the term drops out
     rot_init = tilt_from_acc(acc_Np1x3[: config.tilt_samples].mean(axis=0))
@@ -419,10 +430,10 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
     dx, cov = jnp.where(use_velocity, dx_v, dx), jnp.where(use_velocity, cov_v, cov)
     bias, vel = s.bias + dx[3:6], vel + dx[6:]
     rot = _matmul(so3.exp(dx[:3]), rot)
-    # Rest: the mean gyro measures the bias, one axis at a time.
+    # Rest: the mean gyro less the rest offset measures the bias, one axis at a time.
     rest = rest_blocks(c.rest, gyro_Mx3[None], acc_Mx3[None], bias)[0]
     dx_r, cov_r = jnp.zeros(9, dtype), cov
-    for axis, z in enumerate(gyro_Mx3.mean(axis=0) - bias):
+    for axis, z in enumerate(gyro_Mx3.mean(axis=0) - jnp.asarray(c.rest.offset, dtype) - bias):
         dx_r, cov_r = _kalman_scalar(dx_r, cov_r, jnp.zeros(9, dtype).at[3 + axis].set(1.0), z, c.rest_std**2)
     core = FilterCore(
         rot=jnp.where(rest, _matmul(so3.exp(dx_r[:3]), rot), rot),

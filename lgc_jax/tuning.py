@@ -70,14 +70,59 @@ def prior_from(fits_Wx3: np.ndarray, covariance: bool) -> dict:
 def refit_prior(base: bias.BiasEstimator, rates_of: RatesOf, windows: typing.Sequence[Sequence]) -> bias.BiasEstimator:
     """``base``'s settings for the input ``rates_of`` (a network's output): its prior measured on ``windows``
     (with a covariance when ``base`` has one), and each form's ``prior_weight`` chosen again on their held-out
-    score. The shrinkage tuned for the raw gyro's prior need not suit a network's."""
-    inputs = {w.name: np.asarray(rates_of(w), np.float64) for w in windows}
-    fits = training_fits(lambda w: inputs[w.name], windows)
+    score. The shrinkage tuned for the raw gyro's prior need not suit a network's. A form with a rest offset
+    has it measured again on the input (``rest_offsets``, held out while chosen), or dropped, whichever scores
+    better: a network may already take the rest apart from the flight."""
+    by_name = {w.name: np.asarray(rates_of(w), np.float64) for w in windows}
+    inputs = [by_name[w.name] for w in windows]
+    fits = training_fits(lambda w: by_name[w.name], windows)
     covariance = bool(base.prior_cov)
-    objectives = held_out_objectives(windows, [inputs[w.name] for w in windows], held_out_priors(fits, covariance), base)
-    chosen = {form: min((dataclasses.replace(getattr(base, form), prior_weight=w) for w in SPACES[form]["prior_weight"]),
-                        key=objectives[form]) for form in objectives}
+    offsets_of = held_out_rest_offsets(inputs, windows, fits, where_set=True)
+    objectives = held_out_objectives(windows, inputs, held_out_priors(fits, covariance), base, offsets_of)
+    def candidates(form: str) -> list:
+        weighted = [dataclasses.replace(getattr(base, form), prior_weight=w) for w in SPACES[form]["prior_weight"]]
+        return weighted + [_replace(cfg, "rest.offset", (0.0, 0.0, 0.0)) for cfg in weighted if any(cfg.rest.offset)]
+
+    chosen = {form: min(candidates(form), key=objectives[form]) for form in objectives}
+    chosen = {form: with_rest_offset(cfg, rest_offsets(cfg, inputs, windows, fits)) if any(cfg.rest.offset) else cfg
+              for form, cfg in chosen.items()}
     return dataclasses.replace(base, **prior_from(fits, covariance), **chosen)
+
+
+def rest_offsets(config, inputs: typing.Sequence[np.ndarray], windows: typing.Sequence[Sequence],
+                 fits_Wx3: np.ndarray) -> np.ndarray:
+    """``[W, 3]`` per window, the mean input over the blocks that a form's ``config`` takes for rest (its
+    ``rest`` detection, in its blocks: the filter's ``block``, the offline fit's ``rest.block``; expected
+    bias the mean fit) less the window's fit; NaN rows for windows with no rest."""
+    m = config.block if isinstance(config, bias.OnlineConfig) else config.rest.block
+    detect = dataclasses.replace(config.rest, offset=(0.0, 0.0, 0.0))
+    expected = np.asarray(fits_Wx3).mean(axis=0)
+    rows = []
+    for x, w, fit in zip(inputs, windows, fits_Wx3):
+        gyro, acc = (bias._blocks(np.asarray(a, np.float64), m) for a in (x, w.acc[: len(x)]))
+        at_rest = np.asarray(bias.rest_blocks(detect, gyro, acc, expected))
+        rows.append(gyro[at_rest].mean(axis=(0, 1)) - fit if at_rest.any() else np.full(3, np.nan))
+    return np.array(rows)
+
+
+def with_rest_offset(config, offsets_Wx3: np.ndarray):
+    """``config`` with ``rest.offset`` the mean of the windows' ``rest_offsets`` that have rest (zero if none)."""
+    measured = offsets_Wx3[~np.isnan(offsets_Wx3).any(axis=1)]
+    offset = tuple(float(x) for x in measured.mean(axis=0)) if len(measured) else (0.0, 0.0, 0.0)
+    return _replace(config, "rest.offset", offset)
+
+
+def held_out_rest_offsets(inputs: typing.Sequence[np.ndarray], windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray,
+                          where_set: bool = False):
+    """``offsets_of(config) -> [config for each window]``, each with the rest offset of the *other* windows;
+    with ``where_set``, only a config that has a rest offset is measured again (on this input), others kept."""
+    def offsets_of(config) -> list:
+        if where_set and not any(config.rest.offset):
+            return [config] * len(windows)
+        offsets = rest_offsets(config, inputs, windows, fits_Wx3)
+        return [with_rest_offset(config, np.delete(offsets, i, axis=0)) for i in range(len(windows))]
+
+    return offsets_of
 
 
 def held_out_priors(fits_Wx3: np.ndarray, covariance: bool) -> list[dict]:
@@ -128,15 +173,17 @@ def mean_aoe(windows: typing.Sequence[Sequence], rates: typing.Sequence[np.ndarr
 
 
 def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Sequence[np.ndarray], priors: typing.Sequence[dict],
-                        start: bias.BiasEstimator) -> dict:
-    """``{"online": f, "offline": f}``, ``f(config) -> mean AOE`` over ``windows`` of ``start`` with that form's
-    config, each window's input (``inputs``) corrected with its own prior (``priors``: ``held_out_priors``)."""
+                        start: bias.BiasEstimator, offsets_of=None) -> dict:
+    """``{form: f}``, ``f(config) -> mean AOE`` over ``windows`` of ``start`` with that form's config, each
+    window's input (``inputs``) corrected with its own prior (``priors``: ``held_out_priors``) and, given
+    ``offsets_of`` (``held_out_rest_offsets``), the rest offset measured for the config on the other windows."""
     held_out = [dataclasses.replace(start, **prior) for prior in priors]
     dts = [np.diff(w.t) for w in windows]
 
     def objective(form: str):
         def score(cfg) -> float:
-            ests = [dataclasses.replace(e, **{form: cfg}) for e in held_out]
+            cfgs = offsets_of(cfg) if offsets_of else [cfg] * len(windows)
+            ests = [dataclasses.replace(e, **{form: c}) for e, c in zip(held_out, cfgs)]
             return mean_aoe(windows, [e.rates(form, x, w.acc, d) for e, x, w, d in zip(ests, inputs, windows, dts)])
 
         return score
@@ -146,28 +193,36 @@ def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Seque
 
 def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
          sweeps: int = 2, log=print, start: bias.BiasEstimator = DEFAULTS, tails_from: int | None = None,
-         forms: typing.Sequence[str] = tuple(SPACES)):
+         forms: typing.Sequence[str] = tuple(SPACES), rest_offset: bool = False):
     """``(BiasEstimator, {form: trace})``: each of ``forms`` (default all: ``SPACES``) searched on ``windows``
     from ``start``'s settings, every window scored with its held-out prior (``held_out_priors``); the other
     forms keep ``start``'s. The estimator's prior is ``prior_from`` all the fits. With ``tails_from``, each
     window's tail from that sample (a segment that starts in motion, as the validation tails do) is scored
-    too, with its window's prior."""
+    too, with its window's prior. With ``rest_offset``, every config tried has its rest offset measured on
+    the other windows (``held_out_rest_offsets``), and each searched form of the result on all of them."""
     scored, priors = list(windows), held_out_priors(fits_Wx3, covariance)
     if tails_from is not None:
         scored += [evaluate.evaluation_window(w.slice(tails_from, w.n)) for w in windows]
         priors += priors
     inputs = [np.asarray(rates_of(w), np.float64) for w in scored]
-    objectives = held_out_objectives(scored, inputs, priors, start)
+    whole = inputs[: len(windows)]
+    offsets_of = None
+    if rest_offset:
+        per_window = held_out_rest_offsets(whole, windows, fits_Wx3)
+        offsets_of = (lambda cfg: per_window(cfg) * (len(scored) // len(windows)))  # a tail: its window's
+    objectives = held_out_objectives(scored, inputs, priors, start, offsets_of)
     chosen, traces = {}, {}
     for form in forms:
         log(f"{form}:")
         chosen[form], traces[form] = coordinate_search(objectives[form], getattr(start, form), SPACES[form], sweeps, log)
+    if rest_offset:
+        chosen = {form: with_rest_offset(cfg, rest_offsets(cfg, whole, windows, fits_Wx3)) for form, cfg in chosen.items()}
     return dataclasses.replace(start, **prior_from(fits_Wx3, covariance), **chosen), traces
 
 
 def nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
                   forms: typing.Sequence[str] = tuple(SPACES), sweeps: int = 2, start: bias.BiasEstimator = DEFAULTS,
-                  log=print) -> dict:
+                  log=print, rest_offset: bool = False) -> dict:
     """Leave-one-sequence-out around the whole search: ``{form: {window: AOE}}``, window ``i`` scored with the
     settings that ``tune`` chose on the *other* windows (from ``start``) and the prior of the other windows.
 
@@ -186,7 +241,7 @@ def nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx
         others = [w for j, w in enumerate(windows) if j != i]
         log(f"without {window.name}:")
         chosen, _ = tune(input_of, others, np.delete(fits_Wx3, i, axis=0), covariance, sweeps, log=lambda _: None,
-                         start=start, forms=forms)
+                         start=start, forms=forms, rest_offset=rest_offset)
         objectives = held_out_objectives([window], [inputs[window.name]], [priors[i]], chosen)
         for form in forms:
             scores[form][window.name] = objectives[form](getattr(chosen, form))
@@ -231,7 +286,8 @@ def _trace_markdown(title: str, traces: dict, estimator: bias.BiasEstimator) -> 
 
 def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = None, run: Path | None = None,
                    data_dir=None, sweeps: int = 2, covariance: bool = True, start: Path | None = None,
-                   with_tails: bool = False, forms: typing.Sequence[str] = tuple(SPACES)) -> bias.BiasEstimator:
+                   with_tails: bool = False, forms: typing.Sequence[str] = tuple(SPACES),
+                   rest_offset: bool = False) -> bias.BiasEstimator:
     """Prior and settings for the raw gyro (or a model's output) of ``dataset``, chosen on its training split
     (with ``with_tails`` their validation tails scored too: ``tune``), the search of ``forms`` started from
     the settings in ``start`` (YAML; default: the dataclasses' defaults)."""
@@ -244,10 +300,12 @@ def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = 
     fits = training_fits(rates_of, windows)
     initial = load_estimator(start) if start else DEFAULTS
     tails_from = config_lib.ExperimentConfig().data.val_start if with_tails else None
-    estimator, traces = tune(rates_of, windows, fits, covariance, sweeps, start=initial, tails_from=tails_from, forms=forms)
+    estimator, traces = tune(rates_of, windows, fits, covariance, sweeps, start=initial, tails_from=tails_from, forms=forms,
+                             rest_offset=rest_offset)
     names = ", ".join(w.name for w in windows)
     how = (f"--dataset {dataset}" + ("" if covariance else " --no-prior-cov") + (f" --start {start}" if start else "")
-           + (" --with-tails" if with_tails else "") + ("" if tuple(forms) == tuple(SPACES) else f" --forms {' '.join(forms)}"))
+           + (" --with-tails" if with_tails else "") + ("" if tuple(forms) == tuple(SPACES) else f" --forms {' '.join(forms)}")
+           + (" --rest-offset" if rest_offset else ""))
     header = (f"Bias estimator for {what} on {dataset}, chosen on the training sequences only ({names}),\n"
               f"each scored with the prior of the others, by `python -m experiments.tune_bias {how}`; the search: {report}.")
     write_estimator(estimator, out, header)
@@ -257,23 +315,26 @@ def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = 
 
 
 def nested_and_write(dataset: str, report: Path, forms: typing.Sequence[str] = tuple(SPACES), sweeps: int = 2,
-                     start: Path | None = None, data_dir=None, log=print) -> dict:
+                     start: Path | None = None, data_dir=None, log=print, rest_offset: bool = False) -> dict:
     """``nested_scores`` of the raw gyro on the training split of ``dataset``, beside the score that ``tune``
     gives the shipped estimator (``lgc_jax/configs/bias_<dataset>.yaml``: prior held out, settings not), written
     to ``report`` (markdown) and ``report`` with ``.json``. Returns the scores."""
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     fits = training_fits(evaluate.raw_gyro, windows)
     initial = load_estimator(start) if start else DEFAULTS
-    nested = nested_scores(evaluate.raw_gyro, windows, fits, True, forms, sweeps, initial, log)
+    nested = nested_scores(evaluate.raw_gyro, windows, fits, True, forms, sweeps, initial, log, rest_offset)
     shipped = load_estimator(dataset)
-    objectives = held_out_objectives(windows, [evaluate.raw_gyro(w) for w in windows], held_out_priors(fits, True), shipped)
+    inputs = [evaluate.raw_gyro(w) for w in windows]
+    objectives = held_out_objectives(windows, inputs, held_out_priors(fits, True), shipped,
+                                     held_out_rest_offsets(inputs, windows, fits, where_set=True))
     in_sample = {form: objectives[form](getattr(shipped, form)) for form in forms}
     names = [w.name for w in windows]
     lines = [f"# Leave-one-sequence-out around the estimator search: the raw gyro, {dataset}", "",
              "Mean AOE (deg) of each training sequence with the settings a search on the *other* training sequences "
              f"chose (`tuning.nested_scores`, {sweeps} sweep(s) from {start or 'the defaults'}), and its prior from "
              "them; beside it the figure the search reports for the shipped settings, which every sequence helped "
-             "choose. Made by `python -m experiments.tune_bias --dataset " + dataset + " --nested`.", "",
+             "choose. Made by `python -m experiments.tune_bias --dataset " + dataset + " --nested"
+             + (" --rest-offset" if rest_offset else "") + "`.", "",
              "| form | " + " | ".join(names) + " | mean | shipped, in-sample |", "|" + " --- |" * (len(names) + 3)]
     for form in forms:
         cells = [f"{nested[form][n]:.2f}" for n in names]

@@ -84,6 +84,53 @@ def test_rest_gives_all_three_components_at_once(x64):
     np.testing.assert_allclose(np.asarray(estimate), BIAS, atol=1e-4)
 
 
+REST_OFFSET = np.array([0.3e-3, -0.6e-3, 1.2e-3])  # rad/s: the gyro at rest reads BIAS + this (EuRoC's size)
+
+
+@pytest.fixture(scope="module")
+def offset_at_rest():
+    """10 s at rest, where the gyro reads ``BIAS + REST_OFFSET``, then yawing with ``BIAS``."""
+    gyro, acc, dt, rots = synthetic(60.0, tilting=False, rest_seconds=10.0)
+    gyro[: int(10 * RATE_HZ)] += REST_OFFSET
+    return gyro, acc, dt, rots
+
+
+def test_a_rest_offset_takes_the_bias_at_rest_to_the_bias_in_motion(x64, offset_at_rest):
+    """The offline fit and the online filter take z, which gravity cannot see, from the rest alone: off by the
+    offset's 1.2 mrad/s without it, within 1e-4 rad/s with it (the prior 0.8 to 2 mrad/s off)."""
+    gyro, acc, dt, _ = offset_at_rest
+    rest = bias.RestConfig(offset=tuple(REST_OFFSET))
+    fit = jax.jit(bias.offline_bias, static_argnums=0)
+    for config, error in ((bias.RestConfig(), REST_OFFSET[2]), (rest, 0.0)):
+        estimate, _ = fit(bias.OfflineConfig(rest=config), gyro, acc, dt, np.zeros(3))
+        assert float(estimate[2]) - BIAS[2] == pytest.approx(error, abs=1e-4)
+        filt = bias.OnlineFilter(bias.OnlineConfig(prior_std=5e-3, rest=config))
+        after_rest = (gyro - np.asarray(filt.rates(gyro, acc[:-1], dt, np.zeros(3))))[int(10 * RATE_HZ) + 1]
+        assert after_rest[2] - BIAS[2] == pytest.approx(error, abs=1e-4)
+
+
+def test_rest_offsets_are_measured_where_there_is_rest(x64, offset_at_rest):
+    """``tuning.rest_offsets`` finds the offset of a window with rest (to the gyro noise over 10 s) and NaN for
+    one without; each window's held-out offset is the mean of the others' that rest."""
+    from types import SimpleNamespace
+
+    from lgc_jax import tuning
+
+    gyro, acc, *_ = offset_at_rest
+    moving, moving_acc, *_ = synthetic(30.0, tilting=True)
+    windows = [SimpleNamespace(acc=acc), SimpleNamespace(acc=moving_acc), SimpleNamespace(acc=acc)]
+    inputs, fits = [gyro, moving, gyro + 1e-3], np.array([BIAS, BIAS, BIAS])
+    config = bias.OfflineConfig()
+    offsets = tuning.rest_offsets(config, inputs, windows, fits)
+    np.testing.assert_allclose(offsets[0], REST_OFFSET, atol=5e-5)
+    np.testing.assert_allclose(offsets[2], REST_OFFSET + 1e-3, atol=5e-5)
+    assert np.isnan(offsets[1]).all()
+    held_out = tuning.held_out_rest_offsets(inputs, windows, fits)(config)
+    np.testing.assert_allclose(held_out[0].rest.offset, offsets[2], rtol=1e-12)
+    np.testing.assert_allclose(held_out[1].rest.offset, (offsets[0] + offsets[2]) / 2, rtol=1e-12)
+    assert held_out[1].window == config.window  # the rest of the config as it was
+
+
 def test_online_filter_converges_and_streams_its_batch_output(x64, tilting):
     gyro, acc, dt, _ = tilting
     filt = bias.OnlineFilter(bias.OnlineConfig(prior_std=5e-3, velocity_std=1.0))
@@ -227,6 +274,32 @@ def test_nested_scores_leave_each_window_out_of_its_search(x64, data_dir, monkey
         assert nested[window.name] < own(bias.OfflineConfig(prior_weight=0.0))
 
 
+def test_refit_prior_keeps_or_drops_a_rest_offset_on_its_held_out_score(x64, data_dir, monkeypatch):
+    """For a network's output (here the raw gyro itself) ``refit_prior`` measures the online form's rest offset
+    again, or drops it: what it returns scores no worse, held out, than every weight with either choice."""
+    from lgc_jax import data, evaluate, tuning
+
+    seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0]
+    windows = [evaluate.evaluation_window(dataclasses.replace(seq.slice(a, a + 3000), name=f"w{k}"))
+               for k, a in enumerate((0, 3000, 4500))]  # MH_01 rests from 20 s to 30 s: samples 4,000-6,000
+    monkeypatch.setattr(tuning, "SPACES", {"online": {"prior_weight": (0.0, 1.0)}})
+    base = bias.BiasEstimator(online=bias.OnlineConfig(rest=bias.RestConfig(offset=(1e-3, 1e-3, 1e-3))))
+    refit = tuning.refit_prior(base, evaluate.raw_gyro, windows)
+    inputs = [evaluate.raw_gyro(w) for w in windows]
+    fits = tuning.training_fits(evaluate.raw_gyro, windows)
+    offsets = tuning.rest_offsets(base.online, inputs, windows, fits)
+    assert not np.isnan(offsets).all()  # some window rests
+    objective = tuning.held_out_objectives(windows, inputs, tuning.held_out_priors(fits, False), refit,
+                                           tuning.held_out_rest_offsets(inputs, windows, fits, where_set=True))["online"]
+    dropped = tuning._replace(refit.online, "rest.offset", (0.0, 0.0, 0.0))
+    kept = tuning._replace(refit.online, "rest.offset", (1.0, 1.0, 1.0))  # any non-zero: measured again
+    assert refit.online.rest.offset in ((0.0, 0.0, 0.0), tuning.with_rest_offset(base.online, offsets).rest.offset)
+    best = objective(dropped if not any(refit.online.rest.offset) else kept)
+    for weight in (0.0, 1.0):
+        for cfg in (dropped, kept):
+            assert best <= objective(dataclasses.replace(cfg, prior_weight=weight)) + 1e-12
+
+
 def test_best_constant_bias_finds_the_bias_from_ground_truth(x64):
     gyro, _, dt, rots = synthetic(30.0, tilting=True, gyro_noise=0.0)
     valid = np.ones(len(rots), bool)
@@ -238,7 +311,8 @@ def test_estimator_yaml_round_trip(tmp_path):
     from lgc_jax import tuning
 
     cov = ((4e-6, 0.0, 1e-6), (0.0, 1e-6, 0.0), (1e-6, 0.0, 2e-6))
-    est = bias.BiasEstimator(prior=(1e-3, 2e-3, 3e-3), prior_cov=cov, online=dataclasses.replace(bias.OnlineConfig(), block=50))
+    online = bias.OnlineConfig(block=50, rest=bias.RestConfig(offset=(1e-4, -2e-4, 3e-4)))
+    est = bias.BiasEstimator(prior=(1e-3, 2e-3, 3e-3), prior_cov=cov, online=online)
     tuning.write_estimator(est, tmp_path / "b.yaml", "a header\nof two lines")
     assert tuning.load_estimator(tmp_path / "b.yaml") == est
     for dataset in ("euroc", "tumvi"):
