@@ -2,7 +2,7 @@
 
     python -m experiments.evaluate (--run RUN_DIR | --weights euroc|tumvi) [--dataset euroc|tumvi]
         [--data-dir D] --out DIR [--extra-run NAME=RUN_DIR ...] [--sequences S ...] [--export NAME]
-        [--baselines fusion_offset,mahony_bias]
+        [--baselines fusion_offset,mahony_bias] [--estimator YAML]
 
 writes DIR/results.json, DIR/results.md, DIR/trajectories/<method>/<sequence>.txt (TUM) and
 DIR/figures/<sequence>.png (see lgc_jax.evaluate.write_report).
@@ -34,6 +34,9 @@ def parser(prog: str = "python -m experiments.evaluate") -> argparse.ArgumentPar
         help="also score every input followed by the bias estimator, online and offline (fit and smoother), and the oracle bound "
         "(default: on; a model's prior is its shipped one, or measured on the training sequences)",
     )  # fmt: skip
+    p.add_argument("--estimator", type=Path, default=None,
+                   help="the bias estimator YAML for `lgc_net` (e.g. from tune_bias --run; default: its shipped one, or "
+                        "the dataset's with the prior measured on the training sequences)")
     p.add_argument("--sequences", nargs="+", default=None, help="default: the test split of the dataset")
     p.add_argument(
         "--baselines", default="", metavar="NAME,...",
@@ -73,6 +76,9 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
             shipped = pretrained.load_estimator(args.weights)
             if shipped is not None:  # its own estimator, measured at export on the training sequences
                 priors["lgc_net"] = evaluate.estimator_fields(shipped)
+        if args.estimator:
+            priors["lgc_net"] = evaluate.estimator_fields(tuning.load_estimator(args.estimator))
+            sources["lgc_net"] += f"; its estimator {args.estimator}"
         models = {"lgc_net": (cfg.model, weights)}
         for spec in args.extra_run:
             name, sep, run_dir = spec.partition("=")

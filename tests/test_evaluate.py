@@ -1,6 +1,7 @@
 """Evaluation: raw-gyro AOE of SPEC.md section 5 through evaluate's path, ground-truth rates score zero, the
 baselines' ordering, the TUM writer, shipped-weights export / load, and the CLI end to end on a random model."""
 
+import dataclasses
 import json
 import os
 import subprocess
@@ -215,6 +216,26 @@ def test_cli_reports_missing_shipped_weights(tmp_path):
     cmd = [sys.executable, "-m", "experiments.evaluate", "--weights", "tumvi", "--out", str(tmp_path)]
     proc = subprocess.run(cmd, cwd=REPO_ROOT, capture_output=True, text=True, timeout=120, env=os.environ)
     assert proc.returncode == 2 and "no pretrained weights 'tumvi'" in proc.stderr
+
+
+def test_cli_scores_a_model_with_the_estimator_it_is_given(fake_run, tmp_path, data_dir, x64):
+    """``--estimator YAML``: the `lgc_net+online` row is that estimator's online filter after the network, as the
+    library computes it (here a prior 5 mrad/s off on every axis, which no measured prior would be)."""
+    from lgc_jax import tuning
+
+    seq = evaluate.evaluation_window(data.load_sequences("euroc", [CLI_SEQUENCE], data_dir)[0])
+    given = dataclasses.replace(tuning.load_estimator("euroc"), prior=(5e-3, 5e-3, 5e-3), prior_cov=())
+    tuning.write_estimator(given, tmp_path / "est.yaml", "test")
+    out = tmp_path / "eval"
+    cmd = [sys.executable, "-m", "experiments.evaluate", "--run", str(fake_run), "--estimator", str(tmp_path / "est.yaml"),
+           "--data-dir", str(data_dir), "--out", str(out), "--sequences", CLI_SEQUENCE]  # fmt: skip
+    proc = subprocess.run(cmd, check=False, cwd=REPO_ROOT, capture_output=True, text=True, timeout=600, env=os.environ)
+    assert proc.returncode == 0, proc.stderr
+    table = json.loads((out / "results.json").read_text())
+    cfg, weights = runs.load_best_weights(fake_run)
+    method = evaluate.with_bias(evaluate.network(cfg.model, weights), given, "online")
+    expected = evaluate.score(evaluate.reference(seq), evaluate.attitude(seq, method(seq)))["aoe_deg"]
+    assert table["lgc_net+online"][CLI_SEQUENCE]["aoe_deg"] == pytest.approx(expected, abs=1e-6)
 
 
 def test_cli_end_to_end_on_a_random_model(fake_run, tmp_path, data_dir):
