@@ -84,7 +84,7 @@ def refit_prior(base: bias.BiasEstimator, rates_of: RatesOf, windows: typing.Seq
         return weighted + [_replace(cfg, "rest.offset", (0.0, 0.0, 0.0)) for cfg in weighted if any(cfg.rest.offset)]
 
     chosen = {form: min(candidates(form), key=objectives[form]) for form in objectives}
-    chosen = {form: with_rest_offset(cfg, rest_offsets(cfg, inputs, windows, fits)) if any(cfg.rest.offset) else cfg
+    chosen = {form: measured_rest_offset(cfg, inputs, windows, fits) if any(cfg.rest.offset) else cfg
               for form, cfg in chosen.items()}
     return dataclasses.replace(base, **prior_from(fits, covariance), **chosen)
 
@@ -110,6 +110,12 @@ def with_rest_offset(config, offsets_Wx3: np.ndarray):
     measured = offsets_Wx3[~np.isnan(offsets_Wx3).any(axis=1)]
     offset = tuple(float(x) for x in measured.mean(axis=0)) if len(measured) else (0.0, 0.0, 0.0)
     return _replace(config, "rest.offset", offset)
+
+
+def measured_rest_offset(config, inputs: typing.Sequence[np.ndarray], windows: typing.Sequence[Sequence],
+                         fits_Wx3: np.ndarray):
+    """``config`` with the rest offset measured on all ``windows`` (``rest_offsets``, ``with_rest_offset``)."""
+    return with_rest_offset(config, rest_offsets(config, inputs, windows, fits_Wx3))
 
 
 def held_out_rest_offsets(inputs: typing.Sequence[np.ndarray], windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray,
@@ -216,7 +222,7 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
         log(f"{form}:")
         chosen[form], traces[form] = coordinate_search(objectives[form], getattr(start, form), SPACES[form], sweeps, log)
     if rest_offset:
-        chosen = {form: with_rest_offset(cfg, rest_offsets(cfg, whole, windows, fits_Wx3)) for form, cfg in chosen.items()}
+        chosen = {form: measured_rest_offset(cfg, whole, windows, fits_Wx3) for form, cfg in chosen.items()}
     return dataclasses.replace(start, **prior_from(fits_Wx3, covariance), **chosen), traces
 
 
