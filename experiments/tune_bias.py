@@ -2,7 +2,7 @@
 
     python -m experiments.tune_bias --dataset euroc|tumvi [--weights NAME | --run RUN] [--out YAML]
         [--report MD] [--data-dir D] [--sweeps 2] [--no-prior-cov] [--start YAML] [--with-tails]
-        [--forms online offline smoother] [--rest-offset] [--nested]
+        [--forms online offline smoother] [--rest-offset] [--nested] [--cross-fitted RUN ...]
 
 Without --weights / --run the input is the raw gyro and the result is lgc_jax/configs/bias_<dataset>.yaml,
 what the ``raw+online`` / ``raw+offline`` rows and the networks' estimators start from. With --nested it writes
@@ -25,6 +25,9 @@ def main(argv: list[str] | None = None) -> int:
     source = p.add_mutually_exclusive_group()
     source.add_argument("--weights", default=None, help="a shipped model (its output is the input)")
     source.add_argument("--run", type=Path, default=None, help="a training run directory (its best weights)")
+    source.add_argument("--cross-fitted", type=Path, nargs="+", default=(), metavar="RUN",
+                        help="fold runs (crossfit.train_folds): each training sequence's input is the output of the "
+                             "run(s) not trained on it")
     p.add_argument("--out", type=Path, default=None, help="YAML to write (default: lgc_jax/configs/bias_<dataset>.yaml)")
     p.add_argument("--report", type=Path, default=None, help="search trace (default: reports/bias/<dataset>.md)")
     p.add_argument("--data-dir", type=Path, default=None)
@@ -57,7 +60,8 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out or tuning.default_config_path(args.dataset)
     report = args.report or Path("reports") / "bias" / f"{args.dataset}.md"
     tuning.tune_and_write(args.dataset, out, report, args.weights, args.run, args.data_dir, args.sweeps,
-                          args.prior_cov, args.start, args.with_tails, forms, args.rest_offset)
+                          args.prior_cov, args.start, args.with_tails, forms, args.rest_offset,
+                          args.cross_fitted)
     print(f"wrote {out} and {report}")
     return 0
 

@@ -293,12 +293,18 @@ def _trace_markdown(title: str, traces: dict, estimator: bias.BiasEstimator) -> 
 def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = None, run: Path | None = None,
                    data_dir=None, sweeps: int = 2, covariance: bool = True, start: Path | None = None,
                    with_tails: bool = False, forms: typing.Sequence[str] = tuple(SPACES),
-                   rest_offset: bool = False) -> bias.BiasEstimator:
-    """Prior and settings for the raw gyro (or a model's output) of ``dataset``, chosen on its training split
-    (with ``with_tails`` their validation tails scored too: ``tune``), the search of ``forms`` started from
-    the settings in ``start`` (YAML; default: the dataclasses' defaults)."""
+                   rest_offset: bool = False, cross_fitted: typing.Sequence[Path] = ()) -> bias.BiasEstimator:
+    """Prior and settings for the raw gyro (or a model's output, or with ``cross_fitted`` fold runs their
+    out-of-fold outputs: ``crossfit.out_of_fold``) of ``dataset``, chosen on its training split (with
+    ``with_tails`` their validation tails scored too: ``tune``), the search of ``forms`` started from the
+    settings in ``start`` (YAML; default: the dataclasses' defaults)."""
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
-    if weights or run:
+    if cross_fitted:
+        from lgc_jax import crossfit  # imports this module
+
+        rates_of = crossfit.out_of_fold(cross_fitted)
+        what = f"the out-of-fold outputs of {', '.join(map(str, cross_fitted))}"
+    elif weights or run:
         model_cfg, model_weights = (pretrained.load(weights)[:2] if weights else runs.load_best_weights(run))
         rates_of, what = evaluate.network(model_cfg.model, model_weights), f"the output of {weights or run}"
     else:
@@ -311,7 +317,7 @@ def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = 
     names = ", ".join(w.name for w in windows)
     how = (f"--dataset {dataset}" + ("" if covariance else " --no-prior-cov") + (f" --start {start}" if start else "")
            + (" --with-tails" if with_tails else "") + ("" if tuple(forms) == tuple(SPACES) else f" --forms {' '.join(forms)}")
-           + (" --rest-offset" if rest_offset else ""))
+           + (" --rest-offset" if rest_offset else "") + (f" --cross-fitted {' '.join(map(str, cross_fitted))}" if cross_fitted else ""))
     header = (f"Bias estimator for {what} on {dataset}, chosen on the training sequences only ({names}),\n"
               f"each scored with the prior of the others, by `python -m experiments.tune_bias {how}`; the search: {report}.")
     write_estimator(estimator, out, header)

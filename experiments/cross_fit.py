@@ -1,0 +1,66 @@
+"""Cross-fitted networks: train one network per fold of the training sequences, score the fold ensembles.
+
+    python -m experiments.cross_fit --dataset euroc|tumvi [--recipe beyond] [--folds 3] [--seeds 3] [--jobs 2]
+        [--runs runs] [--out reports/<dataset>-<recipe>-crossfit] [--data-dir D] [--epochs E]
+        [--estimator SEED=YAML ...] [--train-only]
+
+Fold i holds out the training sequences names[i::k] and trains on the others into
+runs/<dataset>-<recipe>-fold<i>of<k>-seed<s> (finished runs reused, interrupted ones resumed). Each seed's model is
+the ensemble of its k fold networks; it is scored on the test split followed by the estimator refit on the
+training sequences (in-sample), refit on the out-of-fold outputs, and (--estimator) one searched on the
+out-of-fold outputs by `python -m experiments.tune_bias --cross-fitted RUN ...`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+CONFIGS = Path(__file__).resolve().parent / "configs"
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m experiments.cross_fit", description=__doc__.splitlines()[0])
+    p.add_argument("--dataset", choices=("euroc", "tumvi"), required=True)
+    p.add_argument("--recipe", choices=("faithful", "beyond"), default="beyond")
+    p.add_argument("--folds", type=int, default=3)
+    p.add_argument("--seeds", type=int, default=3, help="seeds 0 .. K-1 of every fold (default: %(default)s)")
+    p.add_argument("--jobs", type=int, default=2, help="runs trained at once, each in its own process")
+    p.add_argument("--runs", type=Path, default=Path("runs"))
+    p.add_argument("--out", type=Path, default=None)
+    p.add_argument("--data-dir", type=Path, default=None)
+    p.add_argument("--epochs", type=int, default=None, help="override train.epochs (default: the recipe's)")
+    p.add_argument("--estimator", action="append", default=[], metavar="SEED=YAML",
+                   help="a searched estimator for one seed's fold ensemble (repeatable)")
+    p.add_argument("--train-only", action="store_true", help="train what is missing, score nothing")
+    args = p.parse_args(argv)
+    from lgc_jax import runtime
+
+    runtime.configure(devices=1, x64=True, compilation_cache=True)
+    from lgc_jax import config as config_lib
+    from lgc_jax import crossfit, tuning
+
+    name = args.dataset if args.recipe == "faithful" else f"{args.dataset}_{args.recipe}"
+    overrides = {"train": {"epochs": args.epochs}} if args.epochs else {}
+    cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / f"{name}.yaml", overrides)
+    dirs = crossfit.train_folds(cfg, args.folds, range(args.seeds), args.runs, args.data_dir, args.jobs, args.recipe)
+    if args.train_only:
+        return 0
+    estimators = {}
+    for spec in args.estimator:
+        seed, sep, path = spec.partition("=")
+        if not sep or not seed.isdigit():
+            p.error(f"--estimator wants SEED=YAML, got {spec!r}")
+        estimators[int(seed)] = tuning.load_estimator(path)
+    out = args.out or Path("reports") / f"{args.dataset}-{args.recipe}-crossfit"
+    crossfit.score(dirs, args.dataset, out, args.data_dir, estimators)
+    print((out / "crossfit.md").read_text())
+    return 0
+
+
+if __name__ == "__main__":
+    from lgc_jax import runtime
+
+    runtime.use_transparent_hugepages()  # 20 % faster training steps: see lgc_jax/runtime.py
+    sys.exit(main())
