@@ -1,9 +1,12 @@
 # The 3-seed ensemble of the full-data beyond networks, followed by v7 refit on the out-of-fold 3-seed ensembles
 # (each training sequence: the mean of the three fold networks, one per seed, that held it out).
 from pathlib import Path
+
 from lgc_jax import runtime
+
 runtime.configure(devices=1, x64=True)
-from lgc_jax import crossfit, data, evaluate, reproduce, runs, tuning
+from lgc_jax import crossfit, data, evaluate, tuning
+
 windows = [evaluate.evaluation_window(s) for s in data.load_sequences('euroc', 'train')]
 folds = [crossfit.run_dir('runs', 'euroc', 'beyond', f, 3, s) for f in range(3) for s in range(3)]
 unseen = crossfit.out_of_fold(folds)
@@ -11,10 +14,9 @@ inputs = [unseen(w) for w in windows]
 base = tuning.load_estimator('euroc')
 oof = tuning.refit_prior(base, crossfit.lookup(windows, inputs), windows)
 out = Path('reports/euroc-beyond-crossfit/full-data-ensemble')
-tuning.write_estimator(oof, out / 'out_of_fold-estimator.yaml', 'v7 refit on the out-of-fold 3-seed ensembles of the fold networks (runs/ens_oof.py)')
+tuning.write_estimator(oof, out / 'out_of_fold-estimator.yaml', 'v7 refit on the out-of-fold 3-seed ensembles of the fold networks (this script)')
 val = crossfit.held_out_score(oof, windows, inputs)
-nets = [evaluate.network(*(lambda c, w: (c.model, w))(*runs.load_best_weights(f'runs/euroc-beyond-seed{s}'))) for s in range(3)]
-ens = evaluate.ensemble(nets)
+ens = crossfit.fold_ensemble([f'runs/euroc-beyond-seed{s}' for s in range(3)])  # the mean output of the three runs
 inputs_with = {'ensemble_oof': (ens, oof), 'ensemble_in_sample': (ens, tuning.refit_prior(base, ens, windows))}
 methods, sources = evaluate.bias_rows(inputs_with)
 methods = {m: f for m, f in methods.items() if m != 'oracle_bias'}

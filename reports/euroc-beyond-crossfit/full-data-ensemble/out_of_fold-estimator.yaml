@@ -1,4 +1,4 @@
-# v7 refit on the out-of-fold 3-seed ensembles of the fold networks (runs/ens_oof.py)
+# v7 refit on the out-of-fold 3-seed ensembles of the fold networks (this script)
 prior:
 - -0.0025344908673234517
 - 0.02213788210257095
