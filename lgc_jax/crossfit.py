@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lgc_jax import bias, data, distributed, evaluate, reproduce, runs, tuning
+from lgc_jax import bias, data, distributed, ensemble, evaluate, reproduce, runs, tuning
 from lgc_jax import config as config_lib
 from lgc_jax.config import ExperimentConfig
 from lgc_jax.data import Sequence
@@ -37,9 +37,14 @@ def fold_split(names: typing.Sequence[str], k: int) -> list[tuple[str, ...]]:
     return [tuple(names[i::k]) for i in range(k)]
 
 
+def training_names(cfg: ExperimentConfig) -> tuple[str, ...]:
+    """The training sequences of ``cfg``: its ``data.train``, or its dataset's training split when empty."""
+    return tuple(data.split_names(cfg.data.dataset, list(cfg.data.train) or "train"))
+
+
 def fold_config(cfg: ExperimentConfig, held_out: typing.Sequence[str]) -> ExperimentConfig:
     """``cfg`` trained on its training split less ``held_out`` (their validation tails go with them)."""
-    names = data.split_names(cfg.data.dataset, list(cfg.data.train) or "train")
+    names = training_names(cfg)
     return dataclasses.replace(cfg, data=dataclasses.replace(cfg.data, train=tuple(n for n in names if n not in held_out)))
 
 
@@ -52,7 +57,7 @@ def train_folds(cfg: ExperimentConfig, k: int, seeds: typing.Sequence[int], runs
                 recipe: str = "beyond", quiet: bool = False) -> dict[tuple[int, int], Path]:
     """Trains (or reuses, or resumes) one run per fold and seed, ``jobs`` at a time, each in its own process
     (output in ``<run dir>.log``); returns ``{(fold, seed): run dir}``."""
-    names = data.split_names(cfg.data.dataset, list(cfg.data.train) or "train")
+    names = training_names(cfg)
     dirs = {(f, s): run_dir(runs_root, cfg.data.dataset, recipe, f, k, s) for s in seeds for f in range(k)}  # seed by seed
     todo = [key for key, d in dirs.items() if not reproduce.is_finished(d, cfg.train.epochs)]
     data_args = ["--data-dir", str(data_dir)] if data_dir else []
@@ -68,9 +73,8 @@ def train_folds(cfg: ExperimentConfig, k: int, seeds: typing.Sequence[int], runs
 
 
 def trained_on(run: str | Path) -> tuple[str, ...]:
-    """The training sequences of a run (its config's ``data.train``, or its dataset's training split)."""
-    cfg = runs.read_config(run)
-    return tuple(data.split_names(cfg.data.dataset, list(cfg.data.train) or "train"))
+    """The training sequences of a run (``training_names`` of its config)."""
+    return training_names(runs.read_config(run))
 
 
 def out_of_fold(run_dirs: typing.Sequence[str | Path]) -> tuning.RatesOf:
@@ -92,8 +96,8 @@ def out_of_fold(run_dirs: typing.Sequence[str | Path]) -> tuning.RatesOf:
 
 def fold_ensemble(run_dirs: typing.Sequence[str | Path]) -> evaluate.Method:
     """The mean output of all ``run_dirs`` (the cross-fitted model: every fold network)."""
-    loaded = [runs.load_best_weights(d) for d in run_dirs]
-    return evaluate.ensemble([evaluate.network(cfg.model, w) for cfg, w in loaded])
+    ens = ensemble.load(run_dirs)
+    return evaluate.ensemble([evaluate.network(ens.config, w) for w in ens.members])
 
 
 def score(dirs: typing.Mapping[tuple[int, int], Path], dataset: str, out_dir, data_dir=None,
@@ -103,8 +107,8 @@ def score(dirs: typing.Mapping[tuple[int, int], Path], dataset: str, out_dir, da
     output, in-sample) and (b) the same refit on the *out-of-fold* outputs (``out_of_fold``), and (c) with
     ``estimators`` (seed -> estimator, e.g. searched on the out-of-fold outputs by ``tune_bias --cross-fitted``)
     that one; each in every form. Beside each, its validation figure: the mean AOE over the training sequences of
-    the out-of-fold outputs followed by it, prior and rest offset held out (``held_out_score``). Writes ``out_dir/crossfit.json``, ``crossfit.md`` and each estimator as
-    ``seed<s>-<how>-estimator.yaml`` (for ``experiments.evaluate --estimator``); returns the JSON."""
+    the out-of-fold outputs followed by it, prior and rest offset held out (``held_out_score``). Writes
+    ``out_dir/crossfit.json``, ``crossfit.md`` and each estimator as ``seed<s>-<how>-estimator.yaml`` (for ``experiments.evaluate --estimator``); returns the JSON."""
     base = tuning.load_estimator(dataset)
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     seeds = sorted({s for _, s in dirs})
@@ -115,6 +119,7 @@ def score(dirs: typing.Mapping[tuple[int, int], Path], dataset: str, out_dir, da
         members = [d for (_, s), d in sorted(dirs.items()) if s == seed]
         ens, unseen = fold_ensemble(members), out_of_fold(members)
         held_out_inputs = [unseen(w) for w in windows]
+        fits = tuning.training_fits(lookup(windows, held_out_inputs), windows)  # once per seed, for every estimator
         chosen = {"in_sample": tuning.refit_prior(base, ens, windows),
                   "out_of_fold": tuning.refit_prior(base, lookup(windows, held_out_inputs), windows)}
         if estimators and seed in estimators:
@@ -122,7 +127,7 @@ def score(dirs: typing.Mapping[tuple[int, int], Path], dataset: str, out_dir, da
         for how, estimator in chosen.items():
             inputs[f"seed{seed}-{how}"] = (ens, estimator)
             estimator_of[f"seed{seed}-{how}"] = estimator
-            validation[f"seed{seed}-{how}"] = held_out_score(estimator, windows, held_out_inputs)
+            validation[f"seed{seed}-{how}"] = held_out_score(estimator, windows, held_out_inputs, fits)
     methods, _ = evaluate.bias_rows(inputs)
     methods |= {"raw": evaluate.raw_gyro}
     seqs = data.load_sequences(dataset, "test", data_dir)
@@ -131,8 +136,9 @@ def score(dirs: typing.Mapping[tuple[int, int], Path], dataset: str, out_dir, da
     hows = sorted({name.split("-", 1)[1] for name in inputs if name != "raw"})
     rows = {f"{how}+{form}": reproduce.seed_statistics([aoe[f"seed{s}-{how}+{form}"] for s in seeds])
             for how in hows for form in reproduce.FORMS if all(f"seed{s}-{how}+{form}" in aoe for s in seeds)}
-    result = {"dataset": dataset, "seeds": seeds,
-              "validation": {row: [validation[f"seed{s}-{row.split('+')[0]}"][row.split("+")[1]] for s in seeds] for row in rows}, "runs": {f"fold{f}-seed{s}": str(d) for (f, s), d in sorted(dirs.items())},
+    per_seed = {row: [validation[f"seed{s}-{row.split('+')[0]}"][row.split("+")[1]] for s in seeds] for row in rows}
+    result = {"dataset": dataset, "seeds": seeds, "validation": per_seed,
+              "runs": {f"fold{f}-seed{s}": str(d) for (f, s), d in sorted(dirs.items())},
               "folds": {str(d): list(trained_on(d)) for d in dirs.values()}, "rows": rows,
               "single": {m: aoe[m] for m in ("raw", "raw+online", "raw+offline", "raw+smoother", "oracle_bias")},
               "estimators": {name: config_lib.to_dict(e) for name, e in estimator_of.items()}}
@@ -154,12 +160,12 @@ def lookup(windows: typing.Sequence[Sequence], inputs: typing.Sequence[np.ndarra
 
 
 def held_out_score(estimator: bias.BiasEstimator, windows: typing.Sequence[Sequence],
-                   inputs: typing.Sequence[np.ndarray]) -> dict[str, float]:
-    """``{form: mean AOE}`` over ``windows`` of ``inputs`` (out-of-fold outputs) followed by ``estimator``'s
-    settings, each window with the prior and the rest offset measured on the others (``tuning.held_out_objectives``)."""
-    fits = tuning.training_fits(lookup(windows, inputs), windows)
-    offsets_of = tuning.held_out_rest_offsets(inputs, windows, fits, where_set=True)
-    objectives = tuning.held_out_objectives(windows, inputs, tuning.held_out_priors(fits, bool(estimator.prior_cov)),
+                   inputs: typing.Sequence[np.ndarray], fits_Wx3: np.ndarray) -> dict[str, float]:
+    """``{form: mean AOE}`` over ``windows`` of ``inputs`` (out-of-fold outputs; ``fits_Wx3`` their
+    ``tuning.training_fits``) followed by ``estimator``'s settings, each window with the prior and the rest offset
+    measured on the others (``tuning.held_out_objectives``)."""
+    offsets_of = tuning.held_out_rest_offsets(inputs, windows, fits_Wx3, where_set=True)
+    objectives = tuning.held_out_objectives(windows, inputs, tuning.held_out_priors(fits_Wx3, bool(estimator.prior_cov)),
                                             estimator, offsets_of)
     return {form: objectives[form](getattr(estimator, form)) for form in reproduce.FORMS}
 
