@@ -1,14 +1,19 @@
 """Cross-fitted networks: train one network per fold of the training sequences, score the fold ensembles.
 
-    python -m experiments.cross_fit --dataset euroc|tumvi [--recipe beyond] [--folds 3] [--seeds 3] [--jobs 2]
-        [--runs runs] [--out reports/<dataset>-<recipe>-crossfit] [--data-dir D] [--epochs E]
-        [--estimator SEED=YAML ...] [--train-only]
+    python -m experiments.cross_fit --dataset euroc|tumvi [--recipe beyond] [--folds 3] [--seeds 3] [--first-seed 0]
+        [--jobs 2] [--runs runs] [--out reports/<dataset>-<recipe>-crossfit] [--data-dir D] [--epochs E]
+        [--estimator SEED=YAML ...] [--full-data [--group 3]] [--train-only]
 
 Fold i holds out the training sequences names[i::k] and trains on the others into
 runs/<dataset>-<recipe>-fold<i>of<k>-seed<s> (finished runs reused, interrupted ones resumed). Each seed's model is
 the ensemble of its k fold networks; it is scored on the test split followed by the estimator refit on the
 training sequences (in-sample), refit on the out-of-fold outputs, and (--estimator) one searched on the
-out-of-fold outputs by `python -m experiments.tune_bias --cross-fitted RUN ...`.
+out-of-fold outputs by `python -m experiments.tune_bias --cross-fitted RUN ...` (OUT/crossfit.md).
+
+--full-data also trains each seed's network on every training sequence (runs/<dataset>-<recipe>-seed<s>, as
+experiments.reproduce does) and scores it with the estimator refit on its own seed's out-of-fold outputs
+(OUT/full-data/), and the ensembles of --group such networks, seeds taken in order, with the estimator refit on
+the out-of-fold outputs of the same seeds' fold networks (OUT/full-data-ensemble/).
 """
 
 from __future__ import annotations
@@ -25,7 +30,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--dataset", choices=("euroc", "tumvi"), required=True)
     p.add_argument("--recipe", choices=("faithful", "beyond"), default="beyond")
     p.add_argument("--folds", type=int, default=3)
-    p.add_argument("--seeds", type=int, default=3, help="seeds 0 .. K-1 of every fold (default: %(default)s)")
+    p.add_argument("--seeds", type=int, default=3, help="K seeds of every fold (default: %(default)s)")
+    p.add_argument("--first-seed", type=int, default=0, help="seeds FIRST .. FIRST+K-1 (default: %(default)s)")
+    p.add_argument("--full-data", action="store_true", help="also the networks trained on every training sequence")
+    p.add_argument("--group", type=int, default=3, help="networks in each --full-data ensemble (default: %(default)s)")
     p.add_argument("--jobs", type=int, default=2, help="runs trained at once, each in its own process")
     p.add_argument("--runs", type=Path, default=Path("runs"))
     p.add_argument("--out", type=Path, default=None)
@@ -44,7 +52,11 @@ def main(argv: list[str] | None = None) -> int:
     name = args.dataset if args.recipe == "faithful" else f"{args.dataset}_{args.recipe}"
     overrides = {"train": {"epochs": args.epochs}} if args.epochs else {}
     cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / f"{name}.yaml", overrides)
-    dirs = crossfit.train_folds(cfg, args.folds, range(args.seeds), args.runs, args.data_dir, args.jobs, args.recipe)
+    seeds = range(args.first_seed, args.first_seed + args.seeds)
+    if args.full_data and args.seeds % args.group:
+        p.error(f"--seeds {args.seeds} do not split into ensembles of --group {args.group}")
+    dirs = crossfit.train_folds(cfg, args.folds, seeds, args.runs, args.data_dir, args.jobs, args.recipe,
+                                full_data=args.full_data)
     if args.train_only:
         return 0
     estimators = {}
@@ -52,10 +64,19 @@ def main(argv: list[str] | None = None) -> int:
         seed, sep, path = spec.partition("=")
         if not sep or not seed.isdigit():
             p.error(f"--estimator wants SEED=YAML, got {spec!r}")
-        estimators[int(seed)] = tuning.load_estimator(path)
+        estimators[f"seed{seed}"] = tuning.load_estimator(path)
     out = args.out or Path("reports") / f"{args.dataset}-{args.recipe}-crossfit"
-    crossfit.score(dirs, args.dataset, out, args.data_dir, estimators)
-    print((out / "crossfit.md").read_text())
+    crossfit.score(crossfit.fold_ensembles(dirs), args.dataset, out, args.data_dir, estimators)
+    folders = [out]
+    if args.full_data:
+        full = crossfit.full_data_dirs(args.runs, args.dataset, args.recipe, seeds)
+        for sub, group, description in [("full-data", 1, "network trained on every training sequence"),
+                                         ("full-data-ensemble", args.group, f"ensemble of {args.group} such networks")]:
+            models = crossfit.full_data_models(full, dirs, group)
+            crossfit.score(models, args.dataset, out / sub, args.data_dir, description=description)
+            folders.append(out / sub)
+    for folder in folders:
+        print((folder / "crossfit.md").read_text())
     return 0
 
 

@@ -122,7 +122,7 @@ class OfflineConfig:
     rest: RestConfig = RestConfig()
 
 
-def _blocks(x_Nx_, m: int):
+def blocks(x_Nx_, m: int):
     """``[N, ...] -> [N // m, m, ...]``, the tail that does not fill a block dropped."""
     n = x_Nx_.shape[0] // m * m
     return x_Nx_[:n].reshape(-1, m, *x_Nx_.shape[1:])
@@ -135,7 +135,7 @@ def _offline_residuals(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3
         bias, tilt = p[:3], p[3:]
         rot0 = so3.exp(jnp.concatenate([tilt, jnp.zeros(1, p.dtype)])) @ rot_init
         rots = integrate.integrate(gyro_Nx3 - bias, dt_N, rot0)  # [N + 1, 3, 3]
-        force = _blocks(jnp.einsum("nij,nj->ni", rots, acc_Np1x3), config.window).mean(axis=1)
+        force = blocks(jnp.einsum("nij,nj->ni", rots, acc_Np1x3), config.window).mean(axis=1)
         direction = force / jnp.linalg.norm(force, axis=-1, keepdims=True)
         return jnp.concatenate(
             [
@@ -178,7 +178,7 @@ def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prio
     prior_3 = jnp.asarray(prior_3, gyro_Nx3.dtype)
     prior_chol = jnp.linalg.cholesky(prior_covariance(config.prior_std, prior_cov_3x3, gyro_Nx3.dtype))
     m = config.rest.block
-    gyro_blocks, acc_blocks = _blocks(gyro_Nx3, m), _blocks(acc_Np1x3[:-1], m)
+    gyro_blocks, acc_blocks = blocks(gyro_Nx3, m), blocks(acc_Np1x3[:-1], m)
     rest = rest_blocks(config.rest, gyro_blocks, acc_blocks, prior_3)
     n_rest = rest.sum()
     rest_mean = jnp.where(  # of the bias in motion
@@ -289,7 +289,7 @@ class OnlineFilter:
         k = len(dt) // m
         core, biases = state.core, np.zeros((0, 3), dtype)
         if k:
-            core, biases = _scan_blocks(self.config, state.core, *(_blocks(x, m) for x in (gyro, acc, dt)))
+            core, biases = _scan_blocks(self.config, state.core, *(blocks(x, m) for x in (gyro, acc, dt)))
         # The bias in use at every sample: its block's, then the newest for the samples still pending.
         per_sample = _per_sample(biases, core.bias, m, len(dt))
         done = len(state.pending[2])
@@ -307,7 +307,7 @@ class OnlineFilter:
         gyro, acc, dt = (np.asarray(x, dtype) for x in (gyro_Nx3, acc_Nx3, dt_N))
         smoothed = np.zeros((0, 3), dtype)
         if len(dt) >= m:
-            core, smoothed = _smooth_blocks(self.config, core, *(_blocks(x, m) for x in (gyro, acc, dt)))
+            core, smoothed = _smooth_blocks(self.config, core, *(blocks(x, m) for x in (gyro, acc, dt)))
         return gyro - _per_sample(smoothed, core.bias, m, len(dt))
 
 

@@ -5,12 +5,13 @@ output) and settings measured on *its* output. Measured on the training sequence
 network fitted those very sequences, and what is left of their bias need not be what a new sequence leaves
 (v7's catch, README). Cross-fitting splits the training sequences into ``k`` folds and trains one network per
 fold on the others; each training sequence then has an *out-of-fold* output, from the network that never saw it,
-which is what a test sequence gets. The model is the ensemble of the ``k`` fold networks (``k <= 5``), and its
-estimator is measured on the out-of-fold outputs.
+which is what a test sequence gets. The model is the ensemble of the ``k`` fold networks (``k <= 5``), or the
+network(s) trained on every training sequence, and its estimator is measured on the out-of-fold outputs.
 
     folds = fold_split(names, k)                       # held-out names of each fold
     dirs = train_folds(cfg, k, seeds, "runs", jobs=2)  # {(fold, seed): run dir}
     rates_of = out_of_fold([dirs[f, 0] for f in range(k)])
+    score(fold_ensembles(dirs), "euroc", "reports/x")  # or full_data_models(full_data_dirs(...), dirs, group)
 """
 
 from __future__ import annotations
@@ -54,22 +55,32 @@ def run_dir(runs_root: str | Path, dataset: str, recipe: str, fold: int, k: int,
 
 
 def train_folds(cfg: ExperimentConfig, k: int, seeds: typing.Sequence[int], runs_root, data_dir=None, jobs: int = 1,
-                recipe: str = "beyond", quiet: bool = False) -> dict[tuple[int, int], Path]:
+                recipe: str = "beyond", quiet: bool = False, full_data: bool = False) -> dict[tuple[int, int], Path]:
     """Trains (or reuses, or resumes) one run per fold and seed, ``jobs`` at a time, each in its own process
-    (output in ``<run dir>.log``); returns ``{(fold, seed): run dir}``."""
+    (output in ``<run dir>.log``); returns ``{(fold, seed): run dir}``. With ``full_data``, each seed's network
+    trained on every training sequence joins the queue too (``full_data_dirs``)."""
     names = training_names(cfg)
     dirs = {(f, s): run_dir(runs_root, cfg.data.dataset, recipe, f, k, s) for s in seeds for f in range(k)}  # seed by seed
-    todo = [key for key, d in dirs.items() if not reproduce.is_finished(d, cfg.train.epochs)]
+    full = full_data_dirs(runs_root, cfg.data.dataset, recipe, seeds) if full_data else {}
     data_args = ["--data-dir", str(data_dir)] if data_dir else []
     with tempfile.TemporaryDirectory(prefix="lgc_jax_folds") as tmp:
-        configs = [Path(tmp) / f"fold{fold}.yaml" for fold in range(k)]
-        for config, held in zip(configs, fold_split(names, k)):
-            config_lib.dump(fold_config(cfg, held), config)
-        commands = {dirs[f, s].with_name(dirs[f, s].name + ".log"): distributed.train_command(
-            cfg.data.dataset, "--config", str(configs[f]), "--seed", str(s), "--out", str(dirs[f, s]), "--resume", *data_args)
-            for f, s in todo}
+        configs = {fold: Path(tmp) / f"fold{fold}.yaml" for fold in range(k)} | {None: Path(tmp) / "full.yaml"}
+        for fold, held in enumerate(fold_split(names, k)):
+            config_lib.dump(fold_config(cfg, held), configs[fold])
+        config_lib.dump(cfg, configs[None])
+        queue = []  # seed by seed: its folds, then its full-data network
+        for s in seeds:
+            queue += [(f, s, dirs[f, s]) for f in range(k)] + ([(None, s, full[s])] if full_data else [])
+        commands = {d.with_name(d.name + ".log"): distributed.train_command(
+            cfg.data.dataset, "--config", str(configs[f]), "--seed", str(s), "--out", str(d), "--resume", *data_args)
+            for f, s, d in queue if not reproduce.is_finished(d, cfg.train.epochs)}
         distributed.run_side_by_side(commands, jobs, quiet)
     return dirs
+
+
+def full_data_dirs(runs_root, dataset: str, recipe: str, seeds: typing.Iterable[int]) -> dict[int, Path]:
+    """``{seed: run dir}`` of the networks trained on every training sequence (``experiments.reproduce``'s runs)."""
+    return {s: reproduce.run_dir_of(runs_root, dataset, s, recipe) for s in seeds}
 
 
 def trained_on(run: str | Path) -> tuple[str, ...]:
@@ -94,69 +105,107 @@ def out_of_fold(run_dirs: typing.Sequence[str | Path]) -> tuning.RatesOf:
     return rates_of
 
 
-def fold_ensemble(run_dirs: typing.Sequence[str | Path]) -> evaluate.Method:
-    """The mean output of all ``run_dirs`` (the cross-fitted model: every fold network)."""
+def mean_output(run_dirs: typing.Sequence[str | Path]) -> evaluate.Method:
+    """The mean output of all ``run_dirs`` (a model of ``CrossFitted``: its fold networks, or full-data ones)."""
     ens = ensemble.load(run_dirs)
     return evaluate.ensemble([evaluate.network(ens.config, w) for w in ens.members])
 
 
-def score(dirs: typing.Mapping[tuple[int, int], Path], dataset: str, out_dir, data_dir=None,
-          estimators: typing.Mapping[int, bias.BiasEstimator] | None = None) -> dict:
-    """Per seed, the ensemble of its fold networks on the test split, followed by (a) the estimator measured on the
-    training sequences as for any model (``tuning.refit_prior`` of the dataset's estimator on the ensemble's
-    output, in-sample) and (b) the same refit on the *out-of-fold* outputs (``out_of_fold``), and (c) with
-    ``estimators`` (seed -> estimator, e.g. searched on the out-of-fold outputs by ``tune_bias --cross-fitted``)
-    that one; each in every form. Beside each, its validation figure: the mean AOE over the training sequences of
-    the out-of-fold outputs followed by it, prior and rest offset held out (``held_out_score``). Writes
-    ``out_dir/crossfit.json``, ``crossfit.md`` and each estimator as ``seed<s>-<how>-estimator.yaml`` (for ``experiments.evaluate --estimator``); returns the JSON."""
+@dataclasses.dataclass(frozen=True)
+class CrossFitted:
+    """A model, the mean output of ``runs`` (at most 5), and the fold networks whose out-of-fold outputs measure
+    its estimator (``out_of_fold(folds)``)."""
+
+    runs: tuple[Path, ...]
+    folds: tuple[Path, ...]
+
+
+def fold_ensembles(dirs: typing.Mapping[tuple[int, int], Path]) -> dict[str, CrossFitted]:
+    """``{"seed<s>": model}`` of ``train_folds``' runs: each seed's model is the ensemble of its fold networks."""
+    models = {}
+    for seed in sorted({s for _, s in dirs}):
+        members = tuple(d for (_, s), d in sorted(dirs.items()) if s == seed)
+        models[f"seed{seed}"] = CrossFitted(members, members)
+    return models
+
+
+def full_data_models(full: typing.Mapping[int, Path], dirs: typing.Mapping[tuple[int, int], Path],
+                     group: int = 1) -> dict[str, CrossFitted]:
+    """The networks trained on every training sequence (``full``: seed -> run), seeds taken ``group`` at a time in
+    order: each group's model is the ensemble of its networks (``group`` 1: the network), and its estimator is
+    measured on the out-of-fold outputs of the same seeds' fold networks (``dirs``; each training sequence gets the
+    mean of the group's fold networks that held it out). Labels ``seed<s>``, or ``seeds<first>-<last>``."""
+    seeds = sorted(full)
+    if not 1 <= group <= 5 or len(seeds) % group:
+        raise ValueError(f"seeds {seeds} do not split into ensembles of 1 <= group <= 5 networks (group={group})")
+    models = {}
+    for at in range(0, len(seeds), group):
+        chosen = seeds[at:at + group]
+        folds = tuple(d for (_, s), d in sorted(dirs.items()) if s in chosen)
+        if {s for _, s in dirs if s in chosen} != set(chosen):
+            raise ValueError(f"seeds {sorted(set(chosen) - {s for _, s in dirs})} have no fold networks to cross-fit")
+        label = f"seed{chosen[0]}" if group == 1 else f"seeds{chosen[0]}-{chosen[-1]}"
+        models[label] = CrossFitted(tuple(full[s] for s in chosen), folds)
+    return models
+
+
+def score(models: typing.Mapping[str, CrossFitted], dataset: str, out_dir, data_dir=None,
+          estimators: typing.Mapping[str, bias.BiasEstimator] | None = None, description: str = "fold ensemble") -> dict:
+    """Each model (label -> ``CrossFitted``; ``fold_ensembles``, ``full_data_models``) on the test split, followed
+    by (a) the estimator measured on the training sequences as for any model (``tuning.refit_prior`` of the
+    dataset's estimator on the model's output, in-sample) and (b) the same refit on its *out-of-fold* outputs
+    (``out_of_fold``), and (c) with ``estimators`` (label -> estimator, e.g. searched on the out-of-fold outputs by
+    ``tune_bias --cross-fitted``) that one; each in every form. Beside each, its validation figure: the mean AOE
+    over the training sequences of the out-of-fold outputs followed by it, prior and rest offset held out
+    (``held_out_score``). Rows are mean +- std over the models that have them. Writes ``out_dir/crossfit.json``,
+    ``crossfit.md`` and each estimator as ``<label>-<how>-estimator.yaml`` (for ``experiments.evaluate
+    --estimator``); returns the JSON."""
     base = tuning.load_estimator(dataset)
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
-    seeds = sorted({s for _, s in dirs})
     inputs: dict[str, tuple] = {"raw": (evaluate.raw_gyro, base)}
     estimator_of: dict[str, bias.BiasEstimator] = {}
     validation: dict[str, dict[str, float]] = {}
-    for seed in seeds:
-        members = [d for (_, s), d in sorted(dirs.items()) if s == seed]
-        ens, unseen = fold_ensemble(members), out_of_fold(members)
+    for label, model in models.items():
+        ens, unseen = mean_output(model.runs), out_of_fold(model.folds)
         held_out_inputs = [unseen(w) for w in windows]
-        fits = tuning.training_fits(lookup(windows, held_out_inputs), windows)  # once per seed, for every estimator
+        fits = tuning.training_fits(tuning.lookup(windows, held_out_inputs), windows)  # once per model, for every estimator
         chosen = {"in_sample": tuning.refit_prior(base, ens, windows),
-                  "out_of_fold": tuning.refit_prior(base, lookup(windows, held_out_inputs), windows)}
-        if estimators and seed in estimators:
-            chosen["searched"] = estimators[seed]
+                  "out_of_fold": tuning.refit_prior(base, tuning.lookup(windows, held_out_inputs), windows)}
+        if estimators and label in estimators:
+            chosen["searched"] = estimators[label]
         for how, estimator in chosen.items():
-            inputs[f"seed{seed}-{how}"] = (ens, estimator)
-            estimator_of[f"seed{seed}-{how}"] = estimator
-            validation[f"seed{seed}-{how}"] = held_out_score(estimator, windows, held_out_inputs, fits)
+            inputs[f"{label}-{how}"] = (ens, estimator)
+            estimator_of[f"{label}-{how}"] = estimator
+            validation[f"{label}-{how}"] = held_out_score(estimator, windows, held_out_inputs, fits)
     methods, _ = evaluate.bias_rows(inputs)
     methods |= {"raw": evaluate.raw_gyro}
     seqs = data.load_sequences(dataset, "test", data_dir)
     table = evaluate.summary(evaluate.evaluate(methods, seqs), dataset)
     aoe = {m: {s: v["aoe_deg"] for s, v in table[m].items()} for m in methods}
-    hows = sorted({name.split("-", 1)[1] for name in inputs if name != "raw"})
-    rows = {f"{how}+{form}": reproduce.seed_statistics([aoe[f"seed{s}-{how}+{form}"] for s in seeds])
-            for how in hows for form in reproduce.FORMS if all(f"seed{s}-{how}+{form}" in aoe for s in seeds)}
-    per_seed = {row: [validation[f"seed{s}-{row.split('+')[0]}"][row.split("+")[1]] for s in seeds] for row in rows}
-    result = {"dataset": dataset, "seeds": seeds, "validation": per_seed,
-              "runs": {f"fold{f}-seed{s}": str(d) for (f, s), d in sorted(dirs.items())},
-              "folds": {str(d): list(trained_on(d)) for d in dirs.values()}, "rows": rows,
+    rows, per_model, validation_of = {}, {}, {}
+    for how in HOW:
+        for form in reproduce.FORMS:
+            labels = [label for label in models if f"{label}-{how}+{form}" in aoe]
+            if labels:
+                row = f"{how}+{form}"
+                rows[row] = reproduce.seed_statistics([aoe[f"{label}-{row}"] for label in labels])
+                per_model[row], validation_of[row] = labels, [validation[f"{label}-{how}"][form] for label in labels]
+    fold_runs = sorted({d for model in models.values() for d in model.folds})
+    result = {"dataset": dataset, "description": description, "validation": validation_of, "models_of_row": per_model,
+              "models": {label: {"runs": [str(d) for d in m.runs], "folds": [str(d) for d in m.folds]}
+                         for label, m in models.items()},
+              "folds": {str(d): list(trained_on(d)) for d in fold_runs}, "rows": rows,
               "single": {m: aoe[m] for m in ("raw", "raw+online", "raw+offline", "raw+smoother", "oracle_bias")},
               "estimators": {name: config_lib.to_dict(e) for name, e in estimator_of.items()}}
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     for name, estimator in estimator_of.items():
-        if not name.endswith("-searched"):  # that one is already a file
-            tuning.write_estimator(estimator, out / f"{name}-estimator.yaml",
-                                   f"{name}: {HOW[name.split('-', 1)[1]]} (crossfit.score)")
+        label, how = name.rsplit("-", 1)
+        if how != "searched":  # that one is already a file
+            tuning.write_estimator(estimator, out / f"{name}-estimator.yaml", f"{label} ({description}): {HOW[how]} (crossfit.score)")
     (out / "crossfit.json").write_text(json.dumps(evaluate._json_safe(result), indent=1))
     (out / "crossfit.md").write_text(markdown(result))
     return result
-
-
-def lookup(windows: typing.Sequence[Sequence], inputs: typing.Sequence[np.ndarray]) -> tuning.RatesOf:
-    """``rates_of(window)``: the one of ``inputs`` computed for the window of that name (computed once, used twice)."""
-    by_name = {w.name: x for w, x in zip(windows, inputs)}
-    return lambda window: by_name[window.name]
 
 
 def held_out_score(estimator: bias.BiasEstimator, windows: typing.Sequence[Sequence],
@@ -170,32 +219,34 @@ def held_out_score(estimator: bias.BiasEstimator, windows: typing.Sequence[Seque
     return {form: objectives[form](getattr(estimator, form)) for form in reproduce.FORMS}
 
 
-HOW = {"in_sample": "estimator refit on the training sequences (the ensemble's in-sample output)",
+HOW = {"in_sample": "estimator refit on the training sequences (the model's in-sample output)",
        "out_of_fold": "estimator refit on the out-of-fold outputs",
        "searched": "estimator searched on the out-of-fold outputs (tune_bias --cross-fitted)"}
 
 
 def markdown(result: dict) -> str:
     seqs = [s for s in next(iter(result["rows"].values())) if s != "average"] + ["average"]
-    k = len(result["folds"]) // len(result["seeds"])
-    lines = [f"# Cross-fitted networks on {result['dataset']}: {k} folds x seeds {result['seeds']}", "",
-             ("Each seed's model is the ensemble of its fold networks, each trained on the training sequences less one "
-             "fold; AOE (deg) on the test sequences, mean +- sample std over seeds."), "",
-             ("Validation: the mean AOE over the training sequences of the out-of-fold outputs (each from the fold "
-             "network that never saw it) followed by the row's estimator settings, prior and rest offset held out."), "",
-             "| model | mode | validation | " + " | ".join(seqs) + " |",
-             "| --- | --- | --- | " + " | ".join("---" for _ in seqs) + " |"]
+    lines = [f"# Cross-fitted models on {result['dataset']}: {result['description']}, models {list(result['models'])}", "",
+             "AOE (deg) on the test sequences, mean +- sample std over the models (n: how many).", "",
+             ("Validation: the mean AOE over the training sequences of the model's out-of-fold outputs (each from the "
+              "fold networks that never saw it) followed by the row's estimator settings, prior and rest offset held out."), "",
+             "| model | mode | n | validation | " + " | ".join(seqs) + " |",
+             "| --- | --- | --- | --- | " + " | ".join("---" for _ in seqs) + " |"]
     for row, stats in result["rows"].items():
         how, form = row.split("+")
         val = np.asarray(result["validation"][row])
-        lines.append(f"| fold ensemble, {HOW[how]} + {form} | {evaluate.mode('x+' + form)} | "
+        lines.append(f"| {result['description']}, {HOW[how]} + {form} | {evaluate.mode('x+' + form)} | {len(val)} | "
                      f"{val.mean():.2f} +- {val.std(ddof=1) if len(val) > 1 else 0.0:.2f} | "
                      + " | ".join(f"{stats[s]['mean']:.2f} +- {stats[s]['std']:.2f}" for s in seqs) + " |")
     for m, aoe in result["single"].items():
-        lines.append(f"| {m} | {evaluate.mode(m)} | | " + " | ".join(f"{aoe[s]:.2f}" for s in seqs) + " |")
-    lines += ["", "Per seed, test average (validation): " + "; ".join(
-        f"{row}: " + " / ".join(f"{v:.2f} ({u:.2f})" for v, u in zip(stats["average"]["per_seed"], result["validation"][row]))
-        for row, stats in result["rows"].items()), "",
-        "Folds (training sequences of each run):", ""]
+        lines.append(f"| {m} | {evaluate.mode(m)} | | | " + " | ".join(f"{aoe[s]:.2f}" for s in seqs) + " |")
+    lines += ["", "Per model, test average (validation):", ""]
+    lines += [f"- {row}: " + "; ".join(f"{label} {v:.2f} ({u:.2f})" for label, v, u in zip(
+        result["models_of_row"][row], stats["average"]["per_seed"], result["validation"][row]))
+        for row, stats in result["rows"].items()]
+    lines += ["", "Models (the runs averaged; the fold networks of their estimator):", ""]
+    lines += [f"- {label}: {', '.join(f'`{d}`' for d in m['runs'])}; folds {', '.join(f'`{d}`' for d in m['folds'])}"
+              for label, m in result["models"].items()]
+    lines += ["", "Fold networks (training sequences of each run):", ""]
     lines += [f"- `{d}`: {', '.join(names)}" for d, names in result["folds"].items()]
     return "\n".join(lines) + "\n"

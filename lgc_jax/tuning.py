@@ -23,6 +23,14 @@ from lgc_jax.data import Sequence
 
 RatesOf = typing.Callable[[Sequence], np.ndarray]
 
+
+def lookup(windows: typing.Sequence[Sequence], inputs: typing.Sequence[np.ndarray]) -> RatesOf:
+    """``rates_of(window)``: the one of ``inputs`` computed for the window of that name (computed once, used
+    often). Only for those very windows: a slice keeps its sequence's name."""
+    by_name = {w.name: x for w, x in zip(windows, inputs)}
+    return lambda window: by_name[window.name]
+
+
 # The values tried per setting; dotted names reach into RestConfig. One sweep changes one setting at a time.
 ONLINE_SPACE = {
     "block": (10, 25, 50, 100, 200),
@@ -99,7 +107,7 @@ def rest_offsets(config, inputs: typing.Sequence[np.ndarray], windows: typing.Se
     expected = np.asarray(fits_Wx3).mean(axis=0)
     rows = []
     for x, w, fit in zip(inputs, windows, fits_Wx3):
-        gyro, acc = (bias._blocks(np.asarray(a, np.float64), m) for a in (x, w.acc[: len(x)]))
+        gyro, acc = (bias.blocks(np.asarray(a, np.float64), m) for a in (x, w.acc[: len(x)]))
         at_rest = np.asarray(bias.rest_blocks(detect, gyro, acc, expected))
         rows.append(gyro[at_rest].mean(axis=(0, 1)) - fit if at_rest.any() else np.full(3, np.nan))
     return np.array(rows)

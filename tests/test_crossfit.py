@@ -76,11 +76,39 @@ def test_train_folds_launches_each_missing_fold_and_seed_with_its_fold_config(mo
             launched.append((log.name, config_lib.load(ExperimentConfig, arg["--config"]).data.train, arg["--seed"], arg["--out"]))
 
     monkeypatch.setattr(distributed, "run_side_by_side", run_side_by_side)
-    dirs = crossfit.train_folds(cfg, 3, [0, 1], tmp_path, jobs=2)
+    dirs = crossfit.train_folds(cfg, 3, [0, 1], tmp_path, jobs=2, full_data=True)
     assert len(dirs) == 6 and dirs[1, 0] == finished
-    assert [name for name, *_ in launched] == [f"euroc-beyond-fold{f}of3-seed{s}.log" for s, f in
-                                               [(0, 0), (0, 2), (1, 0), (1, 1), (1, 2)]]  # seed by seed, finished skipped
+    assert [name for name, *_ in launched] == [f"euroc-beyond-fold{f}of3-seed{s}.log" if f is not None else
+                                               f"euroc-beyond-seed{s}.log" for s, f in
+                                               [(0, 0), (0, 2), (0, None), (1, 0), (1, 1), (1, 2), (1, None)]]
+    # seed by seed, its full-data network last, the finished run skipped
     folds = crossfit.fold_split(EUROC_TRAIN, 3)
+    full = crossfit.full_data_dirs(tmp_path, "euroc", "beyond", [0, 1])
     for name, train, seed, out in launched:
-        fold = int(name.split("fold")[1][0])
-        assert set(train) == set(EUROC_TRAIN) - set(folds[fold]) and out == str(dirs[fold, int(seed)])
+        if "fold" in name:
+            fold = int(name.split("fold")[1][0])
+            assert set(train) == set(EUROC_TRAIN) - set(folds[fold]) and out == str(dirs[fold, int(seed)])
+        else:
+            assert train == cfg.data.train and out == str(full[int(seed)])
+
+
+def test_full_data_models_group_seeds_in_order_with_their_own_fold_networks(tmp_path):
+    dirs = {(f, s): crossfit.run_dir(tmp_path, "euroc", "beyond", f, 3, s) for f in range(3) for s in range(6)}
+    full = crossfit.full_data_dirs(tmp_path, "euroc", "beyond", range(6))
+    models = crossfit.full_data_models(full, dirs, group=3)
+    assert list(models) == ["seeds0-2", "seeds3-5"]
+    assert models["seeds3-5"].runs == (full[3], full[4], full[5])
+    assert set(models["seeds3-5"].folds) == {dirs[f, s] for f in range(3) for s in (3, 4, 5)}
+    single = crossfit.full_data_models(full, dirs)
+    assert list(single) == [f"seed{s}" for s in range(6)] and single["seed2"].folds == tuple(dirs[f, 2] for f in range(3))
+    with pytest.raises(ValueError, match="group=4"):
+        crossfit.full_data_models(full, dirs, group=4)
+    with pytest.raises(ValueError, match=r"seeds \[5\] have no fold networks"):
+        crossfit.full_data_models(full, {key: d for key, d in dirs.items() if key[1] != 5}, group=3)
+
+
+def test_fold_ensembles_are_each_seeds_fold_networks(tmp_path):
+    dirs = {(f, s): crossfit.run_dir(tmp_path, "euroc", "beyond", f, 3, s) for f in range(3) for s in (0, 4)}
+    models = crossfit.fold_ensembles(dirs)
+    assert list(models) == ["seed0", "seed4"]
+    assert models["seed4"].runs == models["seed4"].folds == tuple(dirs[f, 4] for f in range(3))
