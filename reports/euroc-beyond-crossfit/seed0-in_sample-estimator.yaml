@@ -1,4 +1,4 @@
-# seed0-in_sample: estimator refit on the training sequences (the ensemble's in-sample output) (crossfit.score)
+# seed0 (fold ensemble): estimator refit on the training sequences (the model's in-sample output) (crossfit.score)
 prior:
 - -0.0019900850068919917
 - 0.02173720317827166

@@ -1,4 +1,4 @@
-# seed0-out_of_fold: estimator refit on the out-of-fold outputs (crossfit.score)
+# seed0 (fold ensemble): estimator refit on the out-of-fold outputs (crossfit.score)
 prior:
 - -0.002014474632657089
 - 0.021953935391830364

@@ -1,4 +1,4 @@
-# seed1-in_sample: estimator refit on the training sequences (the ensemble's in-sample output) (crossfit.score)
+# seed1 (fold ensemble): estimator refit on the training sequences (the model's in-sample output) (crossfit.score)
 prior:
 - -0.002683214998460005
 - 0.022388450696149947

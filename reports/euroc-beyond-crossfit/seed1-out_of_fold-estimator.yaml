@@ -1,4 +1,4 @@
-# seed1-out_of_fold: estimator refit on the out-of-fold outputs (crossfit.score)
+# seed1 (fold ensemble): estimator refit on the out-of-fold outputs (crossfit.score)
 prior:
 - -0.0030507223459488877
 - 0.022297792362333823

@@ -1,4 +1,4 @@
-# seed2-in_sample: estimator refit on the training sequences (the ensemble's in-sample output) (crossfit.score)
+# seed2 (fold ensemble): estimator refit on the training sequences (the model's in-sample output) (crossfit.score)
 prior:
 - -0.002612142105280131
 - 0.02210722214262284

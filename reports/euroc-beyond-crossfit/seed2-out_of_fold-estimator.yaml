@@ -1,4 +1,4 @@
-# seed2-out_of_fold: estimator refit on the out-of-fold outputs (crossfit.score)
+# seed2 (fold ensemble): estimator refit on the out-of-fold outputs (crossfit.score)
 prior:
 - -0.002535122450792486
 - 0.022166981949469023

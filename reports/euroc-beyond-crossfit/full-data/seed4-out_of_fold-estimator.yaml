@@ -1,0 +1,79 @@
+# seed4 (network trained on every training sequence): estimator refit on the out-of-fold outputs (crossfit.score)
+prior:
+- -0.0038830470248187466
+- 0.022628775246455835
+- 0.07731232940958759
+prior_cov:
+- - 2.435736377894984e-06
+  - -2.089390111170929e-06
+  - -4.079591234083518e-07
+- - -2.089390111170929e-06
+  - 4.704576097817065e-06
+  - 3.03732220402249e-06
+- - -4.079591234083518e-07
+  - 3.03732220402249e-06
+  - 4.343044270147696e-06
+online:
+  block: 25
+  gyro_noise: 0.0005
+  bias_walk: 0.0001
+  prior_std: 0.002
+  prior_weight: 1.0
+  tilt_std: 0.05
+  gravity_std: 0.02
+  gravity_gate: 1.0
+  rest_std: 0.002
+  velocity_std: 1.0
+  velocity_time: 0.3
+  acc_noise: 0.05
+  rest:
+    block: 100
+    gyro_std: 0.04
+    acc_std: 0.3
+    acc_norm: 0.1
+    bias_range: 0.005
+    offset:
+    - 0.0
+    - 0.0
+    - 0.0
+offline:
+  window: 2000
+  gravity_std: 0.01
+  rest_std: 0.005
+  prior_std: 0.01
+  prior_weight: 1.0
+  iterations: 15
+  tilt_samples: 200
+  rest:
+    block: 100
+    gyro_std: 0.02
+    acc_std: 0.6
+    acc_norm: 0.1
+    bias_range: 0.01
+    offset:
+    - 0.0
+    - 0.0
+    - 0.0
+smoother:
+  block: 100
+  gyro_noise: 0.0002
+  bias_walk: 2.0e-05
+  prior_std: 0.002
+  prior_weight: 1.0
+  tilt_std: 0.05
+  gravity_std: 0.05
+  gravity_gate: 1.0
+  rest_std: 0.002
+  velocity_std: 1.0
+  velocity_time: 1.0
+  acc_noise: 0.05
+  rest:
+    block: 100
+    gyro_std: 0.04
+    acc_std: 0.3
+    acc_norm: 0.1
+    bias_range: 0.01
+    offset:
+    - 0.0
+    - 0.0
+    - 0.0

@@ -1,0 +1,79 @@
+# seed6 (fold ensemble): estimator refit on the out-of-fold outputs (crossfit.score)
+prior:
+- -0.0010562902750823658
+- 0.02263376227443563
+- 0.07803038348207476
+prior_cov:
+- - 6.604429072533467e-07
+  - 2.37415713682146e-07
+  - 1.0680893993311352e-07
+- - 2.37415713682146e-07
+  - 2.8354611169979083e-06
+  - 3.0284448562167737e-06
+- - 1.0680893993311352e-07
+  - 3.0284448562167737e-06
+  - 4.280410218153538e-06
+online:
+  block: 25
+  gyro_noise: 0.0005
+  bias_walk: 0.0001
+  prior_std: 0.002
+  prior_weight: 1.0
+  tilt_std: 0.05
+  gravity_std: 0.02
+  gravity_gate: 1.0
+  rest_std: 0.002
+  velocity_std: 1.0
+  velocity_time: 0.3
+  acc_noise: 0.05
+  rest:
+    block: 100
+    gyro_std: 0.04
+    acc_std: 0.3
+    acc_norm: 0.1
+    bias_range: 0.005
+    offset:
+    - 0.00021659468042324286
+    - -0.0008591773071948786
+    - 0.0007174572773304041
+offline:
+  window: 2000
+  gravity_std: 0.01
+  rest_std: 0.005
+  prior_std: 0.01
+  prior_weight: 1.0
+  iterations: 15
+  tilt_samples: 200
+  rest:
+    block: 100
+    gyro_std: 0.02
+    acc_std: 0.6
+    acc_norm: 0.1
+    bias_range: 0.01
+    offset:
+    - 0.0
+    - 0.0
+    - 0.0
+smoother:
+  block: 100
+  gyro_noise: 0.0002
+  bias_walk: 2.0e-05
+  prior_std: 0.002
+  prior_weight: 1.0
+  tilt_std: 0.05
+  gravity_std: 0.05
+  gravity_gate: 1.0
+  rest_std: 0.002
+  velocity_std: 1.0
+  velocity_time: 1.0
+  acc_noise: 0.05
+  rest:
+    block: 100
+    gyro_std: 0.04
+    acc_std: 0.3
+    acc_norm: 0.1
+    bias_range: 0.01
+    offset:
+    - 0.0
+    - 0.0
+    - 0.0
