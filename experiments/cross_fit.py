@@ -53,7 +53,7 @@ def main(argv: list[str] | None = None) -> int:
     overrides = {"train": {"epochs": args.epochs}} if args.epochs else {}
     cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / f"{name}.yaml", overrides)
     seeds = range(args.first_seed, args.first_seed + args.seeds)
-    if args.full_data and args.seeds % args.group:
+    if args.full_data and args.seeds % args.group:  # full_data_models would refuse it, after the training
         p.error(f"--seeds {args.seeds} do not split into ensembles of --group {args.group}")
     dirs = crossfit.train_folds(cfg, args.folds, seeds, args.runs, args.data_dir, args.jobs, args.recipe,
                                 full_data=args.full_data)

@@ -64,10 +64,12 @@ def train_folds(cfg: ExperimentConfig, k: int, seeds: typing.Sequence[int], runs
     full = full_data_dirs(runs_root, cfg.data.dataset, recipe, seeds) if full_data else {}
     data_args = ["--data-dir", str(data_dir)] if data_dir else []
     with tempfile.TemporaryDirectory(prefix="lgc_jax_folds") as tmp:
-        configs = {fold: Path(tmp) / f"fold{fold}.yaml" for fold in range(k)} | {None: Path(tmp) / "full.yaml"}
+        configs = {fold: Path(tmp) / f"fold{fold}.yaml" for fold in range(k)}
         for fold, held in enumerate(fold_split(names, k)):
             config_lib.dump(fold_config(cfg, held), configs[fold])
-        config_lib.dump(cfg, configs[None])
+        if full_data:
+            configs[None] = Path(tmp) / "full.yaml"
+            config_lib.dump(cfg, configs[None])
         queue = []  # seed by seed: its folds, then its full-data network
         for s in seeds:
             queue += [(f, s, dirs[f, s]) for f in range(k)] + ([(None, s, full[s])] if full_data else [])
@@ -168,9 +170,9 @@ def score(models: typing.Mapping[str, CrossFitted], dataset: str, out_dir, data_
     for label, model in models.items():
         ens, unseen = mean_output(model.runs), out_of_fold(model.folds)
         held_out_inputs = [unseen(w) for w in windows]
-        fits = tuning.training_fits(tuning.lookup(windows, held_out_inputs), windows)  # once per model, for every estimator
-        chosen = {"in_sample": tuning.refit_prior(base, ens, windows),
-                  "out_of_fold": tuning.refit_prior(base, tuning.lookup(windows, held_out_inputs), windows)}
+        held_out = tuning.lookup(windows, held_out_inputs)
+        fits = tuning.training_fits(held_out, windows)  # once per model, for every estimator
+        chosen = {"in_sample": tuning.refit_prior(base, ens, windows), "out_of_fold": tuning.refit_prior(base, held_out, windows)}
         if estimators and label in estimators:
             chosen["searched"] = estimators[label]
         for how, estimator in chosen.items():
