@@ -61,58 +61,69 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
 
     runtime.tune_malloc()  # before JAX allocates: see its docstring
     runtime.configure(devices=1, x64=True)
-    from lgc_jax import baselines, bias, evaluate, pretrained, runs, tuning
+    return reported(lambda: _evaluate(args), args.out)
+
+
+def reported(write, out: Path) -> int:
+    """Runs ``write()`` (which writes ``out/results.md``) and prints that report: exit code 0; a bad input (config,
+    data, a missing file, a bad value) is one line on stderr instead, exit code 2."""
     from lgc_jax.config import ConfigError
     from lgc_jax.data import DataError, DataNotFoundError
 
-    priors: dict = {}
     try:
-        if args.run:
-            cfg, weights = runs.load_best_weights(args.run)
-            sources = {"lgc_net": f"best weights of the run {args.run}"}
-        else:
-            cfg, weights, _ = pretrained.load(args.weights)
-            sources = {"lgc_net": f"shipped weights {args.weights!r} (lgc_jax/weights/{args.weights})"}
-            shipped = pretrained.load_estimator(args.weights)
-            if shipped is not None:  # its own estimator, measured at export on the training sequences
-                priors["lgc_net"] = evaluate.estimator_fields(shipped)
-        if args.estimator:
-            priors["lgc_net"] = evaluate.estimator_fields(tuning.load_estimator(args.estimator))
-            sources["lgc_net"] += f"; its estimator {args.estimator}"
-        models = {"lgc_net": (cfg.model, weights)}
-        for spec in args.extra_run:
-            name, sep, run_dir = spec.partition("=")
-            if not sep or not name or not run_dir:
-                raise ValueError(f"--extra-run wants NAME=RUN_DIR, got {spec!r}")
-            extra_cfg, extra_weights = runs.load_best_weights(run_dir)
-            models[name] = (extra_cfg.model, extra_weights)
-            sources[name] = f"best weights of the run {run_dir} (variant {extra_cfg.model.variant})"
-        dataset = args.dataset or cfg.data.dataset
-        sequences = args.sequences or (cfg.data.test if dataset == cfg.data.dataset else None)
-        extra = baselines.methods([name for name in args.baselines.split(",") if name])
-        if args.bias:  # measured once here: the export records the prior the rows used
-            priors = evaluate.model_priors(models, dataset, args.data_dir, priors)
-        table = evaluate.evaluate_to_dir(
-            args.out, dataset, models, sources, sequences, args.data_dir, priors=priors, with_bias=args.bias, extra=extra
-        )
-        if args.export:
-            aoe = {m: {seq: v["aoe_deg"] for seq, v in table[m].items() if seq != "average"} for m in table if m != "paper"}
-            estimator, with_bias = None, None
-            if args.bias:
-                estimator = dataclasses.replace(tuning.load_estimator(dataset), **priors["lgc_net"])
-                with_bias = {form: aoe[f"lgc_net+{form}"] for form in bias.FORMS}
-            if args.run:
-                folder = pretrained.export(args.run, args.export, aoe["lgc_net"], estimator=estimator,
-                                           aoe_with_bias=with_bias, recipe=args.recipe, selection=args.selection)
-            else:
-                note = args.selection or f"the shipped {args.weights!r} with its bias estimator"
-                folder = pretrained.reship(args.weights, args.export, estimator, aoe["lgc_net"], with_bias, note)
-            print(f"exported to {folder}")
+        write()
     except (ConfigError, DataError, DataNotFoundError, FileNotFoundError, ValueError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    print((args.out / "results.md").read_text())
+    print((out / "results.md").read_text())
     return 0
+
+
+def _evaluate(args) -> None:
+    from lgc_jax import baselines, bias, evaluate, pretrained, runs, tuning
+
+    priors: dict = {}
+    if args.run:
+        cfg, weights = runs.load_best_weights(args.run)
+        sources = {"lgc_net": f"best weights of the run {args.run}"}
+    else:
+        cfg, weights, _ = pretrained.load(args.weights)
+        sources = {"lgc_net": f"shipped weights {args.weights!r} (lgc_jax/weights/{args.weights})"}
+        shipped = pretrained.load_estimator(args.weights)
+        if shipped is not None:  # its own estimator, measured at export on the training sequences
+            priors["lgc_net"] = evaluate.estimator_fields(shipped)
+    if args.estimator:
+        priors["lgc_net"] = evaluate.estimator_fields(tuning.load_estimator(args.estimator))
+        sources["lgc_net"] += f"; its estimator {args.estimator}"
+    models = {"lgc_net": (cfg.model, weights)}
+    for spec in args.extra_run:
+        name, sep, run_dir = spec.partition("=")
+        if not sep or not name or not run_dir:
+            raise ValueError(f"--extra-run wants NAME=RUN_DIR, got {spec!r}")
+        extra_cfg, extra_weights = runs.load_best_weights(run_dir)
+        models[name] = (extra_cfg.model, extra_weights)
+        sources[name] = f"best weights of the run {run_dir} (variant {extra_cfg.model.variant})"
+    dataset = args.dataset or cfg.data.dataset
+    sequences = args.sequences or (cfg.data.test if dataset == cfg.data.dataset else None)
+    extra = baselines.methods([name for name in args.baselines.split(",") if name])
+    if args.bias:  # measured once here: the export records the prior the rows used
+        priors = evaluate.model_priors(models, dataset, args.data_dir, priors)
+    table = evaluate.evaluate_to_dir(
+        args.out, dataset, models, sources, sequences, args.data_dir, priors=priors, with_bias=args.bias, extra=extra
+    )
+    if args.export:
+        aoe = {m: {seq: v["aoe_deg"] for seq, v in table[m].items() if seq != "average"} for m in table if m != "paper"}
+        estimator, with_bias = None, None
+        if args.bias:
+            estimator = dataclasses.replace(tuning.load_estimator(dataset), **priors["lgc_net"])
+            with_bias = {form: aoe[f"lgc_net+{form}"] for form in bias.FORMS}
+        if args.run:
+            folder = pretrained.export(args.run, args.export, aoe["lgc_net"], estimator=estimator,
+                                       aoe_with_bias=with_bias, recipe=args.recipe, selection=args.selection)
+        else:
+            note = args.selection or f"the shipped {args.weights!r} with its bias estimator"
+            folder = pretrained.reship(args.weights, args.export, estimator, aoe["lgc_net"], with_bias, note)
+        print(f"exported to {folder}")
 
 
 if __name__ == "__main__":

@@ -3,6 +3,7 @@
     python -m experiments.tune_bias --dataset euroc|tumvi [--weights NAME | --run RUN] [--out YAML]
         [--report MD] [--data-dir D] [--sweeps 2] [--no-prior-cov] [--start YAML] [--with-tails]
         [--forms online offline smoother] [--rest-offset] [--nested] [--cross-fitted RUN ...]
+        [--settings NAME ...]
 
 Without --weights / --run the input is the raw gyro and the result is lgc_jax/configs/bias_<dataset>.yaml,
 what the ``raw+online`` / ``raw+offline`` rows and the networks' estimators start from. With --nested it writes
@@ -42,6 +43,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--rest-offset", action="store_true",
                    help="measure each config's rest offset (the gyro at rest less the bias in motion) on the training "
                         "sequences, held out, and apply it (tuning.rest_offsets)")
+    p.add_argument("--settings", nargs="+", default=None, metavar="NAME",
+                   help="search only these settings (names of tuning.SPACES, e.g. prior_std bias_walk); the others "
+                        "keep the --start values")
     p.add_argument("--nested", action="store_true",
                    help="leave one training sequence out around the whole search, for each (writes a report only)")
     args = p.parse_args(argv)
@@ -51,17 +55,21 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import tuning
 
     forms = args.forms or tuple(tuning.SPACES)
+    try:
+        tuning.spaces(args.settings)
+    except ValueError as e:
+        p.error(str(e))
     if args.nested:
         report = args.report or Path("reports") / "bias" / f"{args.dataset}-nested.md"
         tuning.nested_and_write(args.dataset, report, forms, args.sweeps, args.start, args.data_dir,
-                                rest_offset=args.rest_offset)
+                                rest_offset=args.rest_offset, settings=args.settings)
         print(report.read_text())
         return 0
     out = args.out or tuning.default_config_path(args.dataset)
     report = args.report or Path("reports") / "bias" / f"{args.dataset}.md"
     tuning.tune_and_write(args.dataset, out, report, args.weights, args.run, args.data_dir, args.sweeps,
                           args.prior_cov, args.start, args.with_tails, forms, args.rest_offset,
-                          args.cross_fitted)
+                          args.cross_fitted, args.settings)
     print(f"wrote {out} and {report}")
     return 0
 

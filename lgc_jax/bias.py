@@ -116,6 +116,9 @@ class OfflineConfig:
     gravity_std: float = 0.01  # rad: spread of a window's mean specific-force direction (accelerations)
     rest_std: float = 0.002  # rad/s: spread of the mean gyro over one second of rest
     prior_std: float = 0.01  # rad/s: spread of the bias around the prior, per axis, beyond its measured covariance
+    # rad/s: prior_std for a log with no rest detected (0: prior_std either way). Without rest nothing but the
+    # prior holds the vertical (heading) component: a prior loose enough for logs that rest lets it wander.
+    prior_std_no_rest: float = 0.0
     prior_weight: float = 1.0  # the prior's mean is shrunk to prior_weight * prior (shrunk_prior)
     iterations: int = 15  # Levenberg-Marquardt steps
     tilt_samples: int = 200  # the initial tilt's first guess: the mean accelerometer over these samples
@@ -171,16 +174,17 @@ def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prio
 
     ``gyro_Nx3`` are the rates of the ``N`` sample periods (raw, or already corrected by a network),
     ``acc_Np1x3`` the specific force at the ``N + 1`` samples, ``dt_N`` the periods (s); the prior is
-    ``N(prior_3, prior_covariance(config.prior_std, prior_cov_3x3))``. Jit-able (``config`` static);
-    float64 advised (the residuals are ~1e-4 rad).
+    ``N(prior_3, prior_covariance(config.prior_std, prior_cov_3x3))`` (``prior_std_no_rest`` instead of
+    ``prior_std`` when it is set and no block rests). Jit-able; float64 advised (the residuals are ~1e-4 rad).
     """
     gyro_Nx3, acc_Np1x3, dt_N = jnp.asarray(gyro_Nx3), jnp.asarray(acc_Np1x3), jnp.asarray(dt_N)
     prior_3 = jnp.asarray(prior_3, gyro_Nx3.dtype)
-    prior_chol = jnp.linalg.cholesky(prior_covariance(config.prior_std, prior_cov_3x3, gyro_Nx3.dtype))
     m = config.rest.block
     gyro_blocks, acc_blocks = blocks(gyro_Nx3, m), blocks(acc_Np1x3[:-1], m)
     rest = rest_blocks(config.rest, gyro_blocks, acc_blocks, prior_3)
     n_rest = rest.sum()
+    prior_std = jnp.where((n_rest == 0) & (config.prior_std_no_rest > 0), config.prior_std_no_rest, config.prior_std)
+    prior_chol = jnp.linalg.cholesky(prior_covariance(prior_std, prior_cov_3x3, gyro_Nx3.dtype))
     rest_mean = jnp.where(  # of the bias in motion
         n_rest > 0, (gyro_blocks.mean(axis=1) * rest[:, None]).sum(axis=0) / jnp.maximum(n_rest, 1) - jnp.asarray(config.rest.offset), prior_3
     )

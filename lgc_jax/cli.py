@@ -189,6 +189,11 @@ def correct_parser() -> argparse.ArgumentParser:
         help="--no-network: no network, the raw gyro followed by the bias estimator of the weights' dataset for the "
         "raw gyro (lgc_jax/configs/bias_<dataset>.yaml; --bias online by default, or offline or smoother)",
     )  # fmt: skip
+    p.add_argument(
+        "--estimator", type=Path, default=None, metavar="YAML",
+        help="the bias estimator to apply instead of the weights' (with --no-network: instead of the dataset's), a "
+        "YAML of tune_bias, e.g. reports/bias/tumvi-v6.yaml (the estimator before v8)",
+    )  # fmt: skip
     p.add_argument("--topic", default=None, help="a bag's sensor_msgs/Imu topic (default: its only one)")
     p.add_argument(
         "--as", dest="as_topic", default=None, metavar="TOPIC",
@@ -226,11 +231,16 @@ def _load_weights(spec: str):
     return cfg, weights, f"best weights of the run {spec}"
 
 
-def _estimator(spec: str, mode: str | None, dataset: str, network: bool = True):
+def _estimator(spec: str, mode: str | None, dataset: str, network: bool = True, given: Path | None = None):
     """The bias estimator that follows the weights ``spec`` (their bias.yaml), None for ``--bias none`` or
-    when they carry none (an error when one was asked for); without the network, ``dataset``'s raw-gyro one."""
+    when they carry none (an error when one was asked for); without the network, ``dataset``'s raw-gyro one;
+    ``given`` (``--estimator``) instead of either."""
     from lgc_jax import pretrained, tuning
 
+    if given is not None:
+        if mode == "none":
+            raise ValueError(f"--estimator {given} with --bias none: choose --bias online, offline or smoother")
+        return tuning.load_estimator(given)
     if not network:
         if mode == "none":
             raise ValueError("--no-network --bias none would leave the log as it is: choose --bias online, offline or smoother")
@@ -302,7 +312,7 @@ def correct_main(argv: list[str] | None = None) -> int:
         if warning:
             print(f"warning: {args.input}: {warning}", file=sys.stderr)
         print(f"correcting {n} samples" + (f", resampled to {trained_hz:g} Hz and back" if resampled and args.network else "")
-              + ("" if args.network else f", no network: the raw gyro and the {dataset} estimator"))
+              + ("" if args.network else f", no network: the raw gyro and the {args.estimator or dataset} estimator"))
         start = time.perf_counter()
 
         def rates_of(imu_Mx6):
@@ -314,7 +324,7 @@ def correct_main(argv: list[str] | None = None) -> int:
             rates = resample.corrected_at_rate(rates_of, log.t_s, log.imu_Nx6, trained_hz)
         else:
             rates = rates_of(log.imu_Nx6)
-        estimator = _estimator(args.weights, args.bias, dataset, args.network)
+        estimator = _estimator(args.weights, args.bias, dataset, args.network, args.estimator)
         if estimator is not None:
             rates = _remove_bias(estimator, args.bias or "online", log, rates)
             print(f"  bias estimator ({args.bias or 'online'}): mean bias removed {np.abs(log.imu_Nx6[:, :3] - rates).mean(axis=0)} rad/s")

@@ -18,13 +18,12 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import tempfile
 import typing
 from pathlib import Path
 
 import numpy as np
 
-from lgc_jax import bias, data, distributed, ensemble, evaluate, reproduce, runs, tuning
+from lgc_jax import bias, data, evaluate, reproduce, runs, tuning
 from lgc_jax import config as config_lib
 from lgc_jax.config import ExperimentConfig
 from lgc_jax.data import Sequence
@@ -60,23 +59,13 @@ def train_folds(cfg: ExperimentConfig, k: int, seeds: typing.Sequence[int], runs
     (output in ``<run dir>.log``); returns ``{(fold, seed): run dir}``. With ``full_data``, each seed's network
     trained on every training sequence joins the queue too (``full_data_dirs``)."""
     names = training_names(cfg)
-    dirs = {(f, s): run_dir(runs_root, cfg.data.dataset, recipe, f, k, s) for s in seeds for f in range(k)}  # seed by seed
+    dirs = {(f, s): run_dir(runs_root, cfg.data.dataset, recipe, f, k, s) for s in seeds for f in range(k)}
     full = full_data_dirs(runs_root, cfg.data.dataset, recipe, seeds) if full_data else {}
-    data_args = ["--data-dir", str(data_dir)] if data_dir else []
-    with tempfile.TemporaryDirectory(prefix="lgc_jax_folds") as tmp:
-        configs = {fold: Path(tmp) / f"fold{fold}.yaml" for fold in range(k)}
-        for fold, held in enumerate(fold_split(names, k)):
-            config_lib.dump(fold_config(cfg, held), configs[fold])
-        if full_data:
-            configs[None] = Path(tmp) / "full.yaml"
-            config_lib.dump(cfg, configs[None])
-        queue = []  # seed by seed: its folds, then its full-data network
-        for s in seeds:
-            queue += [(f, s, dirs[f, s]) for f in range(k)] + ([(None, s, full[s])] if full_data else [])
-        commands = {d.with_name(d.name + ".log"): distributed.train_command(
-            cfg.data.dataset, "--config", str(configs[f]), "--seed", str(s), "--out", str(d), "--resume", *data_args)
-            for f, s, d in queue if not reproduce.is_finished(d, cfg.train.epochs)}
-        distributed.run_side_by_side(commands, jobs, quiet)
+    configs = [fold_config(cfg, held) for held in fold_split(names, k)]
+    queue = []  # seed by seed: its folds, then its full-data network
+    for s in seeds:
+        queue += [(configs[f], s, dirs[f, s]) for f in range(k)] + ([(cfg, s, full[s])] if full_data else [])
+    reproduce.train_queue(queue, jobs, data_dir, quiet)
     return dirs
 
 
@@ -90,16 +79,38 @@ def trained_on(run: str | Path) -> tuple[str, ...]:
     return training_names(runs.read_config(run))
 
 
-def out_of_fold(run_dirs: typing.Sequence[str | Path]) -> tuning.RatesOf:
+def networks(run_dirs: typing.Iterable[str | Path]) -> dict[Path, evaluate.Method]:
+    """``{run dir: method}``: each run's network (its best weights), whose output on a window is computed once
+    and kept (windows told apart by name, length and first time stamp, since a slice keeps its sequence's name)."""
+    out = {}
+    for d in map(Path, run_dirs):
+        if d not in out:
+            cfg, weights = runs.load_best_weights(d)
+            out[d] = _computed_once(evaluate.network(cfg.model, weights))
+    return out
+
+
+def _computed_once(method: evaluate.Method) -> evaluate.Method:
+    outputs: dict[tuple, np.ndarray] = {}
+
+    def rates(seq: Sequence) -> np.ndarray:
+        key = (seq.name, seq.n, float(seq.t[0]))
+        if key not in outputs:
+            outputs[key] = method(seq)
+        return outputs[key]
+
+    return rates
+
+
+def out_of_fold(run_dirs: typing.Sequence[str | Path], nets: typing.Mapping[Path, evaluate.Method] | None = None) -> tuning.RatesOf:
     """``rates_of(window)``: the mean output of the runs among ``run_dirs`` that were not trained on the window's
-    sequence (one network per fold: the one that held it out). ValueError for a sequence every run saw."""
-    nets = []
-    for d in run_dirs:
-        cfg, weights = runs.load_best_weights(d)
-        nets.append((set(trained_on(d)), evaluate.network(cfg.model, weights)))
+    sequence (one network per fold: the one that held it out). ValueError for a sequence every run saw. ``nets``
+    (``networks``) shares the networks' outputs with other callers."""
+    nets = nets or networks(run_dirs)
+    seen_by = [(set(trained_on(d)), nets[Path(d)]) for d in run_dirs]
 
     def rates_of(window: Sequence) -> np.ndarray:
-        unseen = [net for seen, net in nets if window.name not in seen]
+        unseen = [net for seen, net in seen_by if window.name not in seen]
         if not unseen:
             raise ValueError(f"{window.name}: every run of {[str(d) for d in run_dirs]} was trained on it; no out-of-fold output")
         return np.mean([net(window) for net in unseen], axis=0)
@@ -107,10 +118,11 @@ def out_of_fold(run_dirs: typing.Sequence[str | Path]) -> tuning.RatesOf:
     return rates_of
 
 
-def mean_output(run_dirs: typing.Sequence[str | Path]) -> evaluate.Method:
-    """The mean output of all ``run_dirs`` (a model of ``CrossFitted``: its fold networks, or full-data ones)."""
-    ens = ensemble.load(run_dirs)
-    return evaluate.ensemble([evaluate.network(ens.config, w) for w in ens.members])
+def mean_output(run_dirs: typing.Sequence[str | Path], nets: typing.Mapping[Path, evaluate.Method] | None = None) -> evaluate.Method:
+    """The mean output of all ``run_dirs`` (a model of ``CrossFitted``: its fold networks, or full-data ones);
+    ``nets`` as for ``out_of_fold``."""
+    nets = nets or networks(run_dirs)
+    return evaluate.ensemble([nets[Path(d)] for d in run_dirs])
 
 
 @dataclasses.dataclass(frozen=True)
@@ -167,8 +179,9 @@ def score(models: typing.Mapping[str, CrossFitted], dataset: str, out_dir, data_
     inputs: dict[str, tuple] = {"raw": (evaluate.raw_gyro, base)}
     estimator_of: dict[str, bias.BiasEstimator] = {}
     validation: dict[str, dict[str, float]] = {}
+    nets = networks(d for model in models.values() for d in model.runs + model.folds)  # each output computed once
     for label, model in models.items():
-        ens, unseen = mean_output(model.runs), out_of_fold(model.folds)
+        ens, unseen = mean_output(model.runs, nets), out_of_fold(model.folds, nets)
         held_out_inputs = [unseen(w) for w in windows]
         held_out = tuning.lookup(windows, held_out_inputs)
         fits = tuning.training_fits(held_out, windows)  # once per model, for every estimator

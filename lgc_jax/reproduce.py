@@ -42,24 +42,34 @@ def train_seeds(
 ) -> list[Path]:
     """Trains (or reuses, or resumes) one run per seed, ``jobs`` at a time; returns their directories."""
     dirs = {seed: run_dir_of(runs_root, cfg.data.dataset, seed, recipe) for seed in seeds}
-    todo = [seed for seed, run_dir in dirs.items() if not is_finished(run_dir, cfg.train.epochs)]
     if jobs > 1:
-        with tempfile.TemporaryDirectory(prefix="lgc_jax_seeds") as tmp:
-            config = Path(tmp) / runs.CONFIG
-            config_lib.dump(cfg, config)
-            data_args = ["--data-dir", str(data_dir)] if data_dir else []
-            commands = {
-                dirs[seed].with_name(dirs[seed].name + ".log"): distributed.train_command(
-                    cfg.data.dataset, "--config", str(config), "--seed", str(seed), "--out", str(dirs[seed]), "--resume", *data_args
-                )
-                for seed in todo
-            }  # fmt: skip
-            distributed.run_side_by_side(commands, jobs, quiet)
+        train_queue([(cfg, seed, run_dir) for seed, run_dir in dirs.items()], jobs, data_dir, quiet)
     else:
-        for seed in todo:
-            seed_cfg = dataclasses.replace(cfg, train=dataclasses.replace(cfg.train, seed=seed))
-            train.train(seed_cfg, dirs[seed], data_dir, resume=dirs[seed].exists(), quiet=quiet)
+        for seed, run_dir in dirs.items():
+            if not is_finished(run_dir, cfg.train.epochs):
+                seed_cfg = dataclasses.replace(cfg, train=dataclasses.replace(cfg.train, seed=seed))
+                train.train(seed_cfg, run_dir, data_dir, resume=run_dir.exists(), quiet=quiet)
     return list(dirs.values())
+
+
+def train_queue(queue: typing.Sequence[tuple[ExperimentConfig, int, Path]], jobs: int, data_dir=None,
+                quiet: bool = False) -> None:
+    """Trains each ``(config, seed, run dir)`` of ``queue`` that is not finished, in order, ``jobs`` at a time,
+    each in a process of its own (``lgc-jax train --resume``, output in ``<run dir>.log``)."""
+    data_args = ["--data-dir", str(data_dir)] if data_dir else []
+    with tempfile.TemporaryDirectory(prefix="lgc_jax_queue") as tmp:
+        paths: dict[ExperimentConfig, Path] = {}
+        for cfg, _, _ in queue:
+            if cfg not in paths:
+                paths[cfg] = Path(tmp) / f"config{len(paths)}.yaml"
+                config_lib.dump(cfg, paths[cfg])
+        commands = {
+            run_dir.with_name(run_dir.name + ".log"): distributed.train_command(
+                cfg.data.dataset, "--config", str(paths[cfg]), "--seed", str(seed), "--out", str(run_dir), "--resume", *data_args
+            )
+            for cfg, seed, run_dir in queue if not is_finished(run_dir, cfg.train.epochs)
+        }  # fmt: skip
+        distributed.run_side_by_side(commands, jobs, quiet)
 
 
 def seed_statistics(aoe_by_seed: typing.Sequence[dict[str, float]]) -> dict[str, dict]:
@@ -275,18 +285,18 @@ def ablation_markdown(
     paper = evaluate.PAPER_AOE_DEG[dataset]
     order = ("online", "offline", "bound")
     lines = [f"# Ablation on {dataset}: AOE (deg) on the test sequences", "",
-             "Learned rows: mean +- sample std over seeds, each seed's weights chosen on validation (the tails of the "
-             "training sequences) by the figure in the last column. Test sequences chose nothing.", "",
+             ("Learned rows: mean +- sample std over seeds, each seed's weights chosen on validation (the tails of the "
+             "training sequences) by the figure in the last column. Test sequences chose nothing."), "",
              "| mode | method | " + " | ".join(seqs) + " | how chosen |", "|" + " --- |" * (len(seqs) + 3)]
     for mode_, name, cells, note in sorted(entries, key=lambda e: order.index(e[0])):
         lines.append(f"| {mode_} | `{name}` | " + " | ".join(cells[q] for q in seqs) + f" | {note} |")
     for column in ("LGC-Net", "DIG", "Open-VINS"):
         lines.append(f"| paper | {column} | " + " | ".join(_cell(paper[column].get(q)) for q in seqs) + " | published |")
-    lines += ["", "Modes: online = causal, at most the faithful model's 11 samples of delay; offline = the whole log; "
-              "bound = uses the test ground truth (not a method).", ""]
+    lines += ["", ("Modes: online = causal, at most the faithful model's 11 samples of delay; offline = the whole log; "
+              "bound = uses the test ground truth (not a method)."), ""]
     if choices:
-        lines += ["The `train.select_on` switch, measured on the logged validation figures: the epoch each figure "
-                  "would have kept, per seed (where two figures keep the same epochs, they keep the same weights: the same row).", ""]
+        lines += [("The `train.select_on` switch, measured on the logged validation figures: the epoch each figure "
+                  "would have kept, per seed (where two figures keep the same epochs, they keep the same weights: the same row)."), ""]
         lines += [f"- `{recipe}`: " + "; ".join(f"{key} {by[key]}" for key in by) for recipe, by in choices]
         lines.append("")
     return "\n".join(lines)

@@ -51,6 +51,7 @@ OFFLINE_SPACE = {
     "gravity_std": (0.003, 0.01, 0.03, 0.1),
     "rest_std": (0.001, 0.002, 0.005, 0.01),
     "prior_std": (0.001, 0.002, 0.005, 0.01, 0.03),
+    "prior_std_no_rest": (0.0, 0.001, 0.002, 0.005, 0.01),  # 0: prior_std; only logs with no rest feel it
     "prior_weight": (0.0, 0.5, 1.0),
     "rest.gyro_std": (0.01, 0.02, 0.04),
     "rest.bias_range": (0.003, 0.005, 0.01, 0.02),
@@ -59,6 +60,18 @@ OFFLINE_SPACE = {
 }
 SPACES = {"online": ONLINE_SPACE, "offline": OFFLINE_SPACE, "smoother": ONLINE_SPACE}
 DEFAULTS = bias.BiasEstimator()  # where a search starts unless told (frozen: safe to share)
+
+
+def spaces(settings: typing.Sequence[str] | None = None) -> dict[str, dict]:
+    """``SPACES`` with each form's search restricted to ``settings`` (all when None): fewer free settings
+    fit a few training sequences less closely (the nested score judges whether that helps)."""
+    if settings is None:
+        return SPACES
+    unknown = sorted(set(settings) - {name for space in SPACES.values() for name in space})
+    if unknown:
+        known = sorted({name for space in SPACES.values() for name in space})
+        raise ValueError(f"settings: unknown {', '.join(unknown)}; known: {', '.join(known)}")
+    return {form: {k: v for k, v in space.items() if k in settings} for form, space in SPACES.items()}
 
 
 def training_fits(rates_of: RatesOf, windows: typing.Sequence[Sequence]) -> np.ndarray:
@@ -207,10 +220,11 @@ def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Seque
 
 def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
          sweeps: int = 2, log=print, start: bias.BiasEstimator = DEFAULTS, tails_from: int | None = None,
-         forms: typing.Sequence[str] = tuple(SPACES), rest_offset: bool = False):
+         forms: typing.Sequence[str] = tuple(SPACES), rest_offset: bool = False,
+         settings: typing.Sequence[str] | None = None):
     """``(BiasEstimator, {form: trace})``: each of ``forms`` (default all: ``SPACES``) searched on ``windows``
-    from ``start``'s settings, every window scored with its held-out prior (``held_out_priors``); the other
-    forms keep ``start``'s. The estimator's prior is ``prior_from`` all the fits. With ``tails_from``, each
+    from ``start``'s settings (only ``settings``, when given: ``spaces``), every window scored with its held-out
+    prior (``held_out_priors``); the other forms keep ``start``'s. The estimator's prior is ``prior_from`` all the fits. With ``tails_from``, each
     window's tail from that sample (a segment that starts in motion, as the validation tails do) is scored
     too, with its window's prior. With ``rest_offset``, every config tried has its rest offset measured on
     the other windows (``held_out_rest_offsets``), and each searched form of the result on all of them."""
@@ -225,10 +239,11 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
         per_window = held_out_rest_offsets(whole, windows, fits_Wx3)
         offsets_of = (lambda cfg: per_window(cfg) * (len(scored) // len(windows)))  # a tail: its window's
     objectives = held_out_objectives(scored, inputs, priors, start, offsets_of)
+    searched = spaces(settings)
     chosen, traces = {}, {}
     for form in forms:
         log(f"{form}:")
-        chosen[form], traces[form] = coordinate_search(objectives[form], getattr(start, form), SPACES[form], sweeps, log)
+        chosen[form], traces[form] = coordinate_search(objectives[form], getattr(start, form), searched[form], sweeps, log)
     if rest_offset:
         chosen = {form: measured_rest_offset(cfg, whole, windows, fits_Wx3) for form, cfg in chosen.items()}
     return dataclasses.replace(start, **prior_from(fits_Wx3, covariance), **chosen), traces
@@ -236,7 +251,7 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
 
 def nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
                   forms: typing.Sequence[str] = tuple(SPACES), sweeps: int = 2, start: bias.BiasEstimator = DEFAULTS,
-                  log=print, rest_offset: bool = False) -> dict:
+                  log=print, rest_offset: bool = False, settings: typing.Sequence[str] | None = None) -> dict:
     """Leave-one-sequence-out around the whole search: ``{form: {window: AOE}}``, window ``i`` scored with the
     settings that ``tune`` chose on the *other* windows (from ``start``) and the prior of the other windows.
 
@@ -255,7 +270,7 @@ def nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx
         others = [w for j, w in enumerate(windows) if j != i]
         log(f"without {window.name}:")
         chosen, _ = tune(input_of, others, np.delete(fits_Wx3, i, axis=0), covariance, sweeps, log=lambda _: None,
-                         start=start, forms=forms, rest_offset=rest_offset)
+                         start=start, forms=forms, rest_offset=rest_offset, settings=settings)
         objectives = held_out_objectives([window], [inputs[window.name]], [priors[i]], chosen)
         for form in forms:
             scores[form][window.name] = objectives[form](getattr(chosen, form))
@@ -298,14 +313,22 @@ def _trace_markdown(title: str, traces: dict, estimator: bias.BiasEstimator) -> 
     return "\n".join(lines)
 
 
+def _search_flags(start, sweeps: int, forms, rest_offset: bool, settings) -> str:
+    """The ``tune_bias`` flags that repeat a search (those left at their default omitted)."""
+    return ((f" --start {start}" if start else "") + (f" --sweeps {sweeps}" if sweeps != 2 else "")
+            + ("" if tuple(forms) == tuple(SPACES) else f" --forms {' '.join(forms)}")
+            + (" --rest-offset" if rest_offset else "") + (f" --settings {' '.join(settings)}" if settings else ""))
+
+
 def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = None, run: Path | None = None,
                    data_dir=None, sweeps: int = 2, covariance: bool = True, start: Path | None = None,
                    with_tails: bool = False, forms: typing.Sequence[str] = tuple(SPACES),
-                   rest_offset: bool = False, cross_fitted: typing.Sequence[Path] = ()) -> bias.BiasEstimator:
+                   rest_offset: bool = False, cross_fitted: typing.Sequence[Path] = (),
+                   settings: typing.Sequence[str] | None = None) -> bias.BiasEstimator:
     """Prior and settings for the raw gyro (or a model's output, or with ``cross_fitted`` fold runs their
     out-of-fold outputs: ``crossfit.out_of_fold``) of ``dataset``, chosen on its training split (with
-    ``with_tails`` their validation tails scored too: ``tune``), the search of ``forms`` started from the
-    settings in ``start`` (YAML; default: the dataclasses' defaults)."""
+    ``with_tails`` their validation tails scored too: ``tune``), the search of ``forms`` (over ``settings``
+    only, when given) started from the settings in ``start`` (YAML; default: the dataclasses' defaults)."""
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     if cross_fitted:
         from lgc_jax import crossfit  # imports this module
@@ -321,11 +344,10 @@ def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = 
     initial = load_estimator(start) if start else DEFAULTS
     tails_from = config_lib.ExperimentConfig().data.val_start if with_tails else None
     estimator, traces = tune(rates_of, windows, fits, covariance, sweeps, start=initial, tails_from=tails_from, forms=forms,
-                             rest_offset=rest_offset)
+                             rest_offset=rest_offset, settings=settings)
     names = ", ".join(w.name for w in windows)
-    how = (f"--dataset {dataset}" + ("" if covariance else " --no-prior-cov") + (f" --start {start}" if start else "")
-           + (" --with-tails" if with_tails else "") + ("" if tuple(forms) == tuple(SPACES) else f" --forms {' '.join(forms)}")
-           + (" --rest-offset" if rest_offset else "") + (f" --cross-fitted {' '.join(map(str, cross_fitted))}" if cross_fitted else ""))
+    how = (f"--dataset {dataset}" + ("" if covariance else " --no-prior-cov") + _search_flags(start, sweeps, forms, rest_offset, settings)
+           + (" --with-tails" if with_tails else "") + (f" --cross-fitted {' '.join(map(str, cross_fitted))}" if cross_fitted else ""))
     header = (f"Bias estimator for {what} on {dataset}, chosen on the training sequences only ({names}),\n"
               f"each scored with the prior of the others, by `python -m experiments.tune_bias {how}`; the search: {report}.")
     write_estimator(estimator, out, header)
@@ -335,14 +357,15 @@ def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = 
 
 
 def nested_and_write(dataset: str, report: Path, forms: typing.Sequence[str] = tuple(SPACES), sweeps: int = 2,
-                     start: Path | None = None, data_dir=None, log=print, rest_offset: bool = False) -> dict:
+                     start: Path | None = None, data_dir=None, log=print, rest_offset: bool = False,
+                     settings: typing.Sequence[str] | None = None) -> dict:
     """``nested_scores`` of the raw gyro on the training split of ``dataset``, beside the score that ``tune``
     gives the shipped estimator (``lgc_jax/configs/bias_<dataset>.yaml``: prior held out, settings not), written
     to ``report`` (markdown) and ``report`` with ``.json``. Returns the scores."""
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     fits = training_fits(evaluate.raw_gyro, windows)
     initial = load_estimator(start) if start else DEFAULTS
-    nested = nested_scores(evaluate.raw_gyro, windows, fits, True, forms, sweeps, initial, log, rest_offset)
+    nested = nested_scores(evaluate.raw_gyro, windows, fits, True, forms, sweeps, initial, log, rest_offset, settings)
     shipped = load_estimator(dataset)
     inputs = [evaluate.raw_gyro(w) for w in windows]
     objectives = held_out_objectives(windows, inputs, held_out_priors(fits, True), shipped,
@@ -351,10 +374,11 @@ def nested_and_write(dataset: str, report: Path, forms: typing.Sequence[str] = t
     names = [w.name for w in windows]
     lines = [f"# Leave-one-sequence-out around the estimator search: the raw gyro, {dataset}", "",
              "Mean AOE (deg) of each training sequence with the settings a search on the *other* training sequences "
-             f"chose (`tuning.nested_scores`, {sweeps} sweep(s) from {start or 'the defaults'}), and its prior from "
+             f"chose (`tuning.nested_scores`, {sweeps} sweep(s) from {start or 'the defaults'}"
+             + (f", over {', '.join(settings)} only" if settings else "") + "), and its prior from "
              "them; beside it the figure the search reports for the shipped settings, which every sequence helped "
              "choose. Made by `python -m experiments.tune_bias --dataset " + dataset + " --nested"
-             + (" --rest-offset" if rest_offset else "") + "`.", "",
+             + _search_flags(start, sweeps, forms, rest_offset, settings) + "`.", "",
              "| form | " + " | ".join(names) + " | mean | shipped, in-sample |", "|" + " --- |" * (len(names) + 3)]
     for form in forms:
         cells = [f"{nested[form][n]:.2f}" for n in names]
@@ -362,5 +386,6 @@ def nested_and_write(dataset: str, report: Path, forms: typing.Sequence[str] = t
     report.parent.mkdir(parents=True, exist_ok=True)
     report.write_text("\n".join(lines) + "\n")
     report.with_suffix(".json").write_text(json.dumps({"nested": nested, "in_sample": in_sample, "sweeps": sweeps,
-                                                       "start": str(start) if start else None}, indent=1))
+                                                       "start": str(start) if start else None,
+                                                       "settings": list(settings) if settings else None}, indent=1))
     return nested

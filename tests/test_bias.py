@@ -84,6 +84,21 @@ def test_rest_gives_all_three_components_at_once(x64):
     np.testing.assert_allclose(np.asarray(estimate), BIAS, atol=1e-4)
 
 
+def test_prior_std_no_rest_applies_only_to_a_log_that_never_rests(x64):
+    """``OfflineConfig.prior_std_no_rest``: a log with no rest is fitted as with that prior spread, a log with
+    rest as with ``prior_std``; on the log with no rest the two spreads give two different fits."""
+    prior = BIAS + np.array([1e-3, -1e-3, 2e-3])
+    either = bias.OfflineConfig(prior_std=0.03, prior_std_no_rest=0.001)
+    for rest_seconds, same_as in ((0.0, 0.001), (10.0, 0.03)):
+        gyro, acc, dt, _ = synthetic(60.0, tilting=False, rest_seconds=rest_seconds)
+        fitted = {std: bias.BiasEstimator(prior=tuple(prior), offline=cfg).offline_rates(gyro, acc, dt)
+                  for std, cfg in (("either", either), (0.001, bias.OfflineConfig(prior_std=0.001)),
+                                   (0.03, bias.OfflineConfig(prior_std=0.03)))}
+        np.testing.assert_allclose(fitted["either"], fitted[same_as], rtol=0, atol=1e-12)
+        if not rest_seconds:
+            assert np.abs(fitted[0.001] - fitted[0.03]).max() > 1e-5
+
+
 REST_OFFSET = np.array([0.3e-3, -0.6e-3, 1.2e-3])  # rad/s: the gyro at rest reads BIAS + this (EuRoC's size)
 
 
@@ -272,6 +287,43 @@ def test_nested_scores_leave_each_window_out_of_its_search(x64, data_dir, monkey
         own = tuning.held_out_objectives([window], [evaluate.raw_gyro(window)], [priors[i]], bias.BiasEstimator())["offline"]
         assert nested[window.name] == pytest.approx(own(bias.OfflineConfig(prior_weight=weight)), abs=1e-9)
         assert nested[window.name] < own(bias.OfflineConfig(prior_weight=0.0))
+
+
+def test_a_search_over_fewer_settings_tries_only_those(x64, data_dir, monkeypatch):
+    """``settings`` restricts every form's space (``tuning.spaces``): the trace of ``tune`` names no other
+    setting, and a name no form knows is refused with the known ones listed."""
+    from lgc_jax import data, evaluate, tuning
+
+    assert set(tuning.spaces(["prior_std", "window"])["offline"]) == {"prior_std", "window"}
+    assert set(tuning.spaces(["prior_std", "window"])["online"]) == {"prior_std"}
+    assert tuning.spaces() is tuning.SPACES
+    with pytest.raises(ValueError, match="unknown bogus; known: bias_walk"):
+        tuning.spaces(["prior_std", "bogus"])
+    seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0]
+    windows = [evaluate.evaluation_window(dataclasses.replace(seq.slice(a, a + 3000), name=f"w{k}"))
+               for k, a in enumerate((0, 6000))]
+    monkeypatch.setattr(tuning, "SPACES", {"offline": {"prior_weight": (0.0, 1.0), "window": (500, 1000)}})
+    fits = tuning.training_fits(evaluate.raw_gyro, windows)
+    chosen, traces = tuning.tune(evaluate.raw_gyro, windows, fits, True, sweeps=1, log=lambda _: None,
+                                 forms=("offline",), settings=["prior_weight"])
+    assert [name for name, _, _ in traces["offline"]] == ["start", "prior_weight"]  # 0.0; 1.0 is the default
+    assert chosen.offline.window == bias.OfflineConfig().window
+
+
+def test_estimator_commands_refuse_bad_arguments(capsys, tmp_path):
+    """``tune_bias --settings`` names an unknown setting before any data is read; ``score_estimator`` wants
+    NAME=YAML and names a missing file."""
+    from experiments import score_estimator, tune_bias
+
+    with pytest.raises(SystemExit) as exit_:
+        tune_bias.main(["--dataset", "euroc", "--nested", "--settings", "prior_std", "bogus"])
+    assert exit_.value.code == 2 and "unknown bogus" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exit_:
+        score_estimator.main(["--dataset", "euroc", "--estimator", "v8", "--out", str(tmp_path)])
+    assert exit_.value.code == 2 and "NAME=YAML, got 'v8'" in capsys.readouterr().err
+    missing = tmp_path / "none.yaml"
+    assert score_estimator.main(["--dataset", "euroc", "--estimator", f"v8={missing}", "--out", str(tmp_path)]) == 2
+    assert str(missing) in capsys.readouterr().err
 
 
 def test_refit_prior_keeps_or_drops_a_rest_offset_on_its_held_out_score(x64, data_dir, monkeypatch):

@@ -4,6 +4,7 @@ with exit code 2 for every bad input, the subcommands that reach the experiments
 Most cases call ``cli.main(argv)`` in this process (the console script's JAX start costs seconds); one test runs
 the installed script for real."""
 
+import dataclasses
 import os
 import shutil
 import subprocess
@@ -281,7 +282,7 @@ def test_console_script(seq, run_dir, tmp_path):
         pytest.skip("the console script is not installed (pip install -e .)")
     log = write_plain(tmp_path / "log.csv", seq, "temp,t,ax,ay,az,gx,gy,gz", seconds(seq))
     argv = [script, "correct", log, "--weights", run_dir, "--out", tmp_path / "rates.csv", "--integrate", tmp_path / "t.txt"]
-    proc = subprocess.run(list(map(str, argv)), cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(list(map(str, argv)), cwd=tmp_path, capture_output=True, text=True, timeout=120, check=False)
     assert proc.returncode == 0, proc.stderr
     assert [line.split()[0] for line in proc.stdout.splitlines() if not line.startswith(" ")] == [
         "reading", "loading", "correcting", "wrote", "wrote"]  # fmt: skip
@@ -307,7 +308,7 @@ def test_shipped_weights_apply_their_bias_estimator(capsys, seq, asl_dir, tmp_pa
     imu_csv = asl_dir / "mav0" / "imu0" / "data.csv"
     outputs = {}
     for mode in ("none", "online", "offline"):
-        rc, out, err = correct(capsys, imu_csv, "--weights", "euroc", "--bias", mode, "--out", tmp_path / f"{mode}.csv")
+        rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--bias", mode, "--out", tmp_path / f"{mode}.csv")
         assert rc == 0, err
         outputs[mode] = read_output(tmp_path / f"{mode}.csv")[2]
     rc, _, _ = correct(capsys, imu_csv, "--weights", "euroc", "--out", tmp_path / "default.csv")
@@ -342,3 +343,17 @@ def test_no_network_is_the_raw_gyro_and_the_datasets_estimator(capsys, seq, asl_
     assert np.abs(expected["offline"] - expected["smoother"]).max() > 1e-6  # two different estimates
     rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--no-network", "--bias", "none", "--out", tmp_path / "n.csv")
     assert rc == 2 and "--no-network --bias none" in err and not (tmp_path / "n.csv").exists()
+    # --estimator: another estimator's YAML instead (here the dataset's with another prior)
+    other = dataclasses.replace(estimator, prior=(0.0, 0.02, 0.08))
+    tuning.write_estimator(other, tmp_path / "other.yaml", "a test estimator")
+    rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--no-network", "--bias", "offline", "--estimator",
+                         tmp_path / "other.yaml", "--out", tmp_path / "e.csv")
+    assert rc == 0, err
+    wanted = other.offline_rates(gyro, np.concatenate([acc, acc[-1:]]), dt)
+    np.testing.assert_allclose(read_output(tmp_path / "e.csv")[2], wanted, rtol=0, atol=1e-8)
+    assert np.abs(wanted - expected["offline"]).max() > 1e-6
+    rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--bias", "none", "--estimator", tmp_path / "other.yaml",
+                         "--out", tmp_path / "x.csv")
+    assert rc == 2 and "with --bias none" in err
+    rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--estimator", tmp_path / "none.yaml", "--out", tmp_path / "x.csv")
+    assert rc == 2 and "none.yaml" in err

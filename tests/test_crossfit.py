@@ -57,6 +57,23 @@ def test_out_of_fold_output_is_the_network_that_held_the_sequence_out(fold_runs)
         assert np.abs(own - evaluate.network(other_cfg.model, other_weights)(window)).max() > 1e-4  # tells them apart
 
 
+def test_networks_compute_each_output_once_and_share_it(fold_runs):
+    """``networks``: a window's output is kept (the same array again), a slice of it (same name) is computed
+    anew, and ``mean_output`` / ``out_of_fold`` built on the shared networks give the plain ones' outputs."""
+    dirs, windows = fold_runs
+    nets = crossfit.networks(dirs + dirs)
+    assert list(nets) == dirs
+    first = nets[dirs[0]](windows[0])
+    assert nets[dirs[0]](windows[0]) is first
+    head = evaluate.evaluation_window(windows[0].slice(0, SAMPLES // 2))
+    part = nets[dirs[0]](head)
+    assert len(part) < len(first)
+    np.testing.assert_allclose(part[:-16], first[: len(part) - 16], atol=1e-4)  # the same network, 11 samples' look-ahead
+    for window in windows:
+        np.testing.assert_array_equal(crossfit.mean_output(dirs, nets)(window), crossfit.mean_output(dirs)(window))
+        np.testing.assert_array_equal(crossfit.out_of_fold(dirs, nets)(window), crossfit.out_of_fold(dirs)(window))
+
+
 def test_out_of_fold_refuses_a_sequence_every_run_saw(fold_runs):
     dirs, windows = fold_runs
     with pytest.raises(ValueError, match="MH_01_easy: every run"):

@@ -1,10 +1,15 @@
-# Bias estimator v7 for the raw gyro on euroc, chosen on the training sequences only (MH_01_easy, MH_03_medium,
+# Bias estimator v8.1 for the raw gyro on euroc, chosen on the training sequences only (MH_01_easy, MH_03_medium,
 # MH_05_difficult, V1_02_medium, V2_01_easy, V2_03_difficult), each scored with the prior and rest offset of the others.
-# The prior, offline and smoother: v6 (reports/bias/euroc-v6.yaml). The online filter: searched (1 sweep) from v6's with
-# its rest offset measured (`python -m experiments.tune_bias --dataset euroc --forms online --rest-offset --sweeps 1
-# --start reports/bias/euroc-v6.yaml`; reports/bias/euroc.md): held out 1.682 against v6's 1.832. The same for the
-# smoother gave 1.018 against v6's 1.012 (reports/bias/euroc-v7-smoother-not-adopted.md), and the offline fit with v6's
-# settings and an offset 1.844 against 1.372: neither adopted, their offsets stay zero.
+# v8 searches fewer settings, each form's search space chosen by the nested score (every training sequence scored with
+# what a search on the other five chose; reports/bias/fewer-settings.md): the online filter and the offline fit over
+# prior_std, bias_walk, gravity_std (nested 2.104 and 1.751 against 2.613 and 2.051 for the full space), the smoother
+# over those and velocity_std, velocity_time (2.001 against 2.021), each searched 2 sweeps from the defaults with its
+# rest offset measured (`python -m experiments.tune_bias --dataset euroc --forms offline|online|smoother --settings ...
+# --rest-offset --start reports/bias/euroc-v8-start-<form>.yaml`; traces reports/bias/euroc-v8-<form>.md; the result
+# reports/bias/euroc-v8.yaml). v8.1 adds the offline fit's prior_std_no_rest (0.001: the prior's spread for a log in
+# which no block rests), chosen on the training sequences and their validation tails, which start in motion (held out
+# 5.934 -> 1.504; `tune_bias --dataset euroc --forms offline --settings prior_std_no_rest --with-tails --rest-offset
+# --sweeps 1 --start reports/bias/euroc-v8.yaml`; reports/bias/euroc-v8.1.md). v7, before it: reports/bias/euroc-v7.yaml.
 prior:
 - -0.0022973707864116393
 - 0.022120807783499372
@@ -20,66 +25,67 @@ prior_cov:
   - 3.7983665971985087e-06
   - 4.747554984610308e-06
 online:
-  block: 25
-  gyro_noise: 0.0005
+  block: 100
+  gyro_noise: 0.002
   bias_walk: 0.0001
-  prior_std: 0.002
+  prior_std: 0.005
   prior_weight: 1.0
   tilt_std: 0.05
-  gravity_std: 0.02
+  gravity_std: 0.05
   gravity_gate: 1.0
   rest_std: 0.002
-  velocity_std: 1.0
-  velocity_time: 0.3
+  velocity_std: 0.0
+  velocity_time: 2.0
   acc_noise: 0.05
   rest:
     block: 100
-    gyro_std: 0.04
+    gyro_std: 0.02
     acc_std: 0.3
     acc_norm: 0.1
     bias_range: 0.005
     offset:
-    - 0.0003105906408314703
-    - -0.0007767748285369072
-    - 0.0012813042242146092
+    - 0.00019002440104291235
+    - -0.0006503953461953425
+    - 0.0013772442869549248
 offline:
   window: 2000
   gravity_std: 0.01
-  rest_std: 0.005
-  prior_std: 0.01
+  rest_std: 0.002
+  prior_std: 0.03
+  prior_std_no_rest: 0.001
   prior_weight: 1.0
   iterations: 15
   tilt_samples: 200
   rest:
     block: 100
     gyro_std: 0.02
-    acc_std: 0.6
+    acc_std: 0.3
     acc_norm: 0.1
-    bias_range: 0.01
+    bias_range: 0.005
     offset:
-    - 0.0
-    - 0.0
-    - 0.0
+    - 0.00019002440104291235
+    - -0.0006503953461953425
+    - 0.0013772442869549248
 smoother:
   block: 100
-  gyro_noise: 0.0002
-  bias_walk: 2.0e-05
-  prior_std: 0.002
+  gyro_noise: 0.002
+  bias_walk: 0.0003
+  prior_std: 0.005
   prior_weight: 1.0
   tilt_std: 0.05
   gravity_std: 0.05
   gravity_gate: 1.0
   rest_std: 0.002
-  velocity_std: 1.0
-  velocity_time: 1.0
+  velocity_std: 2.0
+  velocity_time: 3.0
   acc_noise: 0.05
   rest:
     block: 100
-    gyro_std: 0.04
+    gyro_std: 0.02
     acc_std: 0.3
     acc_norm: 0.1
-    bias_range: 0.01
+    bias_range: 0.005
     offset:
-    - 0.0
-    - 0.0
-    - 0.0
+    - 0.00019002440104291235
+    - -0.0006503953461953425
+    - 0.0013772442869549248

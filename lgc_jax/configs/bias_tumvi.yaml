@@ -1,8 +1,10 @@
-# Bias estimator v6 for the raw gyro on tumvi, chosen on the training sequences only (room1, room3, room5),
-# each scored with the prior of the others. The prior, online and offline: v5 (reports/bias/tumvi-v5.yaml).
-# The smoother: started from v5's online settings with bias_walk 2e-5, searched by
-# `python -m experiments.tune_bias --dataset tumvi --forms smoother --start <that>` (reports/bias/tumvi-v6a.md),
-# then again from its result with gyro_noise 2e-4 and velocity_time 0.1 added to the grid (reports/bias/tumvi.md).
+# Bias estimator v8 for the raw gyro on tumvi, chosen on the training sequences only (room1, room3, room5), each
+# scored with the prior of the others. v8 is v6 (reports/bias/tumvi-v6.yaml) with the offline fit searched over fewer
+# settings, the search space chosen by the nested score (every training sequence scored with what a search on the
+# other two chose; reports/bias/fewer-settings.md): prior_std, gravity_std (nested 1.866 against 2.452 for the full
+# space), 2 sweeps from the defaults (`python -m experiments.tune_bias --dataset tumvi --forms offline --settings
+# prior_std bias_walk gravity_std --start reports/bias/tumvi-v8-start-offline.yaml`; trace reports/bias/tumvi-v8.md).
+# The online filter and the smoother stay v6's: the full space had the lowest nested score for both.
 prior:
 - -0.0002027608041687912
 - 0.00011208443929988041
@@ -36,11 +38,15 @@ online:
     acc_std: 0.3
     acc_norm: 0.1
     bias_range: 0.005
+    offset:
+    - 0.0
+    - 0.0
+    - 0.0
 offline:
-  window: 1000
-  gravity_std: 0.03
+  window: 2000
+  gravity_std: 0.1
   rest_std: 0.002
-  prior_std: 0.002
+  prior_std: 0.01
   prior_weight: 1.0
   iterations: 15
   tilt_samples: 200
@@ -50,6 +56,10 @@ offline:
     acc_std: 0.3
     acc_norm: 0.1
     bias_range: 0.005
+    offset:
+    - 0.0
+    - 0.0
+    - 0.0
 smoother:
   block: 200
   gyro_noise: 0.002
@@ -69,3 +79,7 @@ smoother:
     acc_std: 0.3
     acc_norm: 0.1
     bias_range: 0.005
+    offset:
+    - 0.0
+    - 0.0
+    - 0.0
