@@ -1,11 +1,13 @@
 """The README's cross-fitting table, from the three crossfit.json that `python -m experiments.cross_fit --dataset
-euroc --seeds 9 --full-data --group 3 ...` writes (here, its folder, full-data/, full-data-ensemble/)."""
+euroc --seeds 9 --full-data --group 3 ...` writes (its --out folder, full-data/, full-data-ensemble/): this folder, or
+the one named (`python reports/euroc-beyond-crossfit/summary.py reports/euroc-beyond-crossfit-v8`)."""
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
 
-HERE = Path(__file__).parent
+HERE = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(__file__).parent
 KINDS = [("fold ensemble (3 networks, each on 4 of 6 sequences)", HERE), ("network trained on all six", HERE / "full-data"),
          ("ensemble of 3 networks trained on all six", HERE / "full-data-ensemble")]
 HOW = {"in_sample": "refit in-sample", "out_of_fold": "refit out-of-fold", "searched": "searched out-of-fold"}
