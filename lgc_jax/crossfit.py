@@ -185,7 +185,8 @@ def score(models: typing.Mapping[str, CrossFitted], dataset: str, out_dir, data_
         held_out_inputs = [unseen(w) for w in windows]
         held_out = tuning.lookup(windows, held_out_inputs)
         fits = tuning.training_fits(held_out, windows)  # once per model, for every estimator
-        chosen = {"in_sample": tuning.refit_prior(base, ens, windows), "out_of_fold": tuning.refit_prior(base, held_out, windows)}
+        chosen = {"in_sample": tuning.refit_prior(base, ens, windows),
+                  "out_of_fold": tuning.refit_prior(base, held_out, windows, fits)}
         if estimators and label in estimators:
             chosen["searched"] = estimators[label]
         for how, estimator in chosen.items():

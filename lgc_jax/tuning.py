@@ -67,10 +67,10 @@ def spaces(settings: typing.Sequence[str] | None = None) -> dict[str, dict]:
     fit a few training sequences less closely (the nested score judges whether that helps)."""
     if settings is None:
         return SPACES
-    unknown = sorted(set(settings) - {name for space in SPACES.values() for name in space})
+    known = {name for space in SPACES.values() for name in space}
+    unknown = sorted(set(settings) - known)
     if unknown:
-        known = sorted({name for space in SPACES.values() for name in space})
-        raise ValueError(f"settings: unknown {', '.join(unknown)}; known: {', '.join(known)}")
+        raise ValueError(f"settings: unknown {', '.join(unknown)}; known: {', '.join(sorted(known))}")
     return {form: {k: v for k, v in space.items() if k in settings} for form, space in SPACES.items()}
 
 
@@ -88,15 +88,16 @@ def prior_from(fits_Wx3: np.ndarray, covariance: bool) -> dict:
             "prior_cov": () if cov is None else tuple(tuple(float(x) for x in row) for row in cov)}
 
 
-def refit_prior(base: bias.BiasEstimator, rates_of: RatesOf, windows: typing.Sequence[Sequence]) -> bias.BiasEstimator:
+def refit_prior(base: bias.BiasEstimator, rates_of: RatesOf, windows: typing.Sequence[Sequence],
+                fits_Wx3: np.ndarray | None = None) -> bias.BiasEstimator:
     """``base``'s settings for the input ``rates_of`` (a network's output): its prior measured on ``windows``
     (with a covariance when ``base`` has one), and each form's ``prior_weight`` chosen again on their held-out
     score. The shrinkage tuned for the raw gyro's prior need not suit a network's. A form with a rest offset
     has it measured again on the input (``rest_offsets``, held out while chosen), or dropped, whichever scores
-    better: a network may already take the rest apart from the flight."""
-    by_name = {w.name: np.asarray(rates_of(w), np.float64) for w in windows}
-    inputs = [by_name[w.name] for w in windows]
-    fits = training_fits(lambda w: by_name[w.name], windows)
+    better: a network may already take the rest apart from the flight. ``fits_Wx3``: the input's
+    ``training_fits`` on ``windows``, when the caller has them."""
+    inputs = [np.asarray(rates_of(w), np.float64) for w in windows]
+    fits = training_fits(lookup(windows, inputs), windows) if fits_Wx3 is None else fits_Wx3
     covariance = bool(base.prior_cov)
     offsets_of = held_out_rest_offsets(inputs, windows, fits, where_set=True)
     objectives = held_out_objectives(windows, inputs, held_out_priors(fits, covariance), base, offsets_of)
@@ -224,10 +225,11 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
          settings: typing.Sequence[str] | None = None):
     """``(BiasEstimator, {form: trace})``: each of ``forms`` (default all: ``SPACES``) searched on ``windows``
     from ``start``'s settings (only ``settings``, when given: ``spaces``), every window scored with its held-out
-    prior (``held_out_priors``); the other forms keep ``start``'s. The estimator's prior is ``prior_from`` all the fits. With ``tails_from``, each
-    window's tail from that sample (a segment that starts in motion, as the validation tails do) is scored
-    too, with its window's prior. With ``rest_offset``, every config tried has its rest offset measured on
-    the other windows (``held_out_rest_offsets``), and each searched form of the result on all of them."""
+    prior (``held_out_priors``); the other forms keep ``start``'s. The estimator's prior is ``prior_from`` all the
+    fits. With ``tails_from``, each window's tail from that sample (a segment that starts in motion, as the
+    validation tails do) is scored too, with its window's prior. With ``rest_offset``, every config tried has its
+    rest offset measured on the other windows (``held_out_rest_offsets``), and each searched form of the result on
+    all of them."""
     scored, priors = list(windows), held_out_priors(fits_Wx3, covariance)
     if tails_from is not None:
         scored += [evaluate.evaluation_window(w.slice(tails_from, w.n)) for w in windows]
@@ -260,18 +262,14 @@ def nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx
     what a test sequence can expect of the search; it tells the forms apart without test data.
     """
     priors = held_out_priors(fits_Wx3, covariance)
-    inputs = {w.name: np.asarray(rates_of(w), np.float64) for w in windows}  # once, not once per fold
-
-    def input_of(w: Sequence) -> np.ndarray:
-        return inputs[w.name]
-
+    input_of = lookup(windows, [np.asarray(rates_of(w), np.float64) for w in windows])  # once, not once per fold
     scores: dict[str, dict[str, float]] = {form: {} for form in forms}
     for i, window in enumerate(windows):
         others = [w for j, w in enumerate(windows) if j != i]
         log(f"without {window.name}:")
         chosen, _ = tune(input_of, others, np.delete(fits_Wx3, i, axis=0), covariance, sweeps, log=lambda _: None,
                          start=start, forms=forms, rest_offset=rest_offset, settings=settings)
-        objectives = held_out_objectives([window], [inputs[window.name]], [priors[i]], chosen)
+        objectives = held_out_objectives([window], [input_of(window)], [priors[i]], chosen)
         for form in forms:
             scores[form][window.name] = objectives[form](getattr(chosen, form))
             log(f"  {form}: {scores[form][window.name]:.3f}")
