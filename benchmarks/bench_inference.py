@@ -5,8 +5,9 @@ Run: ``python -m benchmarks.bench_inference [--json PATH] [--allocator A] [--var
 Also times what ``lgc-jax correct --weights euroc`` runs by default, the network followed by its online
 bias filter (``lgc_jax.bias``, float64; the weights' bias.yaml), and the same with the dataset's filter
 (``lgc_jax/configs/bias_euroc.yaml``, with the velocity update), and prints their ratios to the network alone
-(issue #12: at most 3); and the offline smoother after the network (``--bias smoother``: the filter forwards,
-the Rauch-Tung-Striebel pass backwards, one 9 x 9 solve per block).
+(issue #12: at most 3); the offline smoother after the network (``--bias smoother``: the filter forwards,
+the Rauch-Tung-Striebel pass backwards, one 9 x 9 solve per block); and the dataset's steered filter
+(``--bias attitude``: the output's own attitude integrated too, one more quaternion prefix product per block).
 The filter's loop body (one block of 25 samples) first compiled to ~140 kernel calls: 35 small ``dot``s
 and two LU solves, each with a pivoting ``while`` of its own. Written as broadcast sums, quaternion prefix
 products and scalar Kalman updates it fuses into a few kernels, with the same output (3e-16 rad/s on the test
@@ -131,8 +132,9 @@ def main() -> None:
     # The shipped euroc's own estimator (its bias.yaml), the dataset's (lgc-jax correct --no-network's), and the
     # shipped smoother (offline: --bias smoother).
     shipped = pretrained.load_estimator("euroc")
-    for name, estimator, form in (("with_online_bias", shipped, "online"), ("with_dataset_filter", tuning.load_estimator("euroc"), "online"),
-                                  ("with_smoother", shipped, "smoother")):
+    dataset = tuning.load_estimator("euroc")
+    for name, estimator, form in (("with_online_bias", shipped, "online"), ("with_dataset_filter", dataset, "online"),
+                                  ("with_smoother", shipped, "smoother"), ("with_attitude_filter", dataset, "attitude")):
         common.time_compile(then(estimator, form))
         timed[name] = common.time_call(then(estimator, form), repeats=args.repeats)["median_s"]
     compiled = correct.lower(params, state, imu_1xTx6).compile()

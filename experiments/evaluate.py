@@ -80,7 +80,7 @@ def reported(write, out: Path) -> int:
 
 
 def _evaluate(args) -> None:
-    from lgc_jax import baselines, bias, evaluate, pretrained, runs, tuning
+    from lgc_jax import baselines, evaluate, pretrained, runs, tuning
 
     priors: dict = {}
     if args.run:
@@ -116,7 +116,7 @@ def _evaluate(args) -> None:
         estimator, with_bias = None, None
         if args.bias:
             estimator = dataclasses.replace(tuning.load_estimator(dataset), **priors["lgc_net"])
-            with_bias = {form: aoe[f"lgc_net+{form}"] for form in bias.FORMS}
+            with_bias = {form: aoe[f"lgc_net+{form}"] for form in estimator.forms}
         if args.run:
             folder = pretrained.export(args.run, args.export, aoe["lgc_net"], estimator=estimator,
                                        aoe_with_bias=with_bias, recipe=args.recipe, selection=args.selection)

@@ -1,7 +1,7 @@
 """Print each training sequence's rest offset: the mean gyro over the blocks a form takes for rest, less the
 sequence's best constant bias (``tuning.rest_offsets``), in mrad/s, and their mean (what ``--rest-offset`` applies).
 
-    python -m experiments.rest_offsets --dataset euroc|tumvi [--form online|offline|smoother] [--data-dir D]
+    python -m experiments.rest_offsets --dataset euroc|tumvi [--form online|offline|smoother|attitude] [--data-dir D]
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from pathlib import Path
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m experiments.rest_offsets", description=__doc__.splitlines()[0])
     p.add_argument("--dataset", choices=("euroc", "tumvi"), required=True)
-    p.add_argument("--form", choices=("online", "offline", "smoother"), default="online",
+    p.add_argument("--form", choices=("online", "offline", "smoother", "attitude"), default="online",
                    help="whose rest detection (and blocks) to use, from lgc_jax/configs/bias_<dataset>.yaml")
     p.add_argument("--data-dir", type=Path, default=None)
     args = p.parse_args(argv)
@@ -27,7 +27,7 @@ def main(argv: list[str] | None = None) -> int:
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(args.dataset, "train", args.data_dir)]
     inputs = [evaluate.raw_gyro(w) for w in windows]
     fits = tuning.training_fits(evaluate.raw_gyro, windows)
-    config = getattr(tuning.load_estimator(args.dataset), args.form)
+    config = tuning.form_config(tuning.load_estimator(args.dataset), args.form)
     offsets = tuning.rest_offsets(config, inputs, windows, fits)
     print("| sequence | x | y | z |  (mrad/s; empty: no rest)\n| --- | --- | --- | --- |")
     for w, row in zip(windows, offsets):

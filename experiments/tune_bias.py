@@ -2,7 +2,7 @@
 
     python -m experiments.tune_bias --dataset euroc|tumvi [--weights NAME | --run RUN] [--out YAML]
         [--report MD] [--data-dir D] [--sweeps 2] [--no-prior-cov] [--start YAML] [--with-tails]
-        [--forms online offline smoother] [--rest-offset] [--nested] [--cross-fitted RUN ...]
+        [--forms online offline smoother attitude] [--rest-offset] [--acc-bias] [--nested] [--cross-fitted RUN ...]
         [--settings NAME ...]
 
 Without --weights / --run the input is the raw gyro and the result is lgc_jax/configs/bias_<dataset>.yaml,
@@ -38,11 +38,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--start", type=Path, default=None, help="an estimator YAML whose settings the search starts from")
     p.add_argument("--with-tails", action="store_true",
                    help="score the training sequences' validation tails too (segments that start in motion)")
-    p.add_argument("--forms", nargs="+", choices=("online", "offline", "smoother"), default=None,
+    p.add_argument("--forms", nargs="+", choices=("online", "offline", "smoother", "attitude"), default=None,
                    help="the forms to search (default: all); the others keep the --start settings")
     p.add_argument("--rest-offset", action="store_true",
                    help="measure each config's rest offset (the gyro at rest less the bias in motion) on the training "
                         "sequences, held out, and apply it (tuning.rest_offsets)")
+    p.add_argument("--acc-bias", action="store_true",
+                   help="measure the accelerometer's bias on the other training sequences' ground truth, held out, and "
+                        "take it from the filters' accelerometer (tuning.accelerometer_biases)")
     p.add_argument("--settings", nargs="+", default=None, metavar="NAME",
                    help="search only these settings (names of tuning.SPACES, e.g. prior_std bias_walk); the others "
                         "keep the --start values")
@@ -62,14 +65,14 @@ def main(argv: list[str] | None = None) -> int:
     if args.nested:
         report = args.report or Path("reports") / "bias" / f"{args.dataset}-nested.md"
         tuning.nested_and_write(args.dataset, report, forms, args.sweeps, args.start, args.data_dir,
-                                rest_offset=args.rest_offset, settings=args.settings)
+                                rest_offset=args.rest_offset, settings=args.settings, acc_bias=args.acc_bias)
         print(report.read_text())
         return 0
     out = args.out or tuning.default_config_path(args.dataset)
     report = args.report or Path("reports") / "bias" / f"{args.dataset}.md"
     tuning.tune_and_write(args.dataset, out, report, args.weights, args.run, args.data_dir, args.sweeps,
                           args.prior_cov, args.start, args.with_tails, forms, args.rest_offset,
-                          args.cross_fitted, args.settings)
+                          args.cross_fitted, args.settings, args.acc_bias)
     print(f"wrote {out} and {report}")
     return 0
 

@@ -7,8 +7,8 @@ is gravity ``(0, 0, g)`` (the platform's accelerations average out: their mean i
 drift of that average away from the vertical measures the horizontal part of ``b``. The vertical part
 (heading drift) is seen by gravity only as far as the body tilts; rest (zero true rate) sees all three.
 
-Three forms, all pure JAX functions of the IMU, none uses ground truth nor the initial attitude (the
-initial tilt is estimated from the accelerometer; the heading does not matter for gravity):
+Pure JAX functions of the IMU; none uses ground truth, and only the steered filter uses the initial
+attitude (the others estimate the initial tilt from the accelerometer; the heading does not matter for gravity):
 
 * ``offline_bias``: the whole log at once; one constant bias (and the initial tilt) by Gauss-Newton
   through ``integrate.integrate`` on the gravity residuals of ``window``-sample means, the mean gyro over
@@ -18,6 +18,10 @@ initial tilt is estimated from the accelerometer; the heading does not matter fo
   (gravity), the bounded speed of the platform (its dead-reckoned velocity, ``OnlineConfig``) and, when the
   block is at rest, its mean gyro. ``step`` takes chunks of any size and gives the batch output; its memory is
   one block of samples.
+* ``OnlineFilter(config, steer="attitude" | "tilt")``: the same filter whose output also carries its attitude updates, so
+  that the rates, integrated from the filter's start attitude, give the filter's own attitude (tilt held by
+  gravity) rather than the gyro's less a bias. Still causal and streamable; it starts from a given attitude
+  (the evaluation's first ground-truth attitude, which every method gets) or the first sample's tilt.
 * ``OnlineFilter.smoothed_rates``: offline, the same filter followed by a Rauch-Tung-Striebel pass backwards,
   so that every block's bias is estimated from the whole log (the first seconds get what the filter learns
   later); unlike ``offline_bias`` the bias may drift.
@@ -37,6 +41,7 @@ form's ``RestConfig.offset`` takes that offset from the rest measurement; zero, 
 from __future__ import annotations
 
 import dataclasses
+import functools
 import typing
 
 import jax
@@ -247,6 +252,9 @@ class OnlineConfig:
     velocity_std: float = 0.0  # m/s: spread of the platform's horizontal velocity about zero (0: no such update)
     velocity_time: float = 2.0  # s: correlation time of the platform's velocity
     acc_noise: float = 0.05  # m/s^2/sqrt(Hz): white specific-force noise, grows the velocity error's variance
+    # m/s^2, body frame: the accelerometer's bias, taken from every sample before the filter sees it (measured on
+    # the training sequences against their ground truth: tuning.accelerometer_biases; a tilt of about |b| / g)
+    acc_bias: tuple[float, float, float] = (0.0, 0.0, 0.0)
     rest: RestConfig = RestConfig()
 
 
@@ -258,6 +266,8 @@ class FilterCore(typing.NamedTuple):
     vel: jax.Array  # [3] m/s, world velocity by dead reckoning (corrected by the velocity updates)
     cov: jax.Array  # [9, 9] covariance of [tilt error (world), bias error, velocity error (world)]
     started: jax.Array  # bool: the attitude has been initialised from the first sample
+    out_rot: jax.Array  # [3, 3] steered output: the attitude its rates integrate to, at the next block's start
+    steer: jax.Array  # [3] steered output: body-frame rotation from out_rot toward rot, spread over the next block
 
 
 class FilterState(typing.NamedTuple):
@@ -274,16 +284,30 @@ class OnlineFilter:
     sample ``n`` (no delay). ``rates(gyro, acc, dt, prior)`` is the whole log in one call; a stream in chunks
     of any sizes gives the same numbers (to float64 round-off). The per-sample work of a block (increments,
     their prefix products, the sums) is vectorised; only the blocks run in sequence (``lax.scan``).
+
+    ``steer="attitude"``: row ``n`` is ``gyro_n - b + s / (M dt_n)`` with ``s`` the body-frame rotation from
+    the attitude the output has integrated to, at the start of sample ``n``'s block, to the filter's attitude
+    there (``M = block``: ``s / M`` a sample). Integrated from the filter's start attitude (``init``'s
+    ``rot0_3x3``, else the first sample's tilt with heading 0), the rates follow the filter's attitude one
+    block behind, its gravity and velocity updates of the tilt included; the output keeps its own attitude, so
+    what a first order spread leaves is steered away in the blocks after. ``steer="tilt"``: ``s`` the smallest
+    rotation that takes the output's vertical to the filter's (no component about it), so the filter's
+    heading updates, which gravity does not see (they come through its bias correlations), stay out.
     """
 
-    def __init__(self, config: OnlineConfig = OnlineConfig()):
-        self.config = config
+    def __init__(self, config: OnlineConfig = OnlineConfig(), steer: str | None = None):
+        if steer not in STEERING:
+            raise ValueError(f"steer={steer!r}: expected one of {STEERING}")
+        self.config, self.steer = config, steer
 
-    def init(self, prior_3, prior_cov_3x3=None, dtype=jnp.float64) -> FilterState:
+    def init(self, prior_3, prior_cov_3x3=None, dtype=jnp.float64, rot0_3x3=None) -> FilterState:
+        """The state before the first sample; ``rot0_3x3`` the attitude at sample 0 when it is known (default:
+        the first sample's accelerometer tilt), the start of both the filter and its steered output."""
         c = self.config
         cov = jax.scipy.linalg.block_diag(c.tilt_std**2 * jnp.eye(3, dtype=dtype), prior_covariance(c.prior_std, prior_cov_3x3, dtype),
                                           c.velocity_std**2 * jnp.eye(3, dtype=dtype))
-        core = FilterCore(jnp.eye(3, dtype=dtype), jnp.asarray(prior_3, dtype), jnp.zeros(3, dtype), cov, jnp.array(False))
+        rot = jnp.eye(3, dtype=dtype) if rot0_3x3 is None else jnp.asarray(rot0_3x3, dtype)
+        core = FilterCore(rot, jnp.asarray(prior_3, dtype), jnp.zeros(3, dtype), cov, jnp.array(rot0_3x3 is not None), rot, jnp.zeros(3, dtype))
         empty = np.zeros((0, 3), dtype), np.zeros((0, 3), dtype), np.zeros(0, dtype)
         return FilterState(core, empty)
 
@@ -291,17 +315,19 @@ class OnlineFilter:
         m, dtype = self.config.block, state.core.bias.dtype
         gyro, acc, dt = (np.concatenate([p, np.asarray(x, dtype)]) for p, x in zip(state.pending, (gyro_Cx3, acc_Cx3, dt_C)))
         k = len(dt) // m
-        core, biases = state.core, np.zeros((0, 3), dtype)
+        core, biases, steers = state.core, np.zeros((0, 3), dtype), np.zeros((0, 3), dtype)
         if k:
-            core, biases = _scan_blocks(self.config, state.core, *(blocks(x, m) for x in (gyro, acc, dt)))
-        # The bias in use at every sample: its block's, then the newest for the samples still pending.
-        per_sample = _per_sample(biases, core.bias, m, len(dt))
+            core, (biases, steers) = _scan_blocks(self.config, state.core, *(blocks(x, m) for x in (gyro, acc, dt)), steer=self.steer)
+        # The bias (and steering) in use at every sample: its block's, then the newest for the samples still pending.
+        rates = gyro - _per_sample(biases, core.bias, m, len(dt))
+        if self.steer:
+            rates = rates + _per_sample(steers, core.steer, m, len(dt)) / (m * dt[:, None])
         done = len(state.pending[2])
-        return FilterState(core, (gyro[k * m :], acc[k * m :], dt[k * m :])), gyro[done:] - per_sample[done:]
+        return FilterState(core, (gyro[k * m :], acc[k * m :], dt[k * m :])), rates[done:]
 
-    def rates(self, gyro_Nx3, acc_Nx3, dt_N, prior_3, prior_cov_3x3=None, dtype=jnp.float64) -> np.ndarray:
+    def rates(self, gyro_Nx3, acc_Nx3, dt_N, prior_3, prior_cov_3x3=None, dtype=jnp.float64, rot0_3x3=None) -> np.ndarray:
         """``[N, 3]`` corrected rates of a whole log (``acc_Nx3``: the specific force at each period's start)."""
-        return self.step(self.init(prior_3, prior_cov_3x3, dtype), gyro_Nx3, acc_Nx3, dt_N)[1]
+        return self.step(self.init(prior_3, prior_cov_3x3, dtype, rot0_3x3), gyro_Nx3, acc_Nx3, dt_N)[1]
 
     def smoothed_rates(self, gyro_Nx3, acc_Nx3, dt_N, prior_3, prior_cov_3x3=None, dtype=jnp.float64) -> np.ndarray:
         """``[N, 3]`` an offline form: ``gyro_n - b_n`` with ``b_n`` the smoothed bias of sample ``n``'s block,
@@ -321,15 +347,44 @@ def _per_sample(block_bias_Kx3, last_3, m: int, n: int) -> np.ndarray:
 
 
 def _started(core: FilterCore, acc_3) -> FilterCore:
-    """The first sample's tilt, refined by the updates that follow."""
-    return core._replace(rot=jnp.where(core.started, core.rot, tilt_from_acc(acc_3)), started=jnp.array(True))
+    """The first sample's tilt (unless the start attitude was given), refined by the updates that follow."""
+    rot = jnp.where(core.started, core.rot, tilt_from_acc(acc_3))
+    return core._replace(rot=rot, out_rot=jnp.where(core.started, core.out_rot, rot), started=jnp.array(True))
 
 
-@jax.jit
-def _scan_blocks(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_KxM):
-    """``(core after the K blocks, [K, 3] the bias in use during each block)``."""
-    return jax.lax.scan(lambda s, block: (_filter_block(c, s, *block)[0], s.bias), _started(core, acc_KxMx3[0, 0]),
-                        (gyro_KxMx3, acc_KxMx3, dt_KxM))
+STEERING = (None, "attitude", "tilt")  # OnlineFilter's steer: none (gyro - b), to the filter's attitude, to its tilt
+
+
+@functools.partial(jax.jit, static_argnames="steer")
+def _scan_blocks(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_KxM, steer: str | None = None):
+    """``(core after the K blocks, ([K, 3] the bias in use during each block, [K, 3] its steering))``."""
+    def body(s, block):
+        new = _filter_block(c, s, *block)[0]
+        return (_steered(s, new, block[0], block[2], steer) if steer else new), (s.bias, s.steer)
+
+    acc_KxMx3 = acc_KxMx3 - jnp.asarray(c.acc_bias, acc_KxMx3.dtype)
+    return jax.lax.scan(body, _started(core, acc_KxMx3[0, 0]), (gyro_KxMx3, acc_KxMx3, dt_KxM))
+
+
+def _steered(s: FilterCore, new: FilterCore, gyro_Mx3, dt_M, steer: str) -> FilterCore:
+    """``new`` with the steered output carried over the block: the attitude its rates integrate to (``s.steer /
+    M`` added to every sample's increment), then the rotation from there toward the filter's attitude."""
+    increments = so3.quat_exp_wxyz((gyro_Mx3 - s.bias) * dt_M[:, None] + s.steer / len(dt_M))
+    out_rot = _matmul(s.out_rot, so3.quat_to_matrix_wxyz(jax.lax.associative_scan(so3.quat_multiply_wxyz, increments)[-1]))
+    if steer == "tilt":
+        return new._replace(out_rot=out_rot, steer=_tilt_rotation(out_rot[2], new.rot[2]))
+    return new._replace(out_rot=out_rot, steer=so3.log(_matmul(out_rot.T, new.rot)))
+
+
+def _tilt_rotation(up_from_3, up_to_3):
+    """The body-frame rotation vector ``c`` of the smallest rotation with ``exp(-c) up_from = up_to`` (unit
+    vectors: the world vertical in the body frame, ``R^T e_z``, row 2 of ``R``): ``R exp(c)`` has the vertical
+    ``up_to``. Its axis is normal to both, so it turns no heading."""
+    axis = jnp.cross(up_to_3, up_from_3)
+    sin, cos = so3.safe_norm(axis), jnp.dot(up_to_3, up_from_3)
+    tiny = sin < float(jnp.finfo(sin.dtype).eps) ** 0.5  # atan2(sin, cos) / sin = 1 + O(sin^2) there
+    safe_sin = jnp.where(tiny, 1.0, sin)  # double where: a finite gradient at zero too
+    return axis * jnp.where(tiny, 1.0, jnp.arctan2(safe_sin, cos) / safe_sin)
 
 
 @jax.jit
@@ -347,6 +402,7 @@ def _smooth_blocks(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_
         new, step = _filter_block(c, s, *block)
         return new, (s.bias, s.cov, step)
 
+    acc_KxMx3 = acc_KxMx3 - jnp.asarray(c.acc_bias, acc_KxMx3.dtype)
     core, (bias_Kx3, cov_Kx9x9, steps) = jax.lax.scan(forward, _started(core, acc_KxMx3[0, 0]), (gyro_KxMx3, acc_KxMx3, dt_KxM))
 
     def backward(error_next, block):
@@ -445,6 +501,8 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
         vel=jnp.where(rest, vel + dx_r[6:], vel),
         cov=jnp.where(rest, cov_r, cov),
         started=s.started,
+        out_rot=s.out_rot,
+        steer=s.steer,
     )
     return core, BlockStep(f, predicted_cov, jnp.where(rest, dx + dx_r, dx))
 
@@ -499,8 +557,17 @@ class BiasEstimator:
     online: OnlineConfig = OnlineConfig()
     offline: OfflineConfig = OfflineConfig()
     smoother: OnlineConfig = OnlineConfig()  # the filter the offline smoother runs (its settings tuned for it)
+    attitude: OnlineConfig | None = None  # the steered filter (its settings tuned for it); None: no such form
+    steer: str = "attitude"  # how the attitude form steers (STEERING): to the filter's attitude, or its tilt only
+
+    @property
+    def forms(self) -> tuple[str, ...]:
+        """The forms this estimator has (``FORMS``; ``attitude`` only when configured)."""
+        return tuple(f for f in FORMS if getattr(self, f) is not None)
 
     def __post_init__(self):
+        if self.steer not in STEERING[1:]:
+            raise ValueError(f"steer: expected one of {STEERING[1:]}, got {self.steer!r}")
         if len(self.prior_cov) not in (0, 3):
             raise ValueError(f"prior_cov: expected 3 rows of 3 (or none), got {len(self.prior_cov)} rows")
         if self.prior_cov and np.linalg.eigvalsh(np.asarray(self.prior_cov)).min() < -1e-15:
@@ -525,9 +592,21 @@ class BiasEstimator:
         with jax.enable_x64(True):
             return np.asarray(OnlineFilter(self.smoother).smoothed_rates(rates_Nx3, acc_Nx3, dt_N, *self._prior(self.smoother.prior_weight)))
 
-    def rates(self, form: str, rates_Nx3, acc_Np1x3, dt_N) -> np.ndarray:
+    def attitude_rates(self, rates_Nx3, acc_Nx3, dt_N, rot0_3x3=None) -> np.ndarray:
+        """``[N, 3]`` float64: the steered filter's rates (``OnlineFilter(steer=self.steer)``, causal), which integrate
+        from ``rot0_3x3`` (the attitude at sample 0; default the first sample's tilt) to its attitude."""
+        if self.attitude is None:
+            raise ValueError("this bias estimator has no attitude form (its YAML has no `attitude:` section)")
+        with jax.enable_x64(True):
+            return np.asarray(OnlineFilter(self.attitude, steer=self.steer).rates(rates_Nx3, acc_Nx3, dt_N, *self._prior(self.attitude.prior_weight),
+                                                                            rot0_3x3=rot0_3x3))
+
+    def rates(self, form: str, rates_Nx3, acc_Np1x3, dt_N, rot0_3x3=None) -> np.ndarray:
         """``[N, 3]`` float64: ``rates`` less the bias of one of the forms (``FORMS``); ``acc_Np1x3`` is the
-        specific force at the ``N + 1`` samples (the filter and the smoother take the first ``N``)."""
+        specific force at the ``N + 1`` samples (the filters and the smoother take the first ``N``);
+        ``rot0_3x3``, the attitude at sample 0, only the ``attitude`` form uses."""
+        if form == "attitude":
+            return self.attitude_rates(rates_Nx3, acc_Np1x3[:-1], dt_N, rot0_3x3)
         if form == "online":
             return self.online_rates(rates_Nx3, acc_Np1x3[:-1], dt_N)
         if form == "offline":
@@ -537,5 +616,5 @@ class BiasEstimator:
         raise ValueError(f"unknown bias form {form!r}; known: {', '.join(FORMS)}")
 
 
-FORMS = ("online", "offline", "smoother")  # what BiasEstimator.rates applies: the rows <input>+<form>
+FORMS = ("online", "offline", "smoother", "attitude")  # what BiasEstimator.rates applies: the rows <input>+<form>
 _offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile per input length

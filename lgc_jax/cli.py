@@ -168,8 +168,9 @@ def correct_parser() -> argparse.ArgumentParser:
         help="also write the attitude integrated from the corrected gyro, as a TUM trajectory",
     )  # fmt: skip
     p.add_argument(
-        "--q0", default="1,0,0,0", metavar="W,X,Y,Z",
-        help="initial attitude for --integrate, a quaternion (normalised; default identity). "
+        "--q0", default=None, metavar="W,X,Y,Z",
+        help="initial attitude for --integrate and --bias attitude, a quaternion (normalised; default identity, "
+        "with --bias attitude the first sample's accelerometer tilt, heading 0). "
         "Write --q0=-0.7,0,0,0.7 when it starts with a minus",
     )  # fmt: skip
     p.add_argument(
@@ -178,10 +179,12 @@ def correct_parser() -> argparse.ArgumentParser:
         "to the log's timestamps (default: when the log's rate is more than 2 %% off the weights')",
     )  # fmt: skip
     p.add_argument(
-        "--bias", choices=("online", "offline", "smoother", "none"), default=None,
+        "--bias", choices=("online", "offline", "smoother", "attitude", "none"), default=None,
         help="follow the network with its bias estimator (lgc_jax.bias; the weights' bias.yaml): online = causal, "
         "what a robot would run; offline = one constant bias fitted on the whole log; smoother = the online "
-        "filter's bias smoothed over the whole log (time-varying, not causal) (default: online when the "
+        "filter's bias smoothed over the whole log (time-varying, not causal); attitude = causal, the filter "
+        "steered to its own attitude: the rates integrated from --q0 give it, gravity holding the tilt (an "
+        "estimator with an attitude: section, as the raw gyro's of euroc and tumvi) (default: online when the "
         "weights carry an estimator, as euroc and tumvi do; none otherwise)",
     )  # fmt: skip
     p.add_argument(
@@ -239,11 +242,11 @@ def _estimator(spec: str, mode: str | None, dataset: str, network: bool = True, 
 
     if given is not None:
         if mode == "none":
-            raise ValueError(f"--estimator {given} with --bias none: choose --bias online, offline or smoother")
+            raise ValueError(f"--estimator {given} with --bias none: choose --bias online, offline, smoother or attitude")
         return tuning.load_estimator(given)
     if not network:
         if mode == "none":
-            raise ValueError("--no-network --bias none would leave the log as it is: choose --bias online, offline or smoother")
+            raise ValueError("--no-network --bias none would leave the log as it is: choose --bias online, offline, smoother or attitude")
         return tuning.load_estimator(dataset)
     if mode == "none":
         return None
@@ -255,14 +258,28 @@ def _estimator(spec: str, mode: str | None, dataset: str, network: bool = True, 
     return None
 
 
-def _remove_bias(estimator, mode: str, log, rates_Nx3):
-    """``rates_Nx3`` (one per sample) less the estimated bias; the last period repeats the one before it."""
+def _remove_bias(estimator, mode: str, log, rates_Nx3, q0_wxyz):
+    """``rates_Nx3`` (one per sample) less the estimated bias; the last period repeats the one before it.
+    ``q0_wxyz``: where the ``attitude`` form starts (the attitude its rates integrate from)."""
+    import jax.numpy as jnp
     import numpy as np
+
+    from lgc_jax import so3
 
     dt = np.diff(log.t_s)
     dt_N = np.append(dt, dt[-1])
     acc = log.imu_Nx6[:, 3:].astype(np.float64)
-    return estimator.rates(mode, rates_Nx3, np.concatenate([acc, acc[-1:]]), dt_N)
+    rot0 = np.asarray(so3.quat_to_matrix_wxyz(jnp.asarray(q0_wxyz, jnp.float64)))
+    return estimator.rates(mode, rates_Nx3, np.concatenate([acc, acc[-1:]]), dt_N, rot0)
+
+
+def _tilt_wxyz(acc_3) -> tuple[float, ...]:
+    """The attitude (w, x, y, z) of the accelerometer's tilt, heading 0 (``bias.tilt_from_acc``)."""
+    import jax.numpy as jnp
+
+    from lgc_jax import bias, so3
+
+    return tuple(float(v) for v in so3.quat_wxyz_from_matrix(bias.tilt_from_acc(jnp.asarray(acc_3, jnp.float64))))
 
 
 def _attitude_wxyz(t_s_N, rates_Nx3, q0_wxyz):
@@ -280,7 +297,7 @@ def _attitude_wxyz(t_s_N, rates_Nx3, q0_wxyz):
 def correct_main(argv: list[str] | None = None) -> int:
     args = correct_parser().parse_args(argv)
     try:
-        q0 = parse_quaternion(args.q0)
+        q0 = parse_quaternion(args.q0) if args.q0 else None
     except ValueError as e:
         return _error(e)
     from lgc_jax import runtime
@@ -325,8 +342,10 @@ def correct_main(argv: list[str] | None = None) -> int:
         else:
             rates = rates_of(log.imu_Nx6)
         estimator = _estimator(args.weights, args.bias, dataset, args.network, args.estimator)
+        if q0 is None:
+            q0 = _tilt_wxyz(log.imu_Nx6[0, 3:]) if args.bias == "attitude" else (1.0, 0.0, 0.0, 0.0)
         if estimator is not None:
-            rates = _remove_bias(estimator, args.bias or "online", log, rates)
+            rates = _remove_bias(estimator, args.bias or "online", log, rates, q0)
             print(f"  bias estimator ({args.bias or 'online'}): mean bias removed {np.abs(log.imu_Nx6[:, :3] - rates).mean(axis=0)} rad/s")
         change = np.abs(rates - log.imu_Nx6[:, :3]).mean()
         print(f"  done in {time.perf_counter() - start:.1f} s; mean change {change:.2e} rad/s")
@@ -339,7 +358,8 @@ def correct_main(argv: list[str] | None = None) -> int:
         if args.integrate:
             q = _attitude_wxyz(log.t_s, rates, q0)
             trajectory.write_tum(args.integrate, log.t_s, q)
-            print(f"wrote {args.integrate}: {n} attitudes (TUM: t tx ty tz qx qy qz qw) from q0 = {args.q0}")
+            print(f"wrote {args.integrate}: {n} attitudes (TUM: t tx ty tz qx qy qz qw) from q0 = "
+                  + ",".join(f"{v:.6g}" for v in q0))
     except (ConfigError, DataError, OSError, ValueError) as e:  # OSError: missing files, unwritable outputs
         return _error(e)
     return 0

@@ -124,11 +124,12 @@ def network(model_config: model.ModelConfig, weights: Weights) -> Method:
 
 def with_bias(method: Method, estimator: bias.BiasEstimator, form: str) -> Method:
     """``method`` followed by one of the estimator's forms (``bias.FORMS``: ``BiasEstimator.rates``): the causal
-    filter (an online method when ``method`` is), the constant fitted on the whole sequence, or the filter's bias
-    smoothed over it (both offline)."""
+    filter (an online method when ``method`` is), the constant fitted on the whole sequence, the filter's bias
+    smoothed over it (both offline), or the steered filter (online) started at the attitude that ``attitude``
+    integrates from."""
 
     def rates(seq: Sequence) -> np.ndarray:
-        return estimator.rates(form, method(seq), seq.acc.astype(np.float64), np.diff(seq.t))
+        return estimator.rates(form, method(seq), seq.acc.astype(np.float64), np.diff(seq.t), start_attitude(seq))
 
     return rates
 
@@ -137,6 +138,7 @@ BIAS_SOURCES = {
     "online": "followed by the causal bias filter (lgc_jax.bias.OnlineFilter)",
     "offline": "less one constant bias fitted on the whole sequence (offline)",
     "smoother": "less the filter's bias smoothed over the whole sequence (offline)",
+    "attitude": "followed by the causal filter steered to its own attitude (gravity holds the tilt; OnlineFilter(steer=True))",
 }
 
 
@@ -171,11 +173,12 @@ def oracle_constant_bias(seq: Sequence) -> np.ndarray:
 
 
 def bias_rows(inputs: Mapping[str, tuple[Method, bias.BiasEstimator]]) -> tuple[dict[str, Method], dict[str, str]]:
-    """``(methods, sources)``: ``<name>+online``, ``<name>+offline`` and ``<name>+smoother`` of every input (its
-    method followed by its estimator's three forms), and the ``oracle_bias`` bound."""
+    """``(methods, sources)``: ``<name>+online``, ``<name>+offline``, ``<name>+smoother`` (and ``<name>+attitude``
+    where the estimator has that form) of every input (its method followed by its estimator's forms), and the
+    ``oracle_bias`` bound."""
     methods, sources = {}, {}
     for name, (method, estimator) in inputs.items():
-        for form in bias.FORMS:
+        for form in estimator.forms:
             methods[f"{name}+{form}"] = with_bias(method, estimator, form)
             sources[f"{name}+{form}"] = f"`{name}` {BIAS_SOURCES[form]}"
     methods["oracle_bias"] = oracle_constant_bias
@@ -193,13 +196,18 @@ BASELINE_SOURCES = {
 # --- scoring -----------------------------------------------------------------------------------------------------
 
 
+def start_attitude(seq: Sequence) -> np.ndarray:
+    """``[3, 3]`` float64 the ground truth at sample 0: where every method's attitude starts (SPEC.md section 5)."""
+    with jax.enable_x64(True):
+        return np.asarray(so3.quat_to_matrix_wxyz(jnp.asarray(seq.q_gt_wxyz[0], jnp.float64)))
+
+
 def attitude(seq: Sequence, rates_Nx3) -> np.ndarray:
     """``[N + 1, 3, 3]`` float64 ``R_{n+1} = R_n exp(w_n dt_n)`` from the ground truth at sample 0, with the
     real periods ``dt_n = t_{n+1} - t_n`` (SPEC.md section 1)."""
     with jax.enable_x64(True):
-        rot0 = so3.quat_to_matrix_wxyz(jnp.asarray(seq.q_gt_wxyz[0], jnp.float64))
         rates = jnp.asarray(rates_Nx3, jnp.float64)
-        return np.asarray(integrate.integrate(rates, jnp.asarray(np.diff(seq.t)), rot0))
+        return np.asarray(integrate.integrate(rates, jnp.asarray(np.diff(seq.t)), jnp.asarray(start_attitude(seq))))
 
 
 class Reference(typing.NamedTuple):
@@ -428,8 +436,8 @@ def evaluate_to_dir(
     by ``write_report``. ``sources`` says where each model came from.
 
     With ``with_bias``, every input (the raw gyro and each model) is also followed by the dataset's bias
-    estimator (``lgc_jax/configs/bias_<dataset>.yaml``) in its three forms, rows ``<input>+online``,
-    ``<input>+offline`` and ``<input>+smoother``; a model's estimator is its own (``priors[name]``: ``estimator_fields``; else measured
+    estimator (``lgc_jax/configs/bias_<dataset>.yaml``) in its forms, rows ``<input>+online``,
+    ``<input>+offline``, ``<input>+smoother`` and ``<input>+attitude`` where it has one; a model's estimator is its own (``priors[name]``: ``estimator_fields``; else measured
     on the training sequences, ``model_priors``), and the ``oracle_bias`` row
     bounds them all.
     """

@@ -58,7 +58,7 @@ OFFLINE_SPACE = {
     "rest.acc_std": (0.15, 0.3, 0.6),
     "rest.acc_norm": (0.05, 0.1, 0.2),
 }
-SPACES = {"online": ONLINE_SPACE, "offline": OFFLINE_SPACE, "smoother": ONLINE_SPACE}
+SPACES = {"online": ONLINE_SPACE, "offline": OFFLINE_SPACE, "smoother": ONLINE_SPACE, "attitude": ONLINE_SPACE}
 DEFAULTS = bias.BiasEstimator()  # where a search starts unless told (frozen: safe to share)
 
 
@@ -105,7 +105,7 @@ def refit_prior(base: bias.BiasEstimator, rates_of: RatesOf, windows: typing.Seq
         weighted = [dataclasses.replace(getattr(base, form), prior_weight=w) for w in SPACES[form]["prior_weight"]]
         return weighted + [_replace(cfg, "rest.offset", (0.0, 0.0, 0.0)) for cfg in weighted if any(cfg.rest.offset)]
 
-    chosen = {form: min(candidates(form), key=objectives[form]) for form in objectives}
+    chosen = {form: min(candidates(form), key=objectives[form]) for form in objectives if form in base.forms}
     chosen = {form: measured_rest_offset(cfg, inputs, windows, fits) if any(cfg.rest.offset) else cfg
               for form, cfg in chosen.items()}
     return dataclasses.replace(base, **prior_from(fits, covariance), **chosen)
@@ -116,12 +116,14 @@ def rest_offsets(config, inputs: typing.Sequence[np.ndarray], windows: typing.Se
     """``[W, 3]`` per window, the mean input over the blocks that a form's ``config`` takes for rest (its
     ``rest`` detection, in its blocks: the filter's ``block``, the offline fit's ``rest.block``; expected
     bias the mean fit) less the window's fit; NaN rows for windows with no rest."""
-    m = config.block if isinstance(config, bias.OnlineConfig) else config.rest.block
+    online = isinstance(config, bias.OnlineConfig)
+    m = config.block if online else config.rest.block
+    acc_bias = np.asarray(config.acc_bias) if online else np.zeros(3)  # the filter detects rest on acc less its bias
     detect = dataclasses.replace(config.rest, offset=(0.0, 0.0, 0.0))
     expected = np.asarray(fits_Wx3).mean(axis=0)
     rows = []
     for x, w, fit in zip(inputs, windows, fits_Wx3):
-        gyro, acc = (bias.blocks(np.asarray(a, np.float64), m) for a in (x, w.acc[: len(x)]))
+        gyro, acc = (bias.blocks(np.asarray(a, np.float64), m) for a in (x, w.acc[: len(x)] - acc_bias))
         at_rest = np.asarray(bias.rest_blocks(detect, gyro, acc, expected))
         rows.append(gyro[at_rest].mean(axis=(0, 1)) - fit if at_rest.any() else np.full(3, np.nan))
     return np.array(rows)
@@ -153,10 +155,46 @@ def held_out_rest_offsets(inputs: typing.Sequence[np.ndarray], windows: typing.S
     return offsets_of
 
 
+def accelerometer_biases(windows: typing.Sequence[Sequence], seconds: float = 1.0) -> np.ndarray:
+    """``[W, 3]`` m/s^2 per window: the constant body-frame accelerometer bias ``b`` that best explains (least
+    squares) each ``seconds`` block's mean world specific force, ``mean R (a - b)``, by the ground truth's:
+    ``(v_end - v_start) / T + g e_z``, the velocities by central differences of ``p_gt``. Blocks where the
+    ground truth has a gap are left out. Uses the ground truth: for training windows only."""
+    rows = []
+    for w in windows:
+        ref = evaluate.reference(w)
+        t, p = np.asarray(w.t, np.float64), np.asarray(w.p_gt, np.float64)
+        m = max(2, round(seconds / np.median(np.diff(t))))
+        lhs, rhs = [], []
+        for start in range(1, len(t) - m - 1, m):
+            end = start + m
+            if not w.gt_valid[start - 1 : end + 2].all():
+                continue
+            v_start, v_end = ((p[i + 1] - p[i - 1]) / (t[i + 1] - t[i - 1]) for i in (start, end))
+            truth = (v_end - v_start) / (t[end] - t[start]) + np.array([0.0, 0.0, bias.GRAVITY])
+            rots = ref.rots[start:end]
+            lhs.append(rots.mean(axis=0))  # mean R b = (mean R) b
+            rhs.append(np.einsum("nij,nj->ni", rots, np.asarray(w.acc[start:end], np.float64)).mean(axis=0) - truth)
+        if not lhs:
+            raise ValueError(f"{w.name}: no {seconds:g} s block of unbroken ground truth to measure the accelerometer bias on")
+        rows.append(np.linalg.lstsq(np.concatenate(lhs), np.concatenate(rhs), rcond=None)[0])
+    return np.array(rows)
+
+
+def with_acc_bias(config, biases_Wx3: np.ndarray):
+    """An online ``config`` with ``acc_bias`` the mean of the windows' ``accelerometer_biases``."""
+    return dataclasses.replace(config, acc_bias=tuple(float(x) for x in np.asarray(biases_Wx3).mean(axis=0)))
+
+
 def held_out_priors(fits_Wx3: np.ndarray, covariance: bool) -> list[dict]:
     """Window ``i``'s prior from the other windows' fits: tuning scores each training sequence with a prior
     it did not shape, as a test sequence will be."""
     return [prior_from(np.delete(fits_Wx3, i, axis=0), covariance) for i in range(len(fits_Wx3))]
+
+
+def form_config(estimator: bias.BiasEstimator, form: str):
+    """The settings of one of ``estimator``'s forms; one it lacks (``attitude``) starts from its online filter's."""
+    return getattr(estimator, form) or estimator.online
 
 
 def _replace(config, name: str, value):
@@ -212,7 +250,7 @@ def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Seque
         def score(cfg) -> float:
             cfgs = offsets_of(cfg) if offsets_of else [cfg] * len(windows)
             ests = [dataclasses.replace(e, **{form: c}) for e, c in zip(held_out, cfgs)]
-            return mean_aoe(windows, [e.rates(form, x, w.acc, d) for e, x, w, d in zip(ests, inputs, windows, dts)])
+            return mean_aoe(windows, [e.rates(form, x, w.acc, d, evaluate.start_attitude(w)) for e, x, w, d in zip(ests, inputs, windows, dts)])
 
         return score
 
@@ -222,38 +260,47 @@ def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Seque
 def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
          sweeps: int = 2, log=print, start: bias.BiasEstimator = DEFAULTS, tails_from: int | None = None,
          forms: typing.Sequence[str] = tuple(SPACES), rest_offset: bool = False,
-         settings: typing.Sequence[str] | None = None):
+         settings: typing.Sequence[str] | None = None, acc_bias: bool = False):
     """``(BiasEstimator, {form: trace})``: each of ``forms`` (default all: ``SPACES``) searched on ``windows``
     from ``start``'s settings (only ``settings``, when given: ``spaces``), every window scored with its held-out
     prior (``held_out_priors``); the other forms keep ``start``'s. The estimator's prior is ``prior_from`` all the
     fits. With ``tails_from``, each window's tail from that sample (a segment that starts in motion, as the
     validation tails do) is scored too, with its window's prior. With ``rest_offset``, every config tried has its
     rest offset measured on the other windows (``held_out_rest_offsets``), and each searched form of the result on
-    all of them."""
+    all of them. With ``acc_bias`` the same for the filters' accelerometer bias (``accelerometer_biases``)."""
     scored, priors = list(windows), held_out_priors(fits_Wx3, covariance)
     if tails_from is not None:
         scored += [evaluate.evaluation_window(w.slice(tails_from, w.n)) for w in windows]
         priors += priors
     inputs = [np.asarray(rates_of(w), np.float64) for w in scored]
     whole = inputs[: len(windows)]
-    offsets_of = None
-    if rest_offset:
-        per_window = held_out_rest_offsets(whole, windows, fits_Wx3)
-        offsets_of = (lambda cfg: per_window(cfg) * (len(scored) // len(windows)))  # a tail: its window's
-    objectives = held_out_objectives(scored, inputs, priors, start, offsets_of)
+    repeat = len(scored) // len(windows)  # a tail is measured as its window
+    rest_of = held_out_rest_offsets(whole, windows, fits_Wx3) if rest_offset else (lambda cfg: [cfg] * len(windows))
+    acc_biases = accelerometer_biases(windows) if acc_bias else None
+
+    def offsets_of(cfg) -> list:
+        cfgs = rest_of(cfg)
+        if acc_bias and isinstance(cfg, bias.OnlineConfig):
+            cfgs = [with_acc_bias(c, np.delete(acc_biases, i, axis=0)) for i, c in enumerate(cfgs)]
+        return cfgs * repeat
+
+    objectives = held_out_objectives(scored, inputs, priors, start, offsets_of if rest_offset or acc_bias else None)
     searched = spaces(settings)
     chosen, traces = {}, {}
     for form in forms:
         log(f"{form}:")
-        chosen[form], traces[form] = coordinate_search(objectives[form], getattr(start, form), searched[form], sweeps, log)
+        chosen[form], traces[form] = coordinate_search(objectives[form], form_config(start, form), searched[form], sweeps, log)
     if rest_offset:
         chosen = {form: measured_rest_offset(cfg, whole, windows, fits_Wx3) for form, cfg in chosen.items()}
+    if acc_bias:
+        chosen = {form: with_acc_bias(cfg, acc_biases) if isinstance(cfg, bias.OnlineConfig) else cfg for form, cfg in chosen.items()}
     return dataclasses.replace(start, **prior_from(fits_Wx3, covariance), **chosen), traces
 
 
 def nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
                   forms: typing.Sequence[str] = tuple(SPACES), sweeps: int = 2, start: bias.BiasEstimator = DEFAULTS,
-                  log=print, rest_offset: bool = False, settings: typing.Sequence[str] | None = None) -> dict:
+                  log=print, rest_offset: bool = False, settings: typing.Sequence[str] | None = None,
+                  acc_bias: bool = False) -> dict:
     """Leave-one-sequence-out around the whole search: ``{form: {window: AOE}}``, window ``i`` scored with the
     settings that ``tune`` chose on the *other* windows (from ``start``) and the prior of the other windows.
 
@@ -268,7 +315,7 @@ def nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx
         others = [w for j, w in enumerate(windows) if j != i]
         log(f"without {window.name}:")
         chosen, _ = tune(input_of, others, np.delete(fits_Wx3, i, axis=0), covariance, sweeps, log=lambda _: None,
-                         start=start, forms=forms, rest_offset=rest_offset, settings=settings)
+                         start=start, forms=forms, rest_offset=rest_offset, settings=settings, acc_bias=acc_bias)
         objectives = held_out_objectives([window], [input_of(window)], [priors[i]], chosen)
         for form in forms:
             scores[form][window.name] = objectives[form](getattr(chosen, form))
@@ -311,18 +358,19 @@ def _trace_markdown(title: str, traces: dict, estimator: bias.BiasEstimator) -> 
     return "\n".join(lines)
 
 
-def _search_flags(start, sweeps: int, forms, rest_offset: bool, settings) -> str:
+def _search_flags(start, sweeps: int, forms, rest_offset: bool, settings, acc_bias: bool = False) -> str:
     """The ``tune_bias`` flags that repeat a search (those left at their default omitted)."""
     return ((f" --start {start}" if start else "") + (f" --sweeps {sweeps}" if sweeps != 2 else "")
             + ("" if tuple(forms) == tuple(SPACES) else f" --forms {' '.join(forms)}")
-            + (" --rest-offset" if rest_offset else "") + (f" --settings {' '.join(settings)}" if settings else ""))
+            + (" --rest-offset" if rest_offset else "") + (" --acc-bias" if acc_bias else "")
+            + (f" --settings {' '.join(settings)}" if settings else ""))
 
 
 def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = None, run: Path | None = None,
                    data_dir=None, sweeps: int = 2, covariance: bool = True, start: Path | None = None,
                    with_tails: bool = False, forms: typing.Sequence[str] = tuple(SPACES),
                    rest_offset: bool = False, cross_fitted: typing.Sequence[Path] = (),
-                   settings: typing.Sequence[str] | None = None) -> bias.BiasEstimator:
+                   settings: typing.Sequence[str] | None = None, acc_bias: bool = False) -> bias.BiasEstimator:
     """Prior and settings for the raw gyro (or a model's output, or with ``cross_fitted`` fold runs their
     out-of-fold outputs: ``crossfit.out_of_fold``) of ``dataset``, chosen on its training split (with
     ``with_tails`` their validation tails scored too: ``tune``), the search of ``forms`` (over ``settings``
@@ -342,9 +390,9 @@ def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = 
     initial = load_estimator(start) if start else DEFAULTS
     tails_from = config_lib.ExperimentConfig().data.val_start if with_tails else None
     estimator, traces = tune(rates_of, windows, fits, covariance, sweeps, start=initial, tails_from=tails_from, forms=forms,
-                             rest_offset=rest_offset, settings=settings)
+                             rest_offset=rest_offset, settings=settings, acc_bias=acc_bias)
     names = ", ".join(w.name for w in windows)
-    how = (f"--dataset {dataset}" + ("" if covariance else " --no-prior-cov") + _search_flags(start, sweeps, forms, rest_offset, settings)
+    how = (f"--dataset {dataset}" + ("" if covariance else " --no-prior-cov") + _search_flags(start, sweeps, forms, rest_offset, settings, acc_bias)
            + (" --with-tails" if with_tails else "") + (f" --cross-fitted {' '.join(map(str, cross_fitted))}" if cross_fitted else ""))
     header = (f"Bias estimator for {what} on {dataset}, chosen on the training sequences only ({names}),\n"
               f"each scored with the prior of the others, by `python -m experiments.tune_bias {how}`; the search: {report}.")
@@ -356,19 +404,19 @@ def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = 
 
 def nested_and_write(dataset: str, report: Path, forms: typing.Sequence[str] = tuple(SPACES), sweeps: int = 2,
                      start: Path | None = None, data_dir=None, log=print, rest_offset: bool = False,
-                     settings: typing.Sequence[str] | None = None) -> dict:
+                     settings: typing.Sequence[str] | None = None, acc_bias: bool = False) -> dict:
     """``nested_scores`` of the raw gyro on the training split of ``dataset``, beside the score that ``tune``
     gives the shipped estimator (``lgc_jax/configs/bias_<dataset>.yaml``: prior held out, settings not), written
     to ``report`` (markdown) and ``report`` with ``.json``. Returns the scores."""
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     fits = training_fits(evaluate.raw_gyro, windows)
     initial = load_estimator(start) if start else DEFAULTS
-    nested = nested_scores(evaluate.raw_gyro, windows, fits, True, forms, sweeps, initial, log, rest_offset, settings)
+    nested = nested_scores(evaluate.raw_gyro, windows, fits, True, forms, sweeps, initial, log, rest_offset, settings, acc_bias)
     shipped = load_estimator(dataset)
     inputs = [evaluate.raw_gyro(w) for w in windows]
     objectives = held_out_objectives(windows, inputs, held_out_priors(fits, True), shipped,
                                      held_out_rest_offsets(inputs, windows, fits, where_set=True))
-    in_sample = {form: objectives[form](getattr(shipped, form)) for form in forms}
+    in_sample = {form: objectives[form](getattr(shipped, form)) for form in forms if form in shipped.forms}
     names = [w.name for w in windows]
     lines = [f"# Leave-one-sequence-out around the estimator search: the raw gyro, {dataset}", "",
              "Mean AOE (deg) of each training sequence with the settings a search on the *other* training sequences "
@@ -376,11 +424,12 @@ def nested_and_write(dataset: str, report: Path, forms: typing.Sequence[str] = t
              + (f", over {', '.join(settings)} only" if settings else "") + "), and its prior from "
              "them; beside it the figure the search reports for the shipped settings, which every sequence helped "
              "choose. Made by `python -m experiments.tune_bias --dataset " + dataset + " --nested"
-             + _search_flags(start, sweeps, forms, rest_offset, settings) + "`.", "",
+             + _search_flags(start, sweeps, forms, rest_offset, settings, acc_bias) + "`.", "",
              "| form | " + " | ".join(names) + " | mean | shipped, in-sample |", "|" + " --- |" * (len(names) + 3)]
     for form in forms:
         cells = [f"{nested[form][n]:.2f}" for n in names]
-        lines.append(f"| {form} | " + " | ".join(cells) + f" | {np.mean(list(nested[form].values())):.3f} | {in_sample[form]:.3f} |")
+        shipped_score = f"{in_sample[form]:.3f}" if form in in_sample else "(none shipped)"
+        lines.append(f"| {form} | " + " | ".join(cells) + f" | {np.mean(list(nested[form].values())):.3f} | {shipped_score} |")
     report.parent.mkdir(parents=True, exist_ok=True)
     report.write_text("\n".join(lines) + "\n")
     report.with_suffix(".json").write_text(json.dumps({"nested": nested, "in_sample": in_sample, "sweeps": sweeps,

@@ -161,6 +161,43 @@ def test_online_filter_converges_and_streams_its_batch_output(x64, tilting):
     assert np.abs(estimated[-1] - BIAS).max() < 0.1 * np.abs(estimated[100] - BIAS).max()
 
 
+def _tilt_errors(rots_a_Nx3x3, rots_b_Nx3x3) -> np.ndarray:
+    """[N] rad: the angle between the two attitudes' world vertical seen in the body frame."""
+    return np.arccos(np.clip((rots_a_Nx3x3[:, 2, :] * rots_b_Nx3x3[:, 2, :]).sum(axis=1), -1.0, 1.0))
+
+
+@pytest.mark.parametrize("steer", ["attitude", "tilt"])
+def test_steered_output_integrates_to_the_filters_attitude_and_streams(x64, tilting, steer):
+    """``OnlineFilter(steer=...)``: started 3 deg off in tilt, the output integrated (scipy, from that start)
+    is the attitude the filter carries for it (``out_rot``), and gravity brings its tilt to the truth, where
+    the bias-only output keeps the start's error; in chunks it gives its batch output."""
+    gyro, acc, dt, rots = tilting
+    rot0 = (Rotation.from_rotvec([0.05, 0.0, 0.0]) * Rotation.from_matrix(rots[0])).as_matrix()
+    config = bias.OnlineConfig(prior_std=5e-3, velocity_std=1.0)
+    filt = bias.OnlineFilter(config, steer=steer)
+    batch = np.asarray(filt.rates(gyro, acc[:-1], dt, np.zeros(3), rot0_3x3=rot0))
+    state, pieces = filt.init(np.zeros(3), rot0_3x3=rot0), []
+    for a, b in [(0, 1), (1, 250), (250, 7001), (7001, len(dt))]:
+        state, out = filt.step(state, gyro[a:b], acc[a:b], dt[a:b])
+        pieces.append(np.asarray(out))
+    np.testing.assert_allclose(np.concatenate(pieces), batch, rtol=0, atol=1e-12)
+
+    def integrated(rates_Nx3):
+        out = [Rotation.from_matrix(rot0)]
+        for step in Rotation.from_rotvec(rates_Nx3 * dt[:, None]):
+            out.append(out[-1] * step)
+        return np.stack([r.as_matrix() for r in out])
+
+    steered = integrated(batch)
+    done = len(dt) // config.block * config.block  # the samples of the blocks completed
+    np.testing.assert_allclose(steered[done], np.asarray(state.core.out_rot), atol=1e-9)
+    unsteered = integrated(np.asarray(bias.OnlineFilter(config).rates(gyro, acc[:-1], dt, np.zeros(3), rot0_3x3=rot0)))
+    tail = slice(len(dt) // 2, None)
+    assert _tilt_errors(steered, rots)[0] == pytest.approx(0.05, abs=1e-6)
+    assert _tilt_errors(steered, rots)[tail].max() < 0.005
+    assert _tilt_errors(unsteered, rots)[tail].min() > 0.04
+
+
 def test_smoother_carries_the_whole_log_back_to_its_start(x64, tilting):
     """The offline smoother (``OnlineFilter.smoothed_rates``): at the first block, where the filter still has
     only its prior (2 mrad/s off), the smoothed bias is within 1e-4 rad/s already. With no bias walk the bias
@@ -369,3 +406,47 @@ def test_estimator_yaml_round_trip(tmp_path):
     assert tuning.load_estimator(tmp_path / "b.yaml") == est
     for dataset in ("euroc", "tumvi"):
         assert isinstance(tuning.load_estimator(dataset), bias.BiasEstimator)  # the shipped ones load
+
+
+def test_tilt_steering_turns_the_vertical_and_no_heading(x64):
+    """``_tilt_rotation``: ``R exp(c)`` has the target vertical, ``c`` is normal to both verticals (no turn about
+    them), and at equal verticals it is zero with a finite gradient; an unknown steering is refused."""
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        rot = Rotation.random(random_state=rng).as_matrix()
+        target = (Rotation.from_rotvec(rng.normal(0, 0.05, 3)) * Rotation.from_matrix(rot)).as_matrix()[2]
+        c = np.array(bias._tilt_rotation(jnp.asarray(rot[2]), jnp.asarray(target)))  # a copy: scipy wants it writable
+        np.testing.assert_allclose((rot @ Rotation.from_rotvec(c).as_matrix())[2], target, atol=1e-12)
+        assert abs(c @ rot[2]) < 1e-12 and abs(c @ target) < 1e-12
+    up = jnp.asarray([0.0, 0.0, 1.0])
+    assert not np.asarray(bias._tilt_rotation(up, up)).any()
+    assert np.isfinite(np.asarray(jax.jacfwd(bias._tilt_rotation)(up, up))).all()
+    with pytest.raises(ValueError, match="steer='yaw'"):
+        bias.OnlineFilter(steer="yaw")
+    with pytest.raises(ValueError, match="steer: expected one of"):
+        bias.BiasEstimator(steer="yaw")
+
+
+def test_accelerometer_bias_is_measured_and_taken_out(x64, tilting):
+    """``tuning.accelerometer_biases`` recovers a known accelerometer bias from the ground truth of a moving,
+    tilting platform; ``OnlineConfig.acc_bias`` takes it from the accelerometer, so the filter on the biased
+    accelerometer gives what it gives on the true one."""
+    from lgc_jax import data, tuning
+
+    acc_bias, speed = np.array([0.05, -0.12, 0.08]), 1.0
+    gyro, acc, dt, rots = synthetic(60.0, tilting=True, speed=speed)
+    t = np.concatenate([[0.0], np.cumsum(dt)])
+    freq = np.array([0.13, 0.09])  # synthetic's: v = speed sin(2 pi f t) per horizontal axis
+    p = np.zeros((len(t), 3))
+    p[:, :2] = -speed / (2 * np.pi * freq) * np.cos(2 * np.pi * freq * t[:, None])
+    seq = data.make_sequence("synthetic", "euroc", "a test", t=t, gyro=np.vstack([gyro, gyro[-1:]]), acc=acc + acc_bias,
+                             q_gt_wxyz=Rotation.from_matrix(rots).as_quat(scalar_first=True), p_gt=p,
+                             v_gt=np.zeros((len(t), 3)), gt_valid=np.ones(len(t), bool))
+    np.testing.assert_allclose(tuning.accelerometer_biases([seq])[0], acc_bias, atol=3e-3)
+
+    gyro, acc, dt, _ = tilting
+    config = bias.OnlineConfig(prior_std=5e-3, velocity_std=1.0)
+    true_acc = np.asarray(bias.OnlineFilter(config).rates(gyro, acc[:-1], dt, np.zeros(3)))
+    corrected = bias.OnlineFilter(dataclasses.replace(config, acc_bias=tuple(acc_bias)))
+    np.testing.assert_allclose(np.asarray(corrected.rates(gyro, acc[:-1] + acc_bias, dt, np.zeros(3))), true_acc, rtol=0, atol=1e-12)
+    assert np.abs(np.asarray(bias.OnlineFilter(config).rates(gyro, acc[:-1] + acc_bias, dt, np.zeros(3))) - true_acc).max() > 1e-5

@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 
 import jax
+import jax.numpy as jnp
 import numpy as np
 import pytest
 from fixtures_runs import random_weights, write_run
@@ -357,3 +358,35 @@ def test_no_network_is_the_raw_gyro_and_the_datasets_estimator(capsys, seq, asl_
     assert rc == 2 and "with --bias none" in err
     rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--estimator", tmp_path / "none.yaml", "--out", tmp_path / "x.csv")
     assert rc == 2 and "none.yaml" in err
+
+
+def test_attitude_form_starts_where_its_rates_are_integrated_from(capsys, seq, asl_dir, tmp_path):
+    """``--bias attitude``: the steered filter's rates, started at ``--q0`` when given, else at the first
+    sample's accelerometer tilt, which ``--integrate`` then starts from too; an estimator with no attitude
+    section is refused by name."""
+    from lgc_jax import bias, so3, tuning
+
+    imu_csv = asl_dir / "mav0" / "imu0" / "data.csv"
+    base = tuning.load_estimator("euroc")
+    steered = dataclasses.replace(base, attitude=base.online)
+    tuning.write_estimator(steered, tmp_path / "steered.yaml", "a test estimator")
+    tuning.write_estimator(dataclasses.replace(base, attitude=None), tmp_path / "plain.yaml", "a test estimator")
+    dt = np.diff(seq.t)
+    dt = np.append(dt, dt[-1])
+    acc, gyro = seq.acc.astype(np.float64), seq.gyro.astype(np.float64)
+    with jax.enable_x64(True):
+        tilt = np.asarray(bias.tilt_from_acc(jnp.asarray(acc[0])))
+        q0 = np.array([float(v) for v in Q0.split(",")])
+        given = np.asarray(so3.quat_to_matrix_wxyz(jnp.asarray(q0 / np.linalg.norm(q0))))
+    for extra, rot0 in (([], tilt), (["--q0", Q0], given)):
+        rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--no-network", "--bias", "attitude", "--estimator",
+                               tmp_path / "steered.yaml", "--out", tmp_path / "a.csv", "--integrate", tmp_path / "a.txt", *extra)
+        assert rc == 0, err
+        np.testing.assert_allclose(read_output(tmp_path / "a.csv")[2], steered.attitude_rates(gyro, acc, dt, rot0), rtol=0, atol=1e-8)
+        q_first = trajectory.read_tum(tmp_path / "a.txt")[2][0]
+        with jax.enable_x64(True):
+            np.testing.assert_allclose(np.asarray(so3.quat_to_matrix_wxyz(jnp.asarray(q_first))), rot0, atol=1e-6)
+    assert np.abs(read_output(tmp_path / "a.csv")[2] - steered.online_rates(gyro, acc, dt)).max() > 1e-5  # steered
+    rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--no-network", "--bias", "attitude", "--estimator",
+                         tmp_path / "plain.yaml", "--out", tmp_path / "p.csv")
+    assert rc == 2 and "no attitude form" in err and not (tmp_path / "p.csv").exists()

@@ -179,17 +179,17 @@ def test_shipped_weights_reproduce_their_recorded_aoe(data_dir, name):
 
 
 def test_bias_rows_on_a_real_sequence(fake_run, tmp_path, data_dir):
-    """Every input followed by the estimator, online and offline (fit and smoother), and the oracle, as named
-    rows with their mode; on MH_04 the estimator takes the raw gyro from 130 deg to a few, and the oracle is
-    lower still."""
+    """Every input followed by the estimator, online and offline (fit and smoother) and the steered attitude
+    filter (online), and the oracle, as named rows with their mode; on MH_04 the estimator takes the raw gyro
+    from 130 deg to a few, and the oracle is lower still."""
     cfg, weights = runs.load_best_weights(fake_run)
     with jax.enable_x64(True):
         table = evaluate.evaluate_to_dir(tmp_path, "euroc", {"lgc_net": (cfg.model, weights)}, {"lgc_net": "random"},
                                          [CLI_SEQUENCE], data_dir, priors={"lgc_net": {"prior": (0.0, 0.0, 0.0)}})  # fmt: skip
     rows = [m for m in table if m != "paper"]
-    forms = ("online", "offline", "smoother")
+    forms = ("online", "offline", "smoother", "attitude")
     assert rows == ["raw", "static_bias", "lgc_net", *(f"{x}+{f}" for x in ("raw", "lgc_net") for f in forms), "oracle_bias"]
-    assert [evaluate.mode(m) for m in rows] == ["online", "offline", "online", *(("online", "offline", "offline") * 2), "bound"]
+    assert [evaluate.mode(m) for m in rows] == ["online", "offline", "online", *(("online", "offline", "offline", "online") * 2), "bound"]
     aoe = {m: table[m][CLI_SEQUENCE]["aoe_deg"] for m in rows}
     assert aoe["raw"] > 100 and max(aoe[f"raw+{f}"] for f in forms) < 10
     assert aoe["oracle_bias"] < min(aoe[f"raw+{f}"] for f in forms)

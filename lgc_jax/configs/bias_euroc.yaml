@@ -1,4 +1,4 @@
-# Bias estimator v8.1 for the raw gyro on euroc, chosen on the training sequences only (MH_01_easy, MH_03_medium,
+# Bias estimator v9 for the raw gyro on euroc, chosen on the training sequences only (MH_01_easy, MH_03_medium,
 # MH_05_difficult, V1_02_medium, V2_01_easy, V2_03_difficult), each scored with the prior and rest offset of the others.
 # v8 searches fewer settings, each form's search space chosen by the nested score (every training sequence scored with
 # what a search on the other five chose; reports/bias/fewer-settings.md): the online filter and the offline fit over
@@ -10,6 +10,11 @@
 # which no block rests), chosen on the training sequences and their validation tails, which start in motion (held out
 # 5.934 -> 1.504; `tune_bias --dataset euroc --forms offline --settings prior_std_no_rest --with-tails --rest-offset
 # --sweeps 1 --start reports/bias/euroc-v8.yaml`; reports/bias/euroc-v8.1.md). v7, before it: reports/bias/euroc-v7.yaml.
+# v9 adds the attitude form (the online filter steered to its own attitude, steer: attitude; reports/bias/attitude-form.md):
+# prior_std bias_walk gravity_std velocity_std velocity_time searched from the online filter's settings (nested 1.446
+# against 1.599 for the first three alone; `tune_bias --dataset euroc --forms attitude --settings ... --rest-offset --start
+# reports/bias/euroc-v9-start-attitude.yaml`; trace reports/bias/euroc-v9-attitude.md). Steering the tilt only (v9.1's
+# candidate) scored 1.493 nested, so EuRoC keeps v9's. Its other forms are v8.1's.
 prior:
 - -0.0022973707864116393
 - 0.022120807783499372
@@ -89,3 +94,27 @@ smoother:
     - 0.00019002440104291235
     - -0.0006503953461953425
     - 0.0013772442869549248
+attitude:
+  block: 100
+  gyro_noise: 0.002
+  bias_walk: 0.0003
+  prior_std: 0.005
+  prior_weight: 1.0
+  tilt_std: 0.05
+  gravity_std: 0.05
+  gravity_gate: 1.0
+  rest_std: 0.002
+  velocity_std: 2.0
+  velocity_time: 3.0
+  acc_noise: 0.05
+  rest:
+    block: 100
+    gyro_std: 0.02
+    acc_std: 0.3
+    acc_norm: 0.1
+    bias_range: 0.005
+    offset:
+    - 0.00019002440104291235
+    - -0.0006503953461953425
+    - 0.0013772442869549248
+steer: attitude

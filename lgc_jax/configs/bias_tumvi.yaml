@@ -1,10 +1,15 @@
-# Bias estimator v8 for the raw gyro on tumvi, chosen on the training sequences only (room1, room3, room5), each
+# Bias estimator v9.1 for the raw gyro on tumvi, chosen on the training sequences only (room1, room3, room5), each
 # scored with the prior of the others. v8 is v6 (reports/bias/tumvi-v6.yaml) with the offline fit searched over fewer
 # settings, the search space chosen by the nested score (every training sequence scored with what a search on the
 # other two chose; reports/bias/fewer-settings.md): prior_std, gravity_std (nested 1.866 against 2.452 for the full
 # space), 2 sweeps from the defaults (`python -m experiments.tune_bias --dataset tumvi --forms offline --settings
 # prior_std bias_walk gravity_std --start reports/bias/tumvi-v8-start-offline.yaml`; trace reports/bias/tumvi-v8.md).
 # The online filter and the smoother stay v6's: the full space had the lowest nested score for both.
+# v9.1 adds the attitude form steered to the filter's tilt only (steer: tilt; reports/bias/attitude-form.md):
+# prior_std bias_walk gravity_std searched from the online filter's settings (nested 0.917, against 1.089 for v9's
+# steering to the whole attitude and 1.183 for five settings; `tune_bias --dataset tumvi --forms attitude --settings
+# prior_std bias_walk gravity_std --start reports/bias/tumvi-v9.1-start-tilt.yaml`; trace reports/bias/tumvi-v9.1-attitude.md).
+# Its other forms are v8's.
 prior:
 - -0.0002027608041687912
 - 0.00011208443929988041
@@ -47,6 +52,7 @@ offline:
   gravity_std: 0.1
   rest_std: 0.002
   prior_std: 0.01
+  prior_std_no_rest: 0.0
   prior_weight: 1.0
   iterations: 15
   tilt_samples: 200
@@ -83,3 +89,27 @@ smoother:
     - 0.0
     - 0.0
     - 0.0
+attitude:
+  block: 100
+  gyro_noise: 0.002
+  bias_walk: 0.0001
+  prior_std: 0.002
+  prior_weight: 0.0
+  tilt_std: 0.05
+  gravity_std: 0.3
+  gravity_gate: 0.3
+  rest_std: 0.002
+  velocity_std: 1.0
+  velocity_time: 0.3
+  acc_noise: 0.05
+  rest:
+    block: 100
+    gyro_std: 0.02
+    acc_std: 0.3
+    acc_norm: 0.1
+    bias_range: 0.005
+    offset:
+    - 0.0
+    - 0.0
+    - 0.0
+steer: tilt
