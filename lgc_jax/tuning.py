@@ -45,6 +45,7 @@ ONLINE_SPACE = {
     "rest.bias_range": (0.003, 0.005, 0.01, 0.02),
     "velocity_std": (0.0, 0.5, 1.0, 2.0),  # 0: no velocity update
     "velocity_time": (0.1, 0.3, 1.0, 3.0, 10.0),
+    "tilt_std": (0.005, 0.01, 0.02, 0.05, 0.1),  # the first tilt's spread: the attitude form starts at a known one
 }
 OFFLINE_SPACE = {
     "window": (500, 1000, 2000, 4000),
