@@ -237,25 +237,30 @@ def _load_weights(spec: str):
 def _estimator(spec: str, mode: str | None, dataset: str, network: bool = True, given: Path | None = None):
     """The bias estimator that follows the weights ``spec`` (their bias.yaml), None for ``--bias none`` or
     when they carry none (an error when one was asked for); without the network, ``dataset``'s raw-gyro one;
-    ``given`` (``--estimator``) instead of either."""
+    ``given`` (``--estimator``) instead of either. ``--bias attitude`` wants one with an attitude section."""
     from lgc_jax import pretrained, tuning
 
     if given is not None:
         if mode == "none":
             raise ValueError(f"--estimator {given} with --bias none: choose --bias online, offline, smoother or attitude")
-        return tuning.load_estimator(given)
-    if not network:
+        path = Path(given)
+    elif not network:
         if mode == "none":
             raise ValueError("--no-network --bias none would leave the log as it is: choose --bias online, offline, smoother or attitude")
-        return tuning.load_estimator(dataset)
-    if mode == "none":
+        path = tuning.default_config_path(dataset)
+    elif mode == "none":
         return None
-    path = Path(spec) / pretrained.BIAS if Path(spec).is_dir() else pretrained.WEIGHTS_ROOT / spec / pretrained.BIAS
-    if path.is_file():
-        return tuning.load_estimator(path)
-    if mode is not None:
-        raise ValueError(f"--bias {mode}: the weights {spec} carry no bias estimator ({path} is missing)")
-    return None
+    else:
+        path = Path(spec) / pretrained.BIAS if Path(spec).is_dir() else pretrained.WEIGHTS_ROOT / spec / pretrained.BIAS
+        if not path.is_file():
+            if mode is not None:
+                raise ValueError(f"--bias {mode}: the weights {spec} carry no bias estimator ({path} is missing)")
+            return None
+    estimator = tuning.load_estimator(path)
+    if mode == "attitude" and estimator.attitude is None:
+        raise ValueError(f"--bias attitude: the bias estimator {path} has no attitude form (no `attitude:` section); "
+                         "--no-network uses the dataset's, which has one")
+    return estimator
 
 
 def _remove_bias(estimator, mode: str, log, rates_Nx3, q0_wxyz):

@@ -389,4 +389,4 @@ def test_attitude_form_starts_where_its_rates_are_integrated_from(capsys, seq, a
     assert np.abs(read_output(tmp_path / "a.csv")[2] - steered.online_rates(gyro, acc, dt)).max() > 1e-5  # steered
     rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--no-network", "--bias", "attitude", "--estimator",
                          tmp_path / "plain.yaml", "--out", tmp_path / "p.csv")
-    assert rc == 2 and "no attitude form" in err and not (tmp_path / "p.csv").exists()
+    assert rc == 2 and "plain.yaml has no attitude form" in err and not (tmp_path / "p.csv").exists()
