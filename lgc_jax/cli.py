@@ -335,6 +335,7 @@ def correct_main(argv: list[str] | None = None) -> int:
             print(f"warning: {args.input}: {warning}", file=sys.stderr)
         print(f"correcting {n} samples" + (f", resampled to {trained_hz:g} Hz and back" if resampled and args.network else "")
               + ("" if args.network else f", no network: the raw gyro and the {args.estimator or dataset} estimator"))
+        estimator = _estimator(args.weights, args.bias, dataset, args.network, args.estimator)  # its errors before the work
         start = time.perf_counter()
 
         def rates_of(imu_Mx6):
@@ -346,7 +347,6 @@ def correct_main(argv: list[str] | None = None) -> int:
             rates = resample.corrected_at_rate(rates_of, log.t_s, log.imu_Nx6, trained_hz)
         else:
             rates = rates_of(log.imu_Nx6)
-        estimator = _estimator(args.weights, args.bias, dataset, args.network, args.estimator)
         if q0 is None:
             q0 = _tilt_wxyz(log.imu_Nx6[0, 3:]) if args.bias == "attitude" else (1.0, 0.0, 0.0, 0.0)
         if estimator is not None:
