@@ -65,7 +65,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.nested:
         report = args.report or Path("reports") / "bias" / f"{args.dataset}-nested.md"
         tuning.nested_and_write(args.dataset, report, forms, args.sweeps, args.start, args.data_dir,
-                                rest_offset=args.rest_offset, settings=args.settings, acc_bias=args.acc_bias)
+                                rest_offset=args.rest_offset, settings=args.settings, acc_bias=args.acc_bias,
+                                with_tails=args.with_tails)
         print(report.read_text())
         return 0
     out = args.out or tuning.default_config_path(args.dataset)

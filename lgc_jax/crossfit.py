@@ -94,7 +94,7 @@ def _computed_once(method: evaluate.Method) -> evaluate.Method:
     outputs: dict[tuple, np.ndarray] = {}
 
     def rates(seq: Sequence) -> np.ndarray:
-        key = (seq.name, seq.n, float(seq.t[0]))
+        key = tuning.window_key(seq)
         if key not in outputs:
             outputs[key] = method(seq)
         return outputs[key]

@@ -24,11 +24,29 @@ from lgc_jax.data import Sequence
 RatesOf = typing.Callable[[Sequence], np.ndarray]
 
 
+def window_key(window: Sequence) -> tuple[str, int, float]:
+    """What tells windows apart: a slice keeps its sequence's name, so the name, the length and the first stamp."""
+    return window.name, window.n, float(window.t[0])
+
+
+def tails_of(windows: typing.Sequence[Sequence], start: int | None) -> list[Sequence]:
+    """Each window from sample ``start`` on, as scored (segments that start in motion, as the validation tails
+    do); none for ``start=None``."""
+    return [] if start is None else [evaluate.evaluation_window(w.slice(start, w.n)) for w in windows]
+
+
 def lookup(windows: typing.Sequence[Sequence], inputs: typing.Sequence[np.ndarray]) -> RatesOf:
-    """``rates_of(window)``: the one of ``inputs`` computed for the window of that name (computed once, used
-    often). Only for those very windows: a slice keeps its sequence's name."""
-    by_name = {w.name: x for w, x in zip(windows, inputs)}
-    return lambda window: by_name[window.name]
+    """``rates_of(window)``: the one of ``inputs`` computed for that window (``window_key``; computed once, used
+    often). A window it was not built from is a KeyError naming it."""
+    by_key = {window_key(w): x for w, x in zip(windows, inputs)}
+
+    def rates_of(window: Sequence) -> np.ndarray:
+        key = window_key(window)
+        if key not in by_key:
+            raise KeyError(f"no input computed for {window.name} ({window.n} samples from t = {key[2]:.3f} s)")
+        return by_key[key]
+
+    return rates_of
 
 
 # The values tried per setting; dotted names reach into RestConfig. One sweep changes one setting at a time.
@@ -271,7 +289,7 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
     all of them. With ``acc_bias`` the same for the filters' accelerometer bias (``accelerometer_biases``)."""
     scored, priors = list(windows), held_out_priors(fits_Wx3, covariance)
     if tails_from is not None:
-        scored += [evaluate.evaluation_window(w.slice(tails_from, w.n)) for w in windows]
+        scored += tails_of(windows, tails_from)
         priors += priors
     inputs = [np.asarray(rates_of(w), np.float64) for w in scored]
     whole = inputs[: len(windows)]
@@ -301,26 +319,31 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
 def nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
                   forms: typing.Sequence[str] = tuple(SPACES), sweeps: int = 2, start: bias.BiasEstimator = DEFAULTS,
                   log=print, rest_offset: bool = False, settings: typing.Sequence[str] | None = None,
-                  acc_bias: bool = False) -> dict:
+                  acc_bias: bool = False, tails_from: int | None = None) -> dict:
     """Leave-one-sequence-out around the whole search: ``{form: {window: AOE}}``, window ``i`` scored with the
     settings that ``tune`` chose on the *other* windows (from ``start``) and the prior of the other windows.
+    With ``tails_from`` each search scores the other windows' tails too (``tune``), and window ``i``'s tail, a
+    segment that starts in motion, is scored beside it (key ``"<name> tail"``): twice the sequences to judge by.
 
     ``tune``'s own score is held out only for the prior: every window also chose the settings it is scored
     with, so a search over a dozen settings on a few sequences flatters itself. This score does not, and is
     what a test sequence can expect of the search; it tells the forms apart without test data.
     """
     priors = held_out_priors(fits_Wx3, covariance)
-    input_of = lookup(windows, [np.asarray(rates_of(w), np.float64) for w in windows])  # once, not once per fold
+    tails = tails_of(windows, tails_from)
+    input_of = lookup([*windows, *tails], [np.asarray(rates_of(w), np.float64) for w in [*windows, *tails]])  # once
     scores: dict[str, dict[str, float]] = {form: {} for form in forms}
     for i, window in enumerate(windows):
         others = [w for j, w in enumerate(windows) if j != i]
         log(f"without {window.name}:")
         chosen, _ = tune(input_of, others, np.delete(fits_Wx3, i, axis=0), covariance, sweeps, log=lambda _: None,
-                         start=start, forms=forms, rest_offset=rest_offset, settings=settings, acc_bias=acc_bias)
-        objectives = held_out_objectives([window], [input_of(window)], [priors[i]], chosen)
-        for form in forms:
-            scores[form][window.name] = objectives[form](getattr(chosen, form))
-            log(f"  {form}: {scores[form][window.name]:.3f}")
+                         start=start, forms=forms, tails_from=tails_from, rest_offset=rest_offset, settings=settings,
+                         acc_bias=acc_bias)
+        for label, part in [(window.name, window)] + ([(f"{window.name} tail", tails[i])] if tails else []):
+            objectives = held_out_objectives([part], [input_of(part)], [priors[i]], chosen)
+            for form in forms:
+                scores[form][label] = objectives[form](getattr(chosen, form))
+                log(f"  {form} ({label}): {scores[form][label]:.3f}")
     return scores
 
 
@@ -405,27 +428,34 @@ def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = 
 
 def nested_and_write(dataset: str, report: Path, forms: typing.Sequence[str] = tuple(SPACES), sweeps: int = 2,
                      start: Path | None = None, data_dir=None, log=print, rest_offset: bool = False,
-                     settings: typing.Sequence[str] | None = None, acc_bias: bool = False) -> dict:
-    """``nested_scores`` of the raw gyro on the training split of ``dataset``, beside the score that ``tune``
-    gives the shipped estimator (``lgc_jax/configs/bias_<dataset>.yaml``: prior held out, settings not), written
-    to ``report`` (markdown) and ``report`` with ``.json``. Returns the scores."""
+                     settings: typing.Sequence[str] | None = None, acc_bias: bool = False,
+                     with_tails: bool = False) -> dict:
+    """``nested_scores`` of the raw gyro on the training split of ``dataset`` (``with_tails``: and their validation
+    tails), beside the score that ``tune`` gives the shipped estimator (``lgc_jax/configs/bias_<dataset>.yaml``:
+    prior held out, settings not), written to ``report`` (markdown) and ``report`` with ``.json``. Returns the
+    scores."""
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     fits = training_fits(evaluate.raw_gyro, windows)
     initial = load_estimator(start) if start else DEFAULTS
-    nested = nested_scores(evaluate.raw_gyro, windows, fits, True, forms, sweeps, initial, log, rest_offset, settings, acc_bias)
+    tails_from = config_lib.ExperimentConfig().data.val_start if with_tails else None
+    nested = nested_scores(evaluate.raw_gyro, windows, fits, True, forms, sweeps, initial, log, rest_offset, settings, acc_bias,
+                           tails_from)
     shipped = load_estimator(dataset)
-    inputs = [evaluate.raw_gyro(w) for w in windows]
-    objectives = held_out_objectives(windows, inputs, held_out_priors(fits, True), shipped,
-                                     held_out_rest_offsets(inputs, windows, fits, where_set=True))
+    tails = tails_of(windows, tails_from)
+    repeat = 1 + bool(tails)
+    inputs = [evaluate.raw_gyro(w) for w in [*windows, *tails]]
+    per_window = held_out_rest_offsets(inputs[: len(windows)], windows, fits, where_set=True)
+    objectives = held_out_objectives([*windows, *tails], inputs, held_out_priors(fits, True) * repeat, shipped,
+                                     lambda cfg: per_window(cfg) * repeat)
     in_sample = {form: objectives[form](getattr(shipped, form)) for form in forms if form in shipped.forms}
-    names = [w.name for w in windows]
+    names = list(nested[forms[0]])
     lines = [f"# Leave-one-sequence-out around the estimator search: the raw gyro, {dataset}", "",
              "Mean AOE (deg) of each training sequence with the settings a search on the *other* training sequences "
              f"chose (`tuning.nested_scores`, {sweeps} sweep(s) from {start or 'the defaults'}"
              + (f", over {', '.join(settings)} only" if settings else "") + "), and its prior from "
              "them; beside it the figure the search reports for the shipped settings, which every sequence helped "
              "choose. Made by `python -m experiments.tune_bias --dataset " + dataset + " --nested"
-             + _search_flags(start, sweeps, forms, rest_offset, settings, acc_bias) + "`.", "",
+             + _search_flags(start, sweeps, forms, rest_offset, settings, acc_bias) + (" --with-tails" if with_tails else "") + "`.", "",
              "| form | " + " | ".join(names) + " | mean | shipped, in-sample |", "|" + " --- |" * (len(names) + 3)]
     for form in forms:
         cells = [f"{nested[form][n]:.2f}" for n in names]

@@ -326,6 +326,33 @@ def test_nested_scores_leave_each_window_out_of_its_search(x64, data_dir, monkey
         assert nested[window.name] < own(bias.OfflineConfig(prior_weight=0.0))
 
 
+def test_nested_scores_with_tails_judge_each_tail_with_its_sequence(x64, data_dir, monkeypatch):
+    """With ``tails_from`` every fold's search scores the other windows' tails too, and window i's tail (which
+    keeps its sequence's name: ``lookup`` tells them apart) is scored, beside it, with what that search chose."""
+    from lgc_jax import data, evaluate, tuning
+
+    seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0]
+    windows = [evaluate.evaluation_window(dataclasses.replace(seq.slice(a, a + 3000), name=f"w{k}"))
+               for k, a in enumerate((0, 6000, 12000))]
+    tails = [evaluate.evaluation_window(w.slice(1000, w.n)) for w in windows]
+    monkeypatch.setattr(tuning, "SPACES", {"offline": {"prior_weight": (0.0, 1.0)}})
+    fits = tuning.training_fits(evaluate.raw_gyro, windows)
+    nested = tuning.nested_scores(evaluate.raw_gyro, windows, fits, True, forms=("offline",), log=lambda _: None,
+                                  tails_from=1000)["offline"]
+    assert list(nested) == ["w0", "w0 tail", "w1", "w1 tail", "w2", "w2 tail"]
+    priors = tuning.held_out_priors(fits, True)
+    for i in range(3):
+        others = [j for j in range(3) if j != i]
+        scored = [windows[j] for j in others] + [tails[j] for j in others]
+        inner = tuning.held_out_objectives(scored, [evaluate.raw_gyro(w) for w in scored],
+                                           tuning.held_out_priors(fits[others], True) * 2, bias.BiasEstimator())["offline"]
+        weight = min((0.0, 1.0), key=lambda w: inner(bias.OfflineConfig(prior_weight=w)))
+        own = tuning.held_out_objectives([tails[i]], [evaluate.raw_gyro(tails[i])], [priors[i]], bias.BiasEstimator())["offline"]
+        assert nested[f"w{i} tail"] == pytest.approx(own(bias.OfflineConfig(prior_weight=weight)), abs=1e-9)
+    with pytest.raises(KeyError, match="no input computed for w0"):
+        tuning.lookup(windows, [evaluate.raw_gyro(w) for w in windows])(tails[0])
+
+
 def test_a_search_over_fewer_settings_tries_only_those(x64, data_dir, monkeypatch):
     """``settings`` restricts every form's space (``tuning.spaces``): the trace of ``tune`` names no other
     setting, and a name no form knows is refused with the known ones listed."""
