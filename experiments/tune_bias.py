@@ -57,23 +57,22 @@ def main(argv: list[str] | None = None) -> int:
     runtime.configure(devices=1, x64=True)
     from lgc_jax import tuning
 
-    forms = args.forms or tuple(tuning.SPACES)
     try:
         tuning.spaces(args.settings)
     except ValueError as e:
         p.error(str(e))
+    search = tuning.Search(forms=tuple(args.forms or tuning.SPACES), sweeps=args.sweeps,
+                           settings=tuple(args.settings) if args.settings else None, rest_offset=args.rest_offset,
+                           acc_bias=args.acc_bias, tails_from=tuning.TAILS_FROM if args.with_tails else None)
     if args.nested:
         report = args.report or Path("reports") / "bias" / f"{args.dataset}-nested.md"
-        tuning.nested_and_write(args.dataset, report, forms, args.sweeps, args.start, args.data_dir,
-                                rest_offset=args.rest_offset, settings=args.settings, acc_bias=args.acc_bias,
-                                with_tails=args.with_tails)
+        tuning.nested_and_write(args.dataset, report, search, args.start, args.data_dir)
         print(report.read_text())
         return 0
     out = args.out or tuning.default_config_path(args.dataset)
     report = args.report or Path("reports") / "bias" / f"{args.dataset}.md"
-    tuning.tune_and_write(args.dataset, out, report, args.weights, args.run, args.data_dir, args.sweeps,
-                          args.prior_cov, args.start, args.with_tails, forms, args.rest_offset,
-                          args.cross_fitted, args.settings, args.acc_bias)
+    tuning.tune_and_write(args.dataset, out, report, search, args.weights, args.run, args.data_dir, args.prior_cov, args.start,
+                          args.cross_fitted)
     print(f"wrote {out} and {report}")
     return 0
 

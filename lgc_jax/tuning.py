@@ -1,7 +1,7 @@
 """Choosing a bias estimator's settings on the training sequences only (issue #12: no test data in any choice).
 
     fits = training_fits(rates_of, train_windows)                    # best constant bias of the input, per window
-    estimator, trace = tune(rates_of, train_windows, fits, covariance=True)  # coordinate search of each form
+    estimator, trace = tune(rates_of, train_windows, fits, covariance=True)  # coordinate search of each form (Search)
 
 ``rates_of(window) -> [N, 3]`` is the input the estimator will follow: the raw gyro, or a network's output.
 The objective is the mean AOE over the training windows (SPEC.md section 5), as the test will score it.
@@ -79,6 +79,31 @@ OFFLINE_SPACE = {
 }
 SPACES = {"online": ONLINE_SPACE, "offline": OFFLINE_SPACE, "smoother": ONLINE_SPACE, "attitude": ONLINE_SPACE}
 DEFAULTS = bias.BiasEstimator()  # where a search starts unless told (frozen: safe to share)
+TAILS_FROM = config_lib.ExperimentConfig().data.val_start  # the validation tails' first sample (--with-tails)
+
+
+@dataclasses.dataclass(frozen=True)
+class Search:
+    """How ``tune`` (and ``nested_scores`` around it) searches: which ``forms``, how many ``sweeps`` of the
+    coordinate search, over which ``settings`` (None: all of ``SPACES``; ``spaces``); with ``rest_offset`` /
+    ``acc_bias`` every config tried has its rest offset / accelerometer bias measured on the other windows; with
+    ``tails_from`` each window's tail from that sample (a segment that starts in motion, as the validation
+    tails do) is scored too."""
+
+    forms: tuple[str, ...] = tuple(SPACES)
+    sweeps: int = 2
+    settings: tuple[str, ...] | None = None
+    rest_offset: bool = False
+    acc_bias: bool = False
+    tails_from: int | None = None
+
+    def flags(self, start=None) -> str:
+        """The ``tune_bias`` flags that repeat this search from ``start`` (those at their default omitted)."""
+        return ((f" --start {start}" if start else "") + (f" --sweeps {self.sweeps}" if self.sweeps != 2 else "")
+                + ("" if tuple(self.forms) == tuple(SPACES) else f" --forms {' '.join(self.forms)}")
+                + (" --rest-offset" if self.rest_offset else "") + (" --acc-bias" if self.acc_bias else "")
+                + (f" --settings {' '.join(self.settings)}" if self.settings else "")
+                + (" --with-tails" if self.tails_from is not None else ""))
 
 
 def spaces(settings: typing.Sequence[str] | None = None) -> dict[str, dict]:
@@ -277,19 +302,17 @@ def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Seque
 
 
 def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
-         sweeps: int = 2, log=print, start: bias.BiasEstimator = DEFAULTS, tails_from: int | None = None,
-         forms: typing.Sequence[str] = tuple(SPACES), rest_offset: bool = False,
-         settings: typing.Sequence[str] | None = None, acc_bias: bool = False):
-    """``(BiasEstimator, {form: trace})``: each of ``forms`` (default all: ``SPACES``) searched on ``windows``
-    from ``start``'s settings (only ``settings``, when given: ``spaces``), every window scored with its held-out
-    prior (``held_out_priors``); the other forms keep ``start``'s. The estimator's prior is ``prior_from`` all the
-    fits. With ``tails_from``, each window's tail from that sample (a segment that starts in motion, as the
-    validation tails do) is scored too, with its window's prior. With ``rest_offset``, every config tried has its
-    rest offset measured on the other windows (``held_out_rest_offsets``), and each searched form of the result on
-    all of them. With ``acc_bias`` the same for the filters' accelerometer bias (``accelerometer_biases``)."""
+         search: Search = Search(), start: bias.BiasEstimator = DEFAULTS, log=print):
+    """``(BiasEstimator, {form: trace})``: each of ``search.forms`` searched on ``windows`` from ``start``'s
+    settings, every window scored with its held-out prior (``held_out_priors``); the other forms keep ``start``'s.
+    The estimator's prior is ``prior_from`` all the fits. A tail (``search.tails_from``) is scored with its
+    window's prior. With ``search.rest_offset``, every config tried has its rest offset measured on the other
+    windows (``held_out_rest_offsets``), and each searched form of the result on all of them; with
+    ``search.acc_bias`` the same for the filters' accelerometer bias (``accelerometer_biases``)."""
+    rest_offset, acc_bias = search.rest_offset, search.acc_bias
     scored, priors = list(windows), held_out_priors(fits_Wx3, covariance)
-    if tails_from is not None:
-        scored += tails_of(windows, tails_from)
+    if search.tails_from is not None:
+        scored += tails_of(windows, search.tails_from)
         priors += priors
     inputs = [np.asarray(rates_of(w), np.float64) for w in scored]
     whole = inputs[: len(windows)]
@@ -304,11 +327,11 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
         return cfgs * repeat
 
     objectives = held_out_objectives(scored, inputs, priors, start, offsets_of if rest_offset or acc_bias else None)
-    searched = spaces(settings)
+    searched = spaces(search.settings)
     chosen, traces = {}, {}
-    for form in forms:
+    for form in search.forms:
         log(f"{form}:")
-        chosen[form], traces[form] = coordinate_search(objectives[form], form_config(start, form), searched[form], sweeps, log)
+        chosen[form], traces[form] = coordinate_search(objectives[form], form_config(start, form), searched[form], search.sweeps, log)
     if rest_offset:
         chosen = {form: measured_rest_offset(cfg, whole, windows, fits_Wx3) for form, cfg in chosen.items()}
     if acc_bias:
@@ -317,31 +340,27 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
 
 
 def nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
-                  forms: typing.Sequence[str] = tuple(SPACES), sweeps: int = 2, start: bias.BiasEstimator = DEFAULTS,
-                  log=print, rest_offset: bool = False, settings: typing.Sequence[str] | None = None,
-                  acc_bias: bool = False, tails_from: int | None = None) -> dict:
+                  search: Search = Search(), start: bias.BiasEstimator = DEFAULTS, log=print) -> dict:
     """Leave-one-sequence-out around the whole search: ``{form: {window: AOE}}``, window ``i`` scored with the
-    settings that ``tune`` chose on the *other* windows (from ``start``) and the prior of the other windows.
-    With ``tails_from`` each search scores the other windows' tails too (``tune``), and window ``i``'s tail, a
-    segment that starts in motion, is scored beside it (key ``"<name> tail"``): twice the sequences to judge by.
+    settings that ``tune`` (``search``) chose on the *other* windows (from ``start``) and the prior of the other
+    windows. With ``search.tails_from`` each search scores the other windows' tails too, and window ``i``'s tail
+    is scored beside it (key ``"<name> tail"``): twice the segments to judge by.
 
     ``tune``'s own score is held out only for the prior: every window also chose the settings it is scored
     with, so a search over a dozen settings on a few sequences flatters itself. This score does not, and is
     what a test sequence can expect of the search; it tells the forms apart without test data.
     """
     priors = held_out_priors(fits_Wx3, covariance)
-    tails = tails_of(windows, tails_from)
+    tails = tails_of(windows, search.tails_from)
     input_of = lookup([*windows, *tails], [np.asarray(rates_of(w), np.float64) for w in [*windows, *tails]])  # once
-    scores: dict[str, dict[str, float]] = {form: {} for form in forms}
+    scores: dict[str, dict[str, float]] = {form: {} for form in search.forms}
     for i, window in enumerate(windows):
         others = [w for j, w in enumerate(windows) if j != i]
         log(f"without {window.name}:")
-        chosen, _ = tune(input_of, others, np.delete(fits_Wx3, i, axis=0), covariance, sweeps, log=lambda _: None,
-                         start=start, forms=forms, tails_from=tails_from, rest_offset=rest_offset, settings=settings,
-                         acc_bias=acc_bias)
+        chosen, _ = tune(input_of, others, np.delete(fits_Wx3, i, axis=0), covariance, search, start, log=lambda _: None)
         for label, part in [(window.name, window)] + ([(f"{window.name} tail", tails[i])] if tails else []):
             objectives = held_out_objectives([part], [input_of(part)], [priors[i]], chosen)
-            for form in forms:
+            for form in search.forms:
                 scores[form][label] = objectives[form](getattr(chosen, form))
                 log(f"  {form} ({label}): {scores[form][label]:.3f}")
     return scores
@@ -382,23 +401,12 @@ def _trace_markdown(title: str, traces: dict, estimator: bias.BiasEstimator) -> 
     return "\n".join(lines)
 
 
-def _search_flags(start, sweeps: int, forms, rest_offset: bool, settings, acc_bias: bool = False) -> str:
-    """The ``tune_bias`` flags that repeat a search (those left at their default omitted)."""
-    return ((f" --start {start}" if start else "") + (f" --sweeps {sweeps}" if sweeps != 2 else "")
-            + ("" if tuple(forms) == tuple(SPACES) else f" --forms {' '.join(forms)}")
-            + (" --rest-offset" if rest_offset else "") + (" --acc-bias" if acc_bias else "")
-            + (f" --settings {' '.join(settings)}" if settings else ""))
-
-
-def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = None, run: Path | None = None,
-                   data_dir=None, sweeps: int = 2, covariance: bool = True, start: Path | None = None,
-                   with_tails: bool = False, forms: typing.Sequence[str] = tuple(SPACES),
-                   rest_offset: bool = False, cross_fitted: typing.Sequence[Path] = (),
-                   settings: typing.Sequence[str] | None = None, acc_bias: bool = False) -> bias.BiasEstimator:
+def tune_and_write(dataset: str, out: Path, report: Path, search: Search = Search(), weights: str | None = None,
+                   run: Path | None = None, data_dir=None, covariance: bool = True, start: Path | None = None,
+                   cross_fitted: typing.Sequence[Path] = ()) -> bias.BiasEstimator:
     """Prior and settings for the raw gyro (or a model's output, or with ``cross_fitted`` fold runs their
-    out-of-fold outputs: ``crossfit.out_of_fold``) of ``dataset``, chosen on its training split (with
-    ``with_tails`` their validation tails scored too: ``tune``), the search of ``forms`` (over ``settings``
-    only, when given) started from the settings in ``start`` (YAML; default: the dataclasses' defaults)."""
+    out-of-fold outputs: ``crossfit.out_of_fold``) of ``dataset``, chosen on its training split by ``search``
+    (``tune``) started from the settings in ``start`` (YAML; default: the dataclasses' defaults)."""
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     if cross_fitted:
         from lgc_jax import crossfit  # imports this module
@@ -411,13 +419,10 @@ def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = 
     else:
         rates_of, what = evaluate.raw_gyro, "the raw gyro"
     fits = training_fits(rates_of, windows)
-    initial = load_estimator(start) if start else DEFAULTS
-    tails_from = config_lib.ExperimentConfig().data.val_start if with_tails else None
-    estimator, traces = tune(rates_of, windows, fits, covariance, sweeps, start=initial, tails_from=tails_from, forms=forms,
-                             rest_offset=rest_offset, settings=settings, acc_bias=acc_bias)
+    estimator, traces = tune(rates_of, windows, fits, covariance, search, load_estimator(start) if start else DEFAULTS)
     names = ", ".join(w.name for w in windows)
-    how = (f"--dataset {dataset}" + ("" if covariance else " --no-prior-cov") + _search_flags(start, sweeps, forms, rest_offset, settings, acc_bias)
-           + (" --with-tails" if with_tails else "") + (f" --cross-fitted {' '.join(map(str, cross_fitted))}" if cross_fitted else ""))
+    how = (f"--dataset {dataset}" + ("" if covariance else " --no-prior-cov") + search.flags(start)
+           + (f" --cross-fitted {' '.join(map(str, cross_fitted))}" if cross_fitted else ""))
     header = (f"Bias estimator for {what} on {dataset}, chosen on the training sequences only ({names}),\n"
               f"each scored with the prior of the others, by `python -m experiments.tune_bias {how}`; the search: {report}.")
     write_estimator(estimator, out, header)
@@ -426,36 +431,31 @@ def tune_and_write(dataset: str, out: Path, report: Path, weights: str | None = 
     return estimator
 
 
-def nested_and_write(dataset: str, report: Path, forms: typing.Sequence[str] = tuple(SPACES), sweeps: int = 2,
-                     start: Path | None = None, data_dir=None, log=print, rest_offset: bool = False,
-                     settings: typing.Sequence[str] | None = None, acc_bias: bool = False,
-                     with_tails: bool = False) -> dict:
-    """``nested_scores`` of the raw gyro on the training split of ``dataset`` (``with_tails``: and their validation
-    tails), beside the score that ``tune`` gives the shipped estimator (``lgc_jax/configs/bias_<dataset>.yaml``:
+def nested_and_write(dataset: str, report: Path, search: Search = Search(), start: Path | None = None, data_dir=None,
+                     log=print) -> dict:
+    """``nested_scores`` of the raw gyro on the training split of ``dataset`` (with ``search.tails_from``, their
+    tails too), beside the score that ``tune`` gives the shipped estimator (``lgc_jax/configs/bias_<dataset>.yaml``:
     prior held out, settings not), written to ``report`` (markdown) and ``report`` with ``.json``. Returns the
     scores."""
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     fits = training_fits(evaluate.raw_gyro, windows)
-    initial = load_estimator(start) if start else DEFAULTS
-    tails_from = config_lib.ExperimentConfig().data.val_start if with_tails else None
-    nested = nested_scores(evaluate.raw_gyro, windows, fits, True, forms, sweeps, initial, log, rest_offset, settings, acc_bias,
-                           tails_from)
+    nested = nested_scores(evaluate.raw_gyro, windows, fits, True, search, load_estimator(start) if start else DEFAULTS, log)
     shipped = load_estimator(dataset)
-    tails = tails_of(windows, tails_from)
+    tails = tails_of(windows, search.tails_from)
     repeat = 1 + bool(tails)
     inputs = [evaluate.raw_gyro(w) for w in [*windows, *tails]]
     per_window = held_out_rest_offsets(inputs[: len(windows)], windows, fits, where_set=True)
     objectives = held_out_objectives([*windows, *tails], inputs, held_out_priors(fits, True) * repeat, shipped,
                                      lambda cfg: per_window(cfg) * repeat)
+    forms = search.forms
     in_sample = {form: objectives[form](getattr(shipped, form)) for form in forms if form in shipped.forms}
     names = list(nested[forms[0]])
     lines = [f"# Leave-one-sequence-out around the estimator search: the raw gyro, {dataset}", "",
              "Mean AOE (deg) of each training sequence with the settings a search on the *other* training sequences "
-             f"chose (`tuning.nested_scores`, {sweeps} sweep(s) from {start or 'the defaults'}"
-             + (f", over {', '.join(settings)} only" if settings else "") + "), and its prior from "
+             f"chose (`tuning.nested_scores`, {search.sweeps} sweep(s) from {start or 'the defaults'}"
+             + (f", over {', '.join(search.settings)} only" if search.settings else "") + "), and its prior from "
              "them; beside it the figure the search reports for the shipped settings, which every sequence helped "
-             "choose. Made by `python -m experiments.tune_bias --dataset " + dataset + " --nested"
-             + _search_flags(start, sweeps, forms, rest_offset, settings, acc_bias) + (" --with-tails" if with_tails else "") + "`.", "",
+             "choose. Made by `python -m experiments.tune_bias --dataset " + dataset + " --nested" + search.flags(start) + "`.", "",
              "| form | " + " | ".join(names) + " | mean | shipped, in-sample |", "|" + " --- |" * (len(names) + 3)]
     for form in forms:
         cells = [f"{nested[form][n]:.2f}" for n in names]
@@ -463,7 +463,7 @@ def nested_and_write(dataset: str, report: Path, forms: typing.Sequence[str] = t
         lines.append(f"| {form} | " + " | ".join(cells) + f" | {np.mean(list(nested[form].values())):.3f} | {shipped_score} |")
     report.parent.mkdir(parents=True, exist_ok=True)
     report.write_text("\n".join(lines) + "\n")
-    report.with_suffix(".json").write_text(json.dumps({"nested": nested, "in_sample": in_sample, "sweeps": sweeps,
+    report.with_suffix(".json").write_text(json.dumps({"nested": nested, "in_sample": in_sample, "sweeps": search.sweeps,
                                                        "start": str(start) if start else None,
-                                                       "settings": list(settings) if settings else None}, indent=1))
+                                                       "settings": list(search.settings) if search.settings else None}, indent=1))
     return nested

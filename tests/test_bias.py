@@ -313,7 +313,7 @@ def test_nested_scores_leave_each_window_out_of_its_search(x64, data_dir, monkey
                for k, a in enumerate((0, 6000, 12000))]
     monkeypatch.setattr(tuning, "SPACES", {"offline": {"prior_weight": (0.0, 1.0)}})
     fits = tuning.training_fits(evaluate.raw_gyro, windows)
-    nested = tuning.nested_scores(evaluate.raw_gyro, windows, fits, True, forms=("offline",), log=lambda _: None)["offline"]
+    nested = tuning.nested_scores(evaluate.raw_gyro, windows, fits, True, tuning.Search(forms=("offline",)), log=lambda _: None)["offline"]
     priors = tuning.held_out_priors(fits, True)
     for i, window in enumerate(windows):
         others = [j for j in range(3) if j != i]
@@ -337,8 +337,8 @@ def test_nested_scores_with_tails_judge_each_tail_with_its_sequence(x64, data_di
     tails = [evaluate.evaluation_window(w.slice(1000, w.n)) for w in windows]
     monkeypatch.setattr(tuning, "SPACES", {"offline": {"prior_weight": (0.0, 1.0)}})
     fits = tuning.training_fits(evaluate.raw_gyro, windows)
-    nested = tuning.nested_scores(evaluate.raw_gyro, windows, fits, True, forms=("offline",), log=lambda _: None,
-                                  tails_from=1000)["offline"]
+    nested = tuning.nested_scores(evaluate.raw_gyro, windows, fits, True, tuning.Search(forms=("offline",), tails_from=1000),
+                                  log=lambda _: None)["offline"]
     assert list(nested) == ["w0", "w0 tail", "w1", "w1 tail", "w2", "w2 tail"]
     priors = tuning.held_out_priors(fits, True)
     for i in range(3):
@@ -368,8 +368,10 @@ def test_a_search_over_fewer_settings_tries_only_those(x64, data_dir, monkeypatc
                for k, a in enumerate((0, 6000))]
     monkeypatch.setattr(tuning, "SPACES", {"offline": {"prior_weight": (0.0, 1.0), "window": (500, 1000)}})
     fits = tuning.training_fits(evaluate.raw_gyro, windows)
-    chosen, traces = tuning.tune(evaluate.raw_gyro, windows, fits, True, sweeps=1, log=lambda _: None,
-                                 forms=("offline",), settings=["prior_weight"])
+    search = tuning.Search(forms=("offline",), sweeps=1, settings=("prior_weight",))
+    chosen, traces = tuning.tune(evaluate.raw_gyro, windows, fits, True, search, log=lambda _: None)
+    # the flags that repeat it; offline is every form of the patched SPACES, so --forms is left out
+    assert search.flags("s.yaml") == " --start s.yaml --sweeps 1 --settings prior_weight"
     assert [name for name, _, _ in traces["offline"]] == ["start", "prior_weight"]  # 0.0; 1.0 is the default
     assert chosen.offline.window == bias.OfflineConfig().window
 
