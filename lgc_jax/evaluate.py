@@ -138,7 +138,7 @@ BIAS_SOURCES = {
     "online": "followed by the causal bias filter (lgc_jax.bias.OnlineFilter)",
     "offline": "less one constant bias fitted on the whole sequence (offline)",
     "smoother": "less the filter's bias smoothed over the whole sequence (offline)",
-    "attitude": "followed by the causal filter steered to its own attitude (gravity holds the tilt; OnlineFilter(steer=True))",
+    "attitude": "followed by the causal filter steered to its own attitude or tilt (gravity holds the tilt; OnlineFilter(steer=...))",
 }
 
 
