@@ -351,7 +351,7 @@ def correct_main(argv: list[str] | None = None) -> int:
             q0 = _tilt_wxyz(log.imu_Nx6[0, 3:]) if args.bias == "attitude" else (1.0, 0.0, 0.0, 0.0)
         if estimator is not None:
             rates = _remove_bias(estimator, args.bias or "online", log, rates, q0)
-            print(f"  bias estimator ({args.bias or 'online'}): mean bias removed {np.abs(log.imu_Nx6[:, :3] - rates).mean(axis=0)} rad/s")
+            print(f"  bias estimator ({args.bias or 'online'}): mean |correction| {np.abs(log.imu_Nx6[:, :3] - rates).mean(axis=0)} rad/s")
         change = np.abs(rates - log.imu_Nx6[:, :3]).mean()
         print(f"  done in {time.perf_counter() - start:.1f} s; mean change {change:.2e} rad/s")
         if is_bag:
