@@ -616,5 +616,6 @@ class BiasEstimator:
         raise ValueError(f"unknown bias form {form!r}; known: {', '.join(FORMS)}")
 
 
-FORMS = ("online", "offline", "smoother", "attitude")  # what BiasEstimator.rates applies: the rows <input>+<form>
+BIAS_FORMS = ("online", "offline", "smoother")  # the forms that take a bias alone from their input
+FORMS = (*BIAS_FORMS, "attitude")  # what BiasEstimator.rates applies: the rows <input>+<form>
 _offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile per input length

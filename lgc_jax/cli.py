@@ -190,7 +190,7 @@ def correct_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--network", action=argparse.BooleanOptionalAction, default=True,
         help="--no-network: no network, the raw gyro followed by the bias estimator of the weights' dataset for the "
-        "raw gyro (lgc_jax/configs/bias_<dataset>.yaml; --bias online by default, or offline or smoother)",
+        "raw gyro (lgc_jax/configs/bias_<dataset>.yaml; --bias online by default, or offline, smoother or attitude)",
     )  # fmt: skip
     p.add_argument(
         "--estimator", type=Path, default=None, metavar="YAML",

@@ -17,8 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
+from lgc_jax import bias, data, distributed, evaluate, runs, train
 from lgc_jax import config as config_lib
-from lgc_jax import data, distributed, evaluate, runs, train
 from lgc_jax.config import ExperimentConfig
 
 PAPER_METHOD = "LGC-Net"
@@ -133,7 +133,7 @@ def reproduce(
     return result
 
 
-FORMS = ("online", "offline", "smoother")  # the bias forms every network's rows report (not the attitude filter)
+FORMS = bias.BIAS_FORMS  # what every network's rows report (not the attitude filter)
 
 
 def bias_methods(nets: dict, dataset: str, data_dir=None) -> dict:

@@ -288,13 +288,14 @@ def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Seque
     window's input (``inputs``) corrected with its own prior (``priors``: ``held_out_priors``) and, given
     ``offsets_of`` (``held_out_rest_offsets``), the rest offset measured for the config on the other windows."""
     held_out = [dataclasses.replace(start, **prior) for prior in priors]
-    dts = [np.diff(w.t) for w in windows]
+    dts, rot0s = [np.diff(w.t) for w in windows], [evaluate.start_attitude(w) for w in windows]
 
     def objective(form: str):
         def score(cfg) -> float:
             cfgs = offsets_of(cfg) if offsets_of else [cfg] * len(windows)
             ests = [dataclasses.replace(e, **{form: c}) for e, c in zip(held_out, cfgs)]
-            return mean_aoe(windows, [e.rates(form, x, w.acc, d, evaluate.start_attitude(w)) for e, x, w, d in zip(ests, inputs, windows, dts)])
+            rates = [e.rates(form, x, w.acc, d, rot0) for e, x, w, d, rot0 in zip(ests, inputs, windows, dts, rot0s)]
+            return mean_aoe(windows, rates)
 
         return score
 
@@ -326,7 +327,7 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
             cfgs = [with_acc_bias(c, np.delete(acc_biases, i, axis=0)) for i, c in enumerate(cfgs)]
         return cfgs * repeat
 
-    objectives = held_out_objectives(scored, inputs, priors, start, offsets_of if rest_offset or acc_bias else None)
+    objectives = held_out_objectives(scored, inputs, priors, start, offsets_of)
     searched = spaces(search.settings)
     chosen, traces = {}, {}
     for form in search.forms:
