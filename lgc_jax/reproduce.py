@@ -11,6 +11,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import re
 import tempfile
 import typing
 from pathlib import Path
@@ -244,6 +245,38 @@ def rows_table(result: dict) -> list[str]:
 # --- the ablation table across recipes (issue #12) -------------------------------------------------------------
 
 
+def ablation_sources(root: Path, dataset: str) -> tuple[list[Path], list[tuple[Path, str, list[str]]]]:
+    """The reports under ``root`` that ``ablation_markdown`` tabulates: the faithful recipe's and the beyond
+    recipe's ``reproduce.json``, then each ``reproduce --change`` of it; and the ``results.json`` of single
+    evaluations with the methods to show: the faithful and shipped networks, the validation-chosen ensemble,
+    the classical baselines, and the raw gyro with each estimator version scored on the test
+    (``experiments.score_estimator``, ``<dataset>-v<version>/``: each form that version changed)."""
+    root = Path(root)
+    reports = [p for p in (root / dataset / "reproduce.json", root / f"{dataset}-beyond" / "reproduce.json") if p.exists()]
+    reports += sorted(root.glob(f"{dataset}-beyond-*/reproduce.json"))
+    network_rows = [f"lgc_net+{form}" for form in FORMS]
+    singles = [
+        (root / f"{dataset}-faithful-bias" / "results.json", "faithful network", network_rows),
+        (root / f"{dataset}-shipped" / "results.json", f"shipped {dataset} (its own estimator)", network_rows),
+        (root / f"{dataset}-validation-top5" / "results.json", "5 runs of lowest validation figure (ensemble_by_validation)",
+         [f"ensemble+{form}" for form in FORMS]),
+        (root / "baselines" / dataset / "results.json", "classical", ["fusion_offset", "mahony_bias"]),
+    ]
+    versions = {p.parent.name.removeprefix(f"{dataset}-"): p for p in root.glob(f"{dataset}-v*/results.json")}
+    versions = {v: p for v, p in versions.items() if re.fullmatch(r"v[0-9.]+", v)}  # not <dataset>-validation-top5
+    last = {}  # form -> the AOE of the latest version that changed it: a form carried over unchanged is not repeated
+    for version in sorted(versions, key=lambda v: [int(n) for n in v[1:].split(".")]):
+        table = json.loads(versions[version].read_text())
+        methods = []
+        for m in (m for m in table if m.startswith(f"{version}+")):
+            form, aoe = m.split("+", 1)[1], {q: r["aoe_deg"] for q, r in table[m].items()}
+            if last.get(form) != aoe:
+                methods.append(m)
+                last[form] = aoe
+        singles.append((versions[version], f"no network, estimator {version}", methods))
+    return reports, [entry for entry in singles if entry[0].exists()]
+
+
 def ablation_markdown(
     dataset: str, reports: typing.Sequence[Path], results: typing.Sequence[tuple[Path, str, typing.Sequence[str]]] = ()
 ) -> str:
@@ -280,7 +313,8 @@ def ablation_markdown(
         table = json.loads(Path(path).read_text())
         for m in methods:
             cells = {q: _cell(table[m][q]["aoe_deg"]) for q in seqs}
-            note = "one model" if "lgc_net" in m else "members chosen on validation" if m.startswith("ensemble") else "gains chosen on the training sequences"
+            note = ("one model" if "lgc_net" in m else "members chosen on validation" if m.startswith("ensemble")
+                    else "settings chosen on the training sequences")
             entries.append((evaluate.mode(m), f"{label}: {m}", cells, note))
     paper = evaluate.PAPER_AOE_DEG[dataset]
     order = ("online", "offline", "bound")
@@ -304,8 +338,8 @@ def ablation_markdown(
 
 def selection_markdown(dataset: str, candidates: typing.Sequence[str], data_dir=None) -> str:
     """Validation AOE (deg, mean over the tails of the training sequences) of each candidate alone and followed
-    by its bias estimator in each form (online, offline fit, smoother); the raw gyro's rows for reference.
-    Uses no test data."""
+    by its bias estimator in each form the shipped estimator has (online, offline fit, smoother, attitude
+    filter); the raw gyro's rows for reference. Uses no test data."""
     from lgc_jax import ensemble, tuning
 
     train_seqs = data.load_sequences(dataset, "train", data_dir)
@@ -320,9 +354,9 @@ def selection_markdown(dataset: str, candidates: typing.Sequence[str], data_dir=
         inputs[str(spec)] = (rates_of, tuning.refit_prior(base, rates_of, windows))
     lines = [f"# Choosing the shipped `{dataset}` model on validation", "",
              f"AOE (deg), mean over the validation tails (samples {start} on) of {', '.join(s.name for s in train_seqs)}.", "",
-             "| input | alone | + online | + offline | + smoother |", "| --- | --- | --- | --- | --- |"]
+             "| input | alone | " + " | ".join(f"+ {form}" for form in base.forms) + " |", "| --- " * (len(base.forms) + 2) + "|"]
     for name, (rates_of, est) in inputs.items():
-        methods = [rates_of, *(evaluate.with_bias(rates_of, est, form) for form in FORMS)]
+        methods = [rates_of, *(evaluate.with_bias(rates_of, est, form) for form in base.forms)]
         cells = [tuning.mean_aoe(tails, [method(t) for t in tails]) for method in methods]
         lines.append(f"| `{name}` | " + " | ".join(f"{c:.2f}" for c in cells) + " |")
     return "\n".join(lines + [""])

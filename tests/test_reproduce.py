@@ -100,3 +100,26 @@ def test_ablation_table_has_one_row_per_change_and_shared_rows_once(one_job, tmp
     # What each logged validation figure would have kept: for the figure the runs selected on, their epochs.
     assert result["epoch_chosen_by"]["loss"] == [b["epoch"] for b in result["best_epochs"]]
     assert f"- `beyond`: loss {result['epoch_chosen_by']['loss']}" in table
+
+
+def test_ablation_sources_find_each_estimator_version_scored_on_the_test(tmp_path):
+    """``reports/<dataset>-v<version>/results.json`` (``score_estimator``) give a row for each form that version
+    changed, in version order (v9 before v10), and nothing else: not the raw gyro's own rows, not a form carried
+    over unchanged, not ``<dataset>-validation-top5``."""
+    aoe = lambda x: {"MH_02_easy": {"aoe_deg": x}}
+    tables = {
+        "euroc-v10": {"v10+online": aoe(2.0), "v10+attitude": aoe(1.9)},
+        "euroc-v9": {"raw": aoe(120.0), "v9+online": aoe(2.0), "v9+attitude": aoe(2.1), "raw+online": aoe(2.0)},
+        "euroc-validation-top5": {"ensemble+online": aoe(3.0)},
+        "tumvi-v9.1": {"v9.1+online": aoe(1.4)},
+    }
+    for folder, table in tables.items():
+        (tmp_path / folder).mkdir()
+        (tmp_path / folder / "results.json").write_text(json.dumps(table))
+    reports, results = reproduce.ablation_sources(tmp_path, "euroc")
+    assert reports == []
+    assert [(path.parent.name, label, methods) for path, label, methods in results] == [
+        ("euroc-validation-top5", "5 runs of lowest validation figure (ensemble_by_validation)", [f"ensemble+{f}" for f in reproduce.FORMS]),
+        ("euroc-v9", "no network, estimator v9", ["v9+online", "v9+attitude"]),
+        ("euroc-v10", "no network, estimator v10", ["v10+attitude"]),
+    ]
