@@ -3,14 +3,16 @@
     python -m experiments.tune_bias --dataset euroc|tumvi [--weights NAME | --run RUN] [--out YAML]
         [--report MD] [--data-dir D] [--sweeps 2] [--no-prior-cov] [--start YAML] [--with-tails]
         [--forms online offline smoother attitude] [--rest-offset] [--acc-bias] [--nested] [--cross-fitted RUN ...]
-        [--settings NAME ...]
+        [--settings NAME ...] [--bag]
 
 Without --weights / --run the input is the raw gyro and the result is lgc_jax/configs/bias_<dataset>.yaml,
 what the ``raw+online`` / ``raw+offline`` rows and the networks' estimators start from. With --nested it writes
 nothing but reports/bias/<dataset>-nested.md: each training sequence scored with the settings a search on the
 others chose (what a sequence that shaped no choice can expect of the search). With --rest-offset every setting
 tried has its forms' rest offset (the gyro at rest less the bias in motion) measured on the other training
-sequences, and the result carries the offset of all of them.
+sequences, and the result carries the offset of all of them. With --bag (--forms attitude) the attitude form is
+the mean over the choices made with each training sequence left out in turn; with --nested too, it is scored
+leaving one out twice (reports/bias/bagging.md).
 """
 
 from __future__ import annotations
@@ -49,6 +51,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--settings", nargs="+", default=None, metavar="NAME",
                    help="search only these settings (names of tuning.SPACES, e.g. prior_std bias_walk); the others "
                         "keep the --start values")
+    p.add_argument("--bag", action="store_true",
+                   help="with --forms attitude: the attitude form is the mean over the choices made with each training "
+                        "sequence left out in turn (with --nested: scored leaving one out twice; reports/bias/bagging.md)")
     p.add_argument("--nested", action="store_true",
                    help="leave one training sequence out around the whole search, for each (writes a report only)")
     args = p.parse_args(argv)
@@ -61,9 +66,12 @@ def main(argv: list[str] | None = None) -> int:
         tuning.spaces(args.settings)
     except ValueError as e:
         p.error(str(e))
-    search = tuning.Search(forms=tuple(args.forms or tuning.SPACES), sweeps=args.sweeps,
-                           settings=tuple(args.settings) if args.settings else None, rest_offset=args.rest_offset,
-                           acc_bias=args.acc_bias, tails_from=tuning.TAILS_FROM if args.with_tails else None)
+    try:
+        search = tuning.Search(forms=tuple(args.forms or tuning.SPACES), sweeps=args.sweeps,
+                               settings=tuple(args.settings) if args.settings else None, rest_offset=args.rest_offset,
+                               acc_bias=args.acc_bias, tails_from=tuning.TAILS_FROM if args.with_tails else None, bag=args.bag)
+    except ValueError as e:
+        p.error(str(e))
     if args.nested:
         report = args.report or Path("reports") / "bias" / f"{args.dataset}-nested.md"
         tuning.nested_and_write(args.dataset, report, search, args.start, args.data_dir)

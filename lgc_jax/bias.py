@@ -558,6 +558,9 @@ class BiasEstimator:
     offline: OfflineConfig = OfflineConfig()
     smoother: OnlineConfig = OnlineConfig()  # the filter the offline smoother runs (its settings tuned for it)
     attitude: OnlineConfig | None = None  # the steered filter (its settings tuned for it); None: no such form
+    # When set, the attitude form's output is the mean over these steered filters (each a search's choice with one
+    # training sequence left out: a bag; reports/bias/bagging.md); ``attitude`` is then the choice on all of them.
+    attitude_bag: tuple[OnlineConfig, ...] = ()
     steer: str = "attitude"  # how the attitude form steers (STEERING): to the filter's attitude, or its tilt only
 
     @property
@@ -566,6 +569,8 @@ class BiasEstimator:
         return tuple(f for f in FORMS if getattr(self, f) is not None)
 
     def __post_init__(self):
+        if self.attitude_bag and self.attitude is None:
+            raise ValueError("attitude_bag: set, but there is no attitude form (no `attitude:` section)")
         if self.steer not in STEERING[1:]:
             raise ValueError(f"steer: expected one of {STEERING[1:]}, got {self.steer!r}")
         if len(self.prior_cov) not in (0, 3):
@@ -594,12 +599,13 @@ class BiasEstimator:
 
     def attitude_rates(self, rates_Nx3, acc_Nx3, dt_N, rot0_3x3=None) -> np.ndarray:
         """``[N, 3]`` float64: the steered filter's rates (``OnlineFilter(steer=self.steer)``, causal), which integrate
-        from ``rot0_3x3`` (the attitude at sample 0; default the first sample's tilt) to its attitude."""
+        from ``rot0_3x3`` (the attitude at sample 0; default the first sample's tilt) to its attitude; with an
+        ``attitude_bag``, the mean of its filters' rates (each causal, so their mean is)."""
         if self.attitude is None:
             raise ValueError("this bias estimator has no attitude form (its YAML has no `attitude:` section)")
         with jax.enable_x64(True):
-            return np.asarray(OnlineFilter(self.attitude, steer=self.steer).rates(rates_Nx3, acc_Nx3, dt_N, *self._prior(self.attitude.prior_weight),
-                                                                            rot0_3x3=rot0_3x3))
+            return np.mean([OnlineFilter(c, steer=self.steer).rates(rates_Nx3, acc_Nx3, dt_N, *self._prior(c.prior_weight), rot0_3x3=rot0_3x3)
+                            for c in self.attitude_bag or (self.attitude,)], axis=0)
 
     def rates(self, form: str, rates_Nx3, acc_Np1x3, dt_N, rot0_3x3=None) -> np.ndarray:
         """``[N, 3]`` float64: ``rates`` less the bias of one of the forms (``FORMS``); ``acc_Np1x3`` is the

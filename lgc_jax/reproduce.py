@@ -269,7 +269,7 @@ def ablation_sources(root: Path, dataset: str) -> tuple[list[Path], list[tuple[P
         table = json.loads(versions[version].read_text())
         methods = []
         for m in (m for m in table if m.startswith(f"{version}+")):
-            form, aoe = m.split("+", 1)[1], {q: r["aoe_deg"] for q, r in table[m].items()}
+            form, aoe = m.split("+", 1)[1], {q: round(r["aoe_deg"], 6) for q, r in table[m].items()}  # round-off aside
             if last.get(form) != aoe:
                 methods.append(m)
                 last[form] = aoe

@@ -88,7 +88,8 @@ class Search:
     coordinate search, over which ``settings`` (None: all of ``SPACES``; ``spaces``); with ``rest_offset`` /
     ``acc_bias`` every config tried has its rest offset / accelerometer bias measured on the other windows; with
     ``tails_from`` each window's tail from that sample (a segment that starts in motion, as the validation
-    tails do) is scored too."""
+    tails do) is scored too; with ``bag`` (the attitude form alone) the result's attitude form is the mean over
+    the choices made with each window left out in turn (``bagged``, ``fold_choices``)."""
 
     forms: tuple[str, ...] = tuple(SPACES)
     sweeps: int = 2
@@ -96,6 +97,11 @@ class Search:
     rest_offset: bool = False
     acc_bias: bool = False
     tails_from: int | None = None
+    bag: bool = False
+
+    def __post_init__(self):
+        if self.bag and tuple(self.forms) != ("attitude",):
+            raise ValueError(f"bag: only the attitude form is bagged; search it alone (forms {self.forms})")
 
     def flags(self, start=None) -> str:
         """The ``tune_bias`` flags that repeat this search from ``start`` (those at their default omitted)."""
@@ -103,7 +109,7 @@ class Search:
                 + ("" if tuple(self.forms) == tuple(SPACES) else f" --forms {' '.join(self.forms)}")
                 + (" --rest-offset" if self.rest_offset else "") + (" --acc-bias" if self.acc_bias else "")
                 + (f" --settings {' '.join(self.settings)}" if self.settings else "")
-                + (" --with-tails" if self.tails_from is not None else ""))
+                + (" --with-tails" if self.tails_from is not None else "") + (" --bag" if self.bag else ""))
 
 
 def spaces(settings: typing.Sequence[str] | None = None) -> dict[str, dict]:
@@ -152,7 +158,7 @@ def refit_prior(base: bias.BiasEstimator, rates_of: RatesOf, windows: typing.Seq
     chosen = {form: min(candidates(form), key=objectives[form]) for form in objectives if form in base.forms}
     chosen = {form: measured_rest_offset(cfg, inputs, windows, fits) if any(cfg.rest.offset) else cfg
               for form, cfg in chosen.items()}
-    return dataclasses.replace(base, **prior_from(fits, covariance), **chosen)
+    return with_forms(dataclasses.replace(base, **prior_from(fits, covariance)), chosen)
 
 
 def rest_offsets(config, inputs: typing.Sequence[np.ndarray], windows: typing.Sequence[Sequence],
@@ -232,8 +238,22 @@ def with_acc_bias(config, biases_Wx3: np.ndarray):
 
 def held_out_priors(fits_Wx3: np.ndarray, covariance: bool) -> list[dict]:
     """Window ``i``'s prior from the other windows' fits: tuning scores each training sequence with a prior
-    it did not shape, as a test sequence will be."""
+    it did not shape, as a test sequence will be. Needs >= 2 windows (one alone has no other to take it from)."""
+    if len(fits_Wx3) < 2:
+        raise ValueError(f"a held-out prior needs >= 2 windows, got {len(fits_Wx3)}: a search needs >= 2 sequences")
     return [prior_from(np.delete(fits_Wx3, i, axis=0), covariance) for i in range(len(fits_Wx3))]
+
+
+def with_forms(estimator: bias.BiasEstimator, configs: dict) -> bias.BiasEstimator:
+    """``estimator`` with the forms' configs replaced (``{form: config}``); a new ``attitude`` drops the
+    ``attitude_bag``, which would otherwise stand in for it."""
+    bag = {"attitude_bag": ()} if "attitude" in configs else {}
+    return dataclasses.replace(estimator, **configs, **bag)
+
+
+def bagged(estimator: bias.BiasEstimator, folds: typing.Sequence[bias.BiasEstimator]) -> bias.BiasEstimator:
+    """``estimator`` with the attitude forms of ``folds`` (``fold_choices``) as its ``attitude_bag``."""
+    return dataclasses.replace(estimator, attitude_bag=tuple(f.attitude for f in folds))
 
 
 def form_config(estimator: bias.BiasEstimator, form: str):
@@ -293,7 +313,7 @@ def held_out_objectives(windows: typing.Sequence[Sequence], inputs: typing.Seque
     def objective(form: str):
         def score(cfg) -> float:
             cfgs = offsets_of(cfg) if offsets_of else [cfg] * len(windows)
-            ests = [dataclasses.replace(e, **{form: c}) for e, c in zip(held_out, cfgs)]
+            ests = [with_forms(e, {form: c}) for e, c in zip(held_out, cfgs)]
             rates = [e.rates(form, x, w.acc, d, rot0) for e, x, w, d, rot0 in zip(ests, inputs, windows, dts, rot0s)]
             return mean_aoe(windows, rates)
 
@@ -337,7 +357,7 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
         chosen = {form: measured_rest_offset(cfg, whole, windows, fits_Wx3) for form, cfg in chosen.items()}
     if acc_bias:
         chosen = {form: with_acc_bias(cfg, acc_biases) if isinstance(cfg, bias.OnlineConfig) else cfg for form, cfg in chosen.items()}
-    return dataclasses.replace(start, **prior_from(fits_Wx3, covariance), **chosen), traces
+    return with_forms(dataclasses.replace(start, **prior_from(fits_Wx3, covariance)), chosen), traces
 
 
 def nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
@@ -355,15 +375,60 @@ def nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx
     tails = tails_of(windows, search.tails_from)
     input_of = lookup([*windows, *tails], [np.asarray(rates_of(w), np.float64) for w in [*windows, *tails]])  # once
     scores: dict[str, dict[str, float]] = {form: {} for form in search.forms}
-    for i, window in enumerate(windows):
-        others = [w for j, w in enumerate(windows) if j != i]
-        log(f"without {window.name}:")
-        chosen, _ = tune(input_of, others, np.delete(fits_Wx3, i, axis=0), covariance, search, start, log=lambda _: None)
+    for i, (window, chosen) in enumerate(zip(windows, fold_choices(input_of, windows, fits_Wx3, covariance, search, start, log))):
         for label, part in [(window.name, window)] + ([(f"{window.name} tail", tails[i])] if tails else []):
             objectives = held_out_objectives([part], [input_of(part)], [priors[i]], chosen)
             for form in search.forms:
                 scores[form][label] = objectives[form](getattr(chosen, form))
                 log(f"  {form} ({label}): {scores[form][label]:.3f}")
+    return scores
+
+
+def fold_choices(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
+                 search: Search = Search(), start: bias.BiasEstimator = DEFAULTS, log=print) -> list[bias.BiasEstimator]:
+    """``[W]`` what ``tune`` (``search``, from ``start``) chooses with window ``i`` left out: the folds that
+    ``nested_scores`` scores, and the members of a bag (``bagged``). The search itself is not bagged."""
+    one = dataclasses.replace(search, bag=False)
+    chosen = []
+    for i, window in enumerate(windows):
+        log(f"without {window.name}")
+        others = [w for j, w in enumerate(windows) if j != i]
+        chosen.append(tune(rates_of, others, np.delete(fits_Wx3, i, axis=0), covariance, one, start, log=lambda _: None)[0])
+    return chosen
+
+
+def bagged_nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.ndarray, covariance: bool,
+                         search: Search, start: bias.BiasEstimator = DEFAULTS, log=print) -> dict:
+    """Leave-one-out twice (reports/bias/bagging.md): ``{row: {window: AOE}}`` of the attitude form, window ``i``
+    scored with its prior from the other windows and with ``attitude``, what ``tune`` chose on the other windows
+    (as ``nested_scores``); ``attitude bag``, the bag of the ``fold_choices`` of the other windows (each leaves
+    one more out); ``attitude median``, one config with each searched setting the median of those choices (an
+    integer one rounded; with ``search.rest_offset`` its rest offset their mean). None of them saw window ``i``."""
+    if len(windows) < 4:
+        raise ValueError(f"bagged nested scores need >= 4 windows (a search on fewer than 2 has no held-out prior), got {len(windows)}")
+    one = dataclasses.replace(search, bag=False)
+    settings = list(spaces(one.settings)["attitude"])
+    priors = held_out_priors(fits_Wx3, covariance)
+    inputs = [np.asarray(rates_of(w), np.float64) for w in windows]
+    input_of = lookup(windows, inputs)
+    scores: dict[str, dict[str, float]] = {"attitude": {}, "attitude bag": {}, "attitude median": {}}
+    for i, window in enumerate(windows):
+        others, fits = [w for j, w in enumerate(windows) if j != i], np.delete(fits_Wx3, i, axis=0)
+        log(f"without {window.name}:")
+        single = tune(input_of, others, fits, covariance, one, start, log=lambda _: None)[0]
+        folds = fold_choices(input_of, others, fits, covariance, one, start, log=lambda _: None)
+        median = single.attitude
+        for name in settings:
+            value = float(np.median([_get(f.attitude, name) for f in folds]))
+            median = _replace(median, name, round(value) if isinstance(_get(median, name), int) else value)
+        if one.rest_offset:
+            median = _replace(median, "rest.offset", tuple(float(x) for x in np.mean([f.attitude.rest.offset for f in folds], axis=0)))
+        rows = {"attitude": single, "attitude bag": bagged(single, folds), "attitude median": with_forms(single, {"attitude": median})}
+        for row, est in rows.items():
+            rates = dataclasses.replace(est, **priors[i]).rates("attitude", inputs[i], window.acc, np.diff(window.t),
+                                                               evaluate.start_attitude(window))
+            scores[row][window.name] = mean_aoe([window], [rates])
+            log(f"  {row}: {scores[row][window.name]:.3f}")
     return scores
 
 
@@ -420,7 +485,10 @@ def tune_and_write(dataset: str, out: Path, report: Path, search: Search = Searc
     else:
         rates_of, what = evaluate.raw_gyro, "the raw gyro"
     fits = training_fits(rates_of, windows)
-    estimator, traces = tune(rates_of, windows, fits, covariance, search, load_estimator(start) if start else DEFAULTS)
+    start_estimator = load_estimator(start) if start else DEFAULTS
+    estimator, traces = tune(rates_of, windows, fits, covariance, search, start_estimator)
+    if search.bag:
+        estimator = bagged(estimator, fold_choices(rates_of, windows, fits, covariance, search, start_estimator))
     names = ", ".join(w.name for w in windows)
     how = (f"--dataset {dataset}" + ("" if covariance else " --no-prior-cov") + search.flags(start)
            + (f" --cross-fitted {' '.join(map(str, cross_fitted))}" if cross_fitted else ""))
@@ -440,7 +508,8 @@ def nested_and_write(dataset: str, report: Path, search: Search = Search(), star
     scores."""
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
     fits = training_fits(evaluate.raw_gyro, windows)
-    nested = nested_scores(evaluate.raw_gyro, windows, fits, True, search, load_estimator(start) if start else DEFAULTS, log)
+    scores_of = bagged_nested_scores if search.bag else nested_scores
+    nested = scores_of(evaluate.raw_gyro, windows, fits, True, search, load_estimator(start) if start else DEFAULTS, log)
     shipped = load_estimator(dataset)
     tails = tails_of(windows, search.tails_from)
     repeat = 1 + bool(tails)
@@ -451,17 +520,19 @@ def nested_and_write(dataset: str, report: Path, search: Search = Search(), star
     forms = search.forms
     in_sample = {form: objectives[form](getattr(shipped, form)) for form in forms if form in shipped.forms}
     names = list(nested[forms[0]])
+    what = ("; with --bag, double: the bag and median rows built from searches on the others less one each, "
+            "reports/bias/bagging.md" if search.bag else "")
     lines = [f"# Leave-one-sequence-out around the estimator search: the raw gyro, {dataset}", "",
              "Mean AOE (deg) of each training sequence with the settings a search on the *other* training sequences "
              f"chose (`tuning.nested_scores`, {search.sweeps} sweep(s) from {start or 'the defaults'}"
              + (f", over {', '.join(search.settings)} only" if search.settings else "") + "), and its prior from "
              "them; beside it the figure the search reports for the shipped settings, which every sequence helped "
-             "choose. Made by `python -m experiments.tune_bias --dataset " + dataset + " --nested" + search.flags(start) + "`.", "",
+             f"choose{what}. Made by `python -m experiments.tune_bias --dataset " + dataset + " --nested" + search.flags(start) + "`.", "",
              "| form | " + " | ".join(names) + " | mean | shipped, in-sample |", "|" + " --- |" * (len(names) + 3)]
-    for form in forms:
-        cells = [f"{nested[form][n]:.2f}" for n in names]
-        shipped_score = f"{in_sample[form]:.3f}" if form in in_sample else "(none shipped)"
-        lines.append(f"| {form} | " + " | ".join(cells) + f" | {np.mean(list(nested[form].values())):.3f} | {shipped_score} |")
+    for row, by_window in nested.items():
+        cells = [f"{by_window[n]:.2f}" for n in names]
+        shipped_score = f"{in_sample[row]:.3f}" if row in in_sample else "(none shipped)" if row in forms else ""
+        lines.append(f"| {row} | " + " | ".join(cells) + f" | {np.mean(list(by_window.values())):.3f} | {shipped_score} |")
     report.parent.mkdir(parents=True, exist_ok=True)
     report.write_text("\n".join(lines) + "\n")
     report.with_suffix(".json").write_text(json.dumps({"nested": nested, "in_sample": in_sample, "sweeps": search.sweeps,

@@ -326,6 +326,31 @@ def test_nested_scores_leave_each_window_out_of_its_search(x64, data_dir, monkey
         assert nested[window.name] < own(bias.OfflineConfig(prior_weight=0.0))
 
 
+def test_bagged_nested_scores_leave_each_window_out_twice(x64, data_dir, monkeypatch):
+    """``tuning.bagged_nested_scores`` on a one-setting space (the attitude form's prior weight, 1 or 0): every
+    search on EuRoC's raw gyro keeps 1 (zero is a poor prior mean for it), so the single choice, the bag and the
+    median all score window i as the form with weight 1 and the prior of the other windows does."""
+    from lgc_jax import data, evaluate, tuning
+
+    seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0]
+    windows = [evaluate.evaluation_window(dataclasses.replace(seq.slice(a, a + 2000), name=f"w{k}"))
+               for k, a in enumerate((0, 5000, 10000, 15000))]
+    monkeypatch.setattr(tuning, "SPACES", {"attitude": {"prior_weight": (0.0, 1.0)}})
+    fits = tuning.training_fits(evaluate.raw_gyro, windows)
+    search = tuning.Search(forms=("attitude",), sweeps=1, bag=True)
+    scores = tuning.bagged_nested_scores(evaluate.raw_gyro, windows, fits, True, search, log=lambda _: None)
+    assert list(scores) == ["attitude", "attitude bag", "attitude median"]
+    priors = tuning.held_out_priors(fits, True)
+    for i, window in enumerate(windows):
+        own = tuning.held_out_objectives([window], [evaluate.raw_gyro(window)], [priors[i]], bias.BiasEstimator())["attitude"]
+        kept, dropped = own(bias.OnlineConfig(prior_weight=1.0)), own(bias.OnlineConfig(prior_weight=0.0))
+        assert kept < dropped
+        for row in scores.values():
+            assert row[window.name] == pytest.approx(kept, abs=1e-9)
+    with pytest.raises(ValueError, match=">= 4 windows"):
+        tuning.bagged_nested_scores(evaluate.raw_gyro, windows[:3], fits[:3], True, search, log=lambda _: None)
+
+
 def test_nested_scores_with_tails_judge_each_tail_with_its_sequence(x64, data_dir, monkeypatch):
     """With ``tails_from`` every fold's search scores the other windows' tails too, and window i's tail (which
     keeps its sequence's name: ``lookup`` tells them apart) is scored, beside it, with what that search chose."""
@@ -430,7 +455,8 @@ def test_estimator_yaml_round_trip(tmp_path):
 
     cov = ((4e-6, 0.0, 1e-6), (0.0, 1e-6, 0.0), (1e-6, 0.0, 2e-6))
     online = bias.OnlineConfig(block=50, rest=bias.RestConfig(offset=(1e-4, -2e-4, 3e-4)))
-    est = bias.BiasEstimator(prior=(1e-3, 2e-3, 3e-3), prior_cov=cov, online=online)
+    est = bias.BiasEstimator(prior=(1e-3, 2e-3, 3e-3), prior_cov=cov, online=online, attitude=online,
+                             attitude_bag=(online, dataclasses.replace(online, gravity_std=0.1)))
     tuning.write_estimator(est, tmp_path / "b.yaml", "a header\nof two lines")
     assert tuning.load_estimator(tmp_path / "b.yaml") == est
     for dataset in ("euroc", "tumvi"):
@@ -479,3 +505,30 @@ def test_accelerometer_bias_is_measured_and_taken_out(x64, tilting):
     corrected = bias.OnlineFilter(dataclasses.replace(config, acc_bias=tuple(acc_bias)))
     np.testing.assert_allclose(np.asarray(corrected.rates(gyro, acc[:-1] + acc_bias, dt, np.zeros(3))), true_acc, rtol=0, atol=1e-12)
     assert np.abs(np.asarray(bias.OnlineFilter(config).rates(gyro, acc[:-1] + acc_bias, dt, np.zeros(3))) - true_acc).max() > 1e-5
+
+
+def test_attitude_bag_outputs_the_mean_of_its_filters(x64, tilting):
+    """``BiasEstimator.attitude_bag``: a bag of one gives the attitude form's rates, a bag of two the mean of its
+    two filters' (each with its own settings); a new ``attitude`` (``tuning.with_forms``) drops the bag; a bag
+    with no attitude form, or a bagged search of another form, is refused."""
+    from lgc_jax import tuning
+
+    gyro, acc, dt, rots = tilting
+    a, b = bias.OnlineConfig(prior_std=5e-3, velocity_std=1.0), bias.OnlineConfig(prior_std=1e-3, gravity_std=0.2)
+    est = bias.BiasEstimator(prior=tuple(BIAS), attitude=a, steer="tilt")
+
+    def rates(e):
+        return e.rates("attitude", gyro, acc, dt, rots[0])
+
+    single = rates(est)
+    np.testing.assert_array_equal(rates(dataclasses.replace(est, attitude_bag=(a,))), single)
+    other = rates(dataclasses.replace(est, attitude=b))
+    assert np.abs(other - single).max() > 1e-4  # the two settings differ enough to tell the mean apart
+    np.testing.assert_allclose(rates(dataclasses.replace(est, attitude_bag=(a, b))), (single + other) / 2, rtol=0, atol=1e-15)
+    assert tuning.with_forms(dataclasses.replace(est, attitude_bag=(a, b)), {"attitude": b}) == dataclasses.replace(est, attitude=b)
+    with pytest.raises(ValueError, match="no attitude form"):
+        bias.BiasEstimator(attitude_bag=(a,))
+    with pytest.raises(ValueError, match="only the attitude form"):
+        tuning.Search(forms=("online",), bag=True)
+    with pytest.raises(ValueError, match=">= 2 windows"):
+        tuning.held_out_priors(np.zeros((1, 3)), True)

@@ -368,9 +368,9 @@ def test_attitude_form_starts_where_its_rates_are_integrated_from(capsys, seq, a
 
     imu_csv = asl_dir / "mav0" / "imu0" / "data.csv"
     base = tuning.load_estimator("euroc")
-    steered = dataclasses.replace(base, attitude=base.online)
+    steered = tuning.with_forms(base, {"attitude": base.online})
     tuning.write_estimator(steered, tmp_path / "steered.yaml", "a test estimator")
-    tuning.write_estimator(dataclasses.replace(base, attitude=None), tmp_path / "plain.yaml", "a test estimator")
+    tuning.write_estimator(tuning.with_forms(base, {"attitude": None}), tmp_path / "plain.yaml", "a test estimator")
     dt = np.diff(seq.t)
     dt = np.append(dt, dt[-1])
     acc, gyro = seq.acc.astype(np.float64), seq.gyro.astype(np.float64)
