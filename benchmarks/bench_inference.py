@@ -7,7 +7,10 @@ bias filter (``lgc_jax.bias``, float64; the weights' bias.yaml), and the same wi
 (``lgc_jax/configs/bias_euroc.yaml``, with the velocity update), and prints their ratios to the network alone
 (issue #12: at most 3); the offline smoother after the network (``--bias smoother``: the filter forwards,
 the Rauch-Tung-Striebel pass backwards, one 9 x 9 solve per block); and the dataset's steered filter
-(``--bias attitude``: the output's own attitude integrated too, one more quaternion prefix product per block).
+(``--bias attitude``: the output's own attitude integrated too, one more quaternion prefix product per block;
+since v9.5 EuRoC's is a bag of six filters run one after the other, 16 -> 86 ms alone on 30,000 samples; run
+side by side in one ``jax.vmap``-ed scan they took 51 ms against one filter's 8.6, plus 5 ms to stack their
+configs: the block body is compute-bound on 2 cores, so the bag stays a loop).
 The filter's loop body (one block of 25 samples) first compiled to ~140 kernel calls: 35 small ``dot``s
 and two LU solves, each with a pivoting ``while`` of its own. Written as broadcast sums, quaternion prefix
 products and scalar Kalman updates it fuses into a few kernels, with the same output (3e-16 rad/s on the test

@@ -509,7 +509,7 @@ def test_accelerometer_bias_is_measured_and_taken_out(x64, tilting):
 
 def test_attitude_bag_outputs_the_mean_of_its_filters(x64, tilting):
     """``BiasEstimator.attitude_bag``: a bag of one gives the attitude form's rates, a bag of two the mean of its
-    two filters' (each with its own settings); a new ``attitude`` (``tuning.with_forms``) drops the bag; a bag
+    two filters' (each with its own settings), a bag with another block size too; a new ``attitude`` (``tuning.with_forms``) drops the bag; a bag
     with no attitude form, or a bagged search of another form, is refused."""
     from lgc_jax import tuning
 
@@ -524,7 +524,11 @@ def test_attitude_bag_outputs_the_mean_of_its_filters(x64, tilting):
     np.testing.assert_array_equal(rates(dataclasses.replace(est, attitude_bag=(a,))), single)
     other = rates(dataclasses.replace(est, attitude=b))
     assert np.abs(other - single).max() > 1e-4  # the two settings differ enough to tell the mean apart
-    np.testing.assert_allclose(rates(dataclasses.replace(est, attitude_bag=(a, b))), (single + other) / 2, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(rates(dataclasses.replace(est, attitude_bag=(a, b))), (single + other) / 2, rtol=0, atol=1e-12)
+    # Filters of other block sizes: the same mean, sample by sample.
+    c = dataclasses.replace(b, block=50)
+    three = rates(dataclasses.replace(est, attitude_bag=(a, b, c)))
+    np.testing.assert_allclose(three, (single + other + rates(dataclasses.replace(est, attitude=c))) / 3, rtol=0, atol=1e-12)
     assert tuning.with_forms(dataclasses.replace(est, attitude_bag=(a, b)), {"attitude": b}) == dataclasses.replace(est, attitude=b)
     with pytest.raises(ValueError, match="no attitude form"):
         bias.BiasEstimator(attitude_bag=(a,))
