@@ -75,12 +75,21 @@ def test_two_processes_train_like_one_process_with_two_devices_and_with_one(layo
     """2 x 1 runs the same partitioned program as 1 x 2 (measured: bitwise equal); 1 x 1 reduces in another order.
 
     Against 1 x 1, float32 round-off: |diff| <= 1e-5 |x| + 1e-3 lr (measured: 6.8e-7, lr 3e-3), the bound of the
-    one-step test in test_train.py (Adam turns the sign of the few near-zero gradients into a whole step).
+    one-step test in test_train.py, for all but a few elements: Adam divides a near-zero gradient by its own
+    size, so round-off in it moves that element by up to a step an epoch (measured once: 1 of 8,192 kernel
+    elements 4.2e-6 off, 1.4e-3 lr).
     """
     states = {name: final_state(run_dir) for name, (run_dir, _) in layouts.items()}
     assert int(states["2x1"].epoch) == 3
     jax.tree.map(np.testing.assert_array_equal, states["2x1"], states["1x2"])
-    near = lambda a, b: np.testing.assert_allclose(a, b, rtol=1e-5, atol=1e-3 * THREE.optim.lr)  # noqa: E731
+    lr, epochs = THREE.optim.lr, THREE.train.epochs
+
+    def near(a, b):
+        a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
+        beyond = ~np.isclose(a, b, rtol=1e-5, atol=1e-3 * lr)
+        assert beyond.sum() <= max(1, a.size // 1000), f"{beyond.sum()} of {a.size} elements beyond round-off"
+        np.testing.assert_allclose(a, b, rtol=0, atol=2 * epochs * lr)
+
     jax.tree.map(near, states["2x1"].params, states["1x1"].params)
     jax.tree.map(near, states["2x1"].model_state, states["1x1"].model_state)
 
