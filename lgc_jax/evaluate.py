@@ -202,6 +202,52 @@ def start_attitude(seq: Sequence) -> np.ndarray:
         return np.asarray(so3.quat_to_matrix_wxyz(jnp.asarray(seq.q_gt_wxyz[0], jnp.float64)))
 
 
+def tilt_errors_deg(rots_Nx3x3, rots_gt_Nx3x3) -> np.ndarray:
+    """``[N]`` degrees: the angle between the two attitudes' world vertical seen in the body frame (the tilt
+    part of their difference; the heading is left out). Rotations are world-from-body."""
+    return _angle_deg(np.asarray(rots_Nx3x3)[:, 2, :], np.asarray(rots_gt_Nx3x3)[:, 2, :])
+
+
+def _angle_deg(a_Nx3, b_Nx3) -> np.ndarray:
+    """Degrees between vectors, as atan2(|a x b|, a . b): accurate near 0 and 180, where arccos is not."""
+    return np.degrees(np.arctan2(np.linalg.norm(np.cross(a_Nx3, b_Nx3), axis=-1), np.sum(a_Nx3 * b_Nx3, axis=-1)))
+
+
+def gravity_disagreement_deg(seq: Sequence, seconds: float = 1.0) -> float:
+    """Degrees between the accelerometer's vertical (the mean specific force over the first ``seconds``) and
+    the ground truth's body-frame vertical over the same samples (the first with ground truth). At a start at rest both are the IMU's up, so
+    this is how far the ground truth's tilt sits from what gravity shows (an accelerometer bias of 0.1 m/s^2
+    gives ~0.6 deg): an attitude that gravity holds cannot come closer to that ground truth's tilt."""
+    n = max(1, round(seconds / float(np.median(np.diff(seq.t)))))
+    first = np.flatnonzero(seq.gt_valid)[:n]  # the first samples with ground truth (TUM-VI's has gaps)
+    with jax.enable_x64(True):
+        up_gt = np.asarray(_matrices(jnp.asarray(seq.q_gt_wxyz[first], jnp.float64)))[:, 2, :].mean(axis=0)
+    up_acc = np.asarray(seq.acc[first], np.float64).mean(axis=0)
+    return float(_angle_deg(up_acc, up_gt))
+
+
+def gravity_markdown(dataset: str, estimator: bias.BiasEstimator, data_dir=None) -> str:
+    """Per training and test sequence: ``gravity_disagreement_deg`` at its start, and the tilt RMS and AOE of
+    the raw gyro with ``estimator``'s attitude form (whose tilt gravity holds). A diagnosis: it chooses nothing."""
+    lines = [f"# Gravity against the ground truth's vertical, {dataset}", "",
+             ("Degrees. `start`: the angle between the accelerometer's vertical and the ground truth's over the first "
+              "second with ground truth (`evaluate.gravity_disagreement_deg`; both the IMU's up at a start at rest; "
+              "`gyro spread`, rad/s, the norm of the gyro's standard deviation over that second, says whether it rests). "
+              "`tilt RMS`, `AOE`: the raw gyro with the shipped attitude form, over the valid samples. Made by "
+              f"`python -m experiments.gravity_vs_ground_truth --dataset {dataset}`."), "",
+             "| split | sequence | start | gyro spread | tilt RMS | AOE |", "| --- | --- | --- | --- | --- | --- |"]
+    for split in ("train", "test"):
+        for seq in data.load_sequences(dataset, split, data_dir):
+            w = evaluation_window(seq)
+            rots = attitude(w, with_bias(raw_gyro, estimator, "attitude")(w))
+            ref = reference(w)
+            tilt = tilt_errors_deg(rots, ref.rots)[np.asarray(ref.valid)]
+            spread = np.linalg.norm(np.asarray(w.gyro[: round(1.0 / float(np.median(np.diff(w.t))))], np.float64).std(axis=0))
+            lines.append(f"| {split} | {seq.name} | {gravity_disagreement_deg(w):.2f} | {spread:.3f} | {np.sqrt(np.mean(tilt**2)):.2f} | "
+                         f"{score(ref, rots)['aoe_deg']:.2f} |")
+    return "\n".join(lines + [""])
+
+
 def attitude(seq: Sequence, rates_Nx3) -> np.ndarray:
     """``[N + 1, 3, 3]`` float64 ``R_{n+1} = R_n exp(w_n dt_n)`` from the ground truth at sample 0, with the
     real periods ``dt_n = t_{n+1} - t_n`` (SPEC.md section 1)."""

@@ -269,3 +269,18 @@ def test_cli_end_to_end_on_a_random_model(fake_run, tmp_path, data_dir):
     assert float(aoe) == pytest.approx(table["lgc_net"][CLI_SEQUENCE]["aoe_deg"], abs=1e-3)
     png = out / "figures" / f"{CLI_SEQUENCE}.png"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_gravity_disagreement_is_the_angle_between_the_accelerometer_and_the_ground_truth_vertical(data_dir):
+    """On the first second of MH_01 (what the disagreement averages over) with the specific force replaced by the ground truth's gravity, ``R_gt^T (0, 0,
+    g)`` (scipy, float64), the disagreement is 0; turned by 2 deg about a body axis normal to its mean, 2 deg.
+    ``tilt_errors_deg`` of attitudes turned 2 deg about a horizontal world axis is 2 deg at every sample."""
+    seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0].slice(0, 200)
+    rots = Rotation.from_quat(np.roll(np.asarray(seq.q_gt_wxyz, np.float64), -1, axis=1))  # scipy: x, y, z, w
+    gravity = rots.inv().apply([0.0, 0.0, 9.81])
+    axis = np.cross(gravity.mean(axis=0), [0.0, 1.0, 0.0])
+    turn = Rotation.from_rotvec(np.radians(2.0) * axis / np.linalg.norm(axis))
+    assert evaluate.gravity_disagreement_deg(dataclasses.replace(seq, acc=gravity)) == pytest.approx(0.0, abs=1e-9)
+    assert evaluate.gravity_disagreement_deg(dataclasses.replace(seq, acc=turn.apply(gravity))) == pytest.approx(2.0, abs=1e-9)
+    turned = (Rotation.from_rotvec([np.radians(2.0), 0.0, 0.0]) * rots).as_matrix()
+    np.testing.assert_allclose(evaluate.tilt_errors_deg(turned, rots.as_matrix()), 2.0, atol=1e-9)
