@@ -23,7 +23,9 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import evaluate, tuning
 
     out = args.out or Path("reports") / f"{args.dataset}-gravity-vs-gt.md"
-    out.write_text(evaluate.gravity_markdown(args.dataset, tuning.load_estimator(args.dataset), args.data_dir))
+    path = tuning.default_config_path(args.dataset)
+    label = f"`{path.relative_to(path.parents[2])}`"
+    out.write_text(evaluate.gravity_markdown(args.dataset, tuning.load_estimator(path), args.data_dir, label))
     print(out.read_text())
     return 0
 

@@ -45,9 +45,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--rest-offset", action="store_true",
                    help="measure each config's rest offset (the gyro at rest less the bias in motion) on the training "
                         "sequences, held out, and apply it (tuning.rest_offsets)")
-    p.add_argument("--acc-bias", action="store_true",
+    p.add_argument("--acc-bias", nargs="?", const="search", choices=("search", "after"), default=None,
                    help="measure the accelerometer's bias on the other training sequences' ground truth, held out, and "
-                        "take it from the filters' accelerometer (tuning.accelerometer_biases)")
+                        "take it from the filters' accelerometer (tuning.accelerometer_biases); `--acc-bias after`: "
+                        "search without it, then take the bias of all the training sequences out of the result")
     p.add_argument("--settings", nargs="+", default=None, metavar="NAME",
                    help="search only these settings (names of tuning.SPACES, e.g. prior_std bias_walk); the others "
                         "keep the --start values")
@@ -69,7 +70,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         search = tuning.Search(forms=tuple(args.forms or tuning.SPACES), sweeps=args.sweeps,
                                settings=tuple(args.settings) if args.settings else None, rest_offset=args.rest_offset,
-                               acc_bias=args.acc_bias, tails_from=tuning.TAILS_FROM if args.with_tails else None, bag=args.bag)
+                               acc_bias=args.acc_bias == "search", acc_bias_after=args.acc_bias == "after", tails_from=tuning.TAILS_FROM if args.with_tails else None, bag=args.bag)
     except ValueError as e:
         p.error(str(e))
     if args.nested:

@@ -226,14 +226,14 @@ def gravity_disagreement_deg(seq: Sequence, seconds: float = 1.0) -> float:
     return float(_angle_deg(up_acc, up_gt))
 
 
-def gravity_markdown(dataset: str, estimator: bias.BiasEstimator, data_dir=None) -> str:
+def gravity_markdown(dataset: str, estimator: bias.BiasEstimator, data_dir=None, label: str = "the shipped estimator") -> str:
     """Per training and test sequence: ``gravity_disagreement_deg`` at its start, and the tilt RMS and AOE of
     the raw gyro with ``estimator``'s attitude form (whose tilt gravity holds). A diagnosis: it chooses nothing."""
     lines = [f"# Gravity against the ground truth's vertical, {dataset}", "",
              ("Degrees. `start`: the angle between the accelerometer's vertical and the ground truth's over the first "
               "second with ground truth (`evaluate.gravity_disagreement_deg`; both the IMU's up at a start at rest; "
               "`gyro spread`, rad/s, the norm of the gyro's standard deviation over that second, says whether it rests). "
-              "`tilt RMS`, `AOE`: the raw gyro with the shipped attitude form, over the valid samples. Made by "
+              f"`tilt RMS`, `AOE`: the raw gyro with the attitude form of {label}, over the valid samples. Made by "
               f"`python -m experiments.gravity_vs_ground_truth --dataset {dataset}`."), "",
              "| split | sequence | start | gyro spread | tilt RMS | AOE |", "| --- | --- | --- | --- | --- | --- |"]
     for split in ("train", "test"):

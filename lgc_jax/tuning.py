@@ -86,7 +86,9 @@ TAILS_FROM = config_lib.ExperimentConfig().data.val_start  # the validation tail
 class Search:
     """How ``tune`` (and ``nested_scores`` around it) searches: which ``forms``, how many ``sweeps`` of the
     coordinate search, over which ``settings`` (None: all of ``SPACES``; ``spaces``); with ``rest_offset`` /
-    ``acc_bias`` every config tried has its rest offset / accelerometer bias measured on the other windows; with
+    ``acc_bias`` every config tried has its rest offset / accelerometer bias measured on the other windows (with
+    ``acc_bias_after`` the search runs without the accelerometer bias, and the result's filters take the one
+    measured on all the windows); with
     ``tails_from`` each window's tail from that sample (a segment that starts in motion, as the validation
     tails do) is scored too; with ``bag`` (the attitude form alone) the result's attitude form is the mean over
     the choices made with each window left out in turn (``bagged``, ``fold_choices``)."""
@@ -98,8 +100,11 @@ class Search:
     acc_bias: bool = False
     tails_from: int | None = None
     bag: bool = False
+    acc_bias_after: bool = False
 
     def __post_init__(self):
+        if self.acc_bias and self.acc_bias_after:
+            raise ValueError("acc_bias (searched with it) and acc_bias_after (taken out after the search): one or the other")
         if self.bag and tuple(self.forms) != ("attitude",):
             raise ValueError(f"bag: only the attitude form is bagged; search it alone (forms {self.forms})")
 
@@ -108,6 +113,7 @@ class Search:
         return ((f" --start {start}" if start else "") + (f" --sweeps {self.sweeps}" if self.sweeps != 2 else "")
                 + ("" if tuple(self.forms) == tuple(SPACES) else f" --forms {' '.join(self.forms)}")
                 + (" --rest-offset" if self.rest_offset else "") + (" --acc-bias" if self.acc_bias else "")
+                + (" --acc-bias after" if self.acc_bias_after else "")
                 + (f" --settings {' '.join(self.settings)}" if self.settings else "")
                 + (" --with-tails" if self.tails_from is not None else "") + (" --bag" if self.bag else ""))
 
@@ -339,7 +345,7 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
     whole = inputs[: len(windows)]
     repeat = len(scored) // len(windows)  # a tail is measured as its window
     rest_of = held_out_rest_offsets(whole, windows, fits_Wx3) if rest_offset else (lambda cfg: [cfg] * len(windows))
-    acc_biases = accelerometer_biases(windows) if acc_bias else None
+    acc_biases = accelerometer_biases(windows) if acc_bias or search.acc_bias_after else None
 
     def offsets_of(cfg) -> list:
         cfgs = rest_of(cfg)
@@ -355,7 +361,7 @@ def tune(rates_of: RatesOf, windows: typing.Sequence[Sequence], fits_Wx3: np.nda
         chosen[form], traces[form] = coordinate_search(objectives[form], form_config(start, form), searched[form], search.sweeps, log)
     if rest_offset:
         chosen = {form: measured_rest_offset(cfg, whole, windows, fits_Wx3) for form, cfg in chosen.items()}
-    if acc_bias:
+    if acc_biases is not None:
         chosen = {form: with_acc_bias(cfg, acc_biases) if isinstance(cfg, bias.OnlineConfig) else cfg for form, cfg in chosen.items()}
     return with_forms(dataclasses.replace(start, **prior_from(fits_Wx3, covariance)), chosen), traces
 

@@ -536,3 +536,24 @@ def test_attitude_bag_outputs_the_mean_of_its_filters(x64, tilting):
         tuning.Search(forms=("online",), bag=True)
     with pytest.raises(ValueError, match=">= 2 windows"):
         tuning.held_out_priors(np.zeros((1, 3)), True)
+
+
+def test_accelerometer_bias_after_the_search_leaves_the_search_as_it_was(x64, data_dir, monkeypatch):
+    """``Search(acc_bias_after=True)``: the settings the search chooses without the accelerometer bias, then the
+    bias measured on all the windows (``accelerometer_biases``) in the chosen filter; not with ``acc_bias``."""
+    from lgc_jax import data, evaluate, tuning
+
+    seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0]
+    windows = [evaluate.evaluation_window(dataclasses.replace(seq.slice(a, a + 2000), name=f"w{k}"))
+               for k, a in enumerate((4000, 9000, 14000))]
+    assert tuning.Search(forms=("attitude",), acc_bias_after=True).flags() == " --forms attitude --acc-bias after"
+    monkeypatch.setattr(tuning, "SPACES", {"attitude": {"prior_weight": (0.0, 1.0)}})
+    fits = tuning.training_fits(evaluate.raw_gyro, windows)
+    plain, after = (tuning.tune(evaluate.raw_gyro, windows, fits, True, tuning.Search(forms=("attitude",), sweeps=1, acc_bias_after=a),
+                                log=lambda _: None)[0] for a in (False, True))
+    measured = tuning.accelerometer_biases(windows).mean(axis=0)
+    assert np.abs(measured).max() > 0.05  # EuRoC's accelerometer reads ~0.1 m/s^2 too much on y
+    np.testing.assert_allclose(after.attitude.acc_bias, measured, rtol=1e-12)
+    assert after == tuning.with_forms(plain, {"attitude": dataclasses.replace(plain.attitude, acc_bias=after.attitude.acc_bias)})
+    with pytest.raises(ValueError, match="one or the other"):
+        tuning.Search(acc_bias=True, acc_bias_after=True)

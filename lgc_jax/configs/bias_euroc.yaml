@@ -1,4 +1,4 @@
-# Bias estimator v9.5 for the raw gyro on euroc, chosen on the training sequences only (MH_01_easy, MH_03_medium,
+# Bias estimator v9.6 for the raw gyro on euroc, chosen on the training sequences only (MH_01_easy, MH_03_medium,
 # MH_05_difficult, V1_02_medium, V2_01_easy, V2_03_difficult), each scored with the prior and rest offset of the others.
 # v8 searches fewer settings, each form's search space chosen by the nested score (every training sequence scored with
 # what a search on the other five chose; reports/bias/fewer-settings.md): the online filter and the offline fit over
@@ -20,6 +20,11 @@
 # Scored leaving one out twice it was 1.424 against the single choice's 1.446 (reports/bias/euroc-nested-attitude-S5-bag.md),
 # so the pre-declared rule adopted it; on the test it scores 2.125 against v9's 2.121, and costs six filters (`tune_bias
 # --dataset euroc --forms attitude --rest-offset --settings ... --bag --start reports/bias/euroc-v9-start-attitude.yaml`).
+# v9.6 takes the accelerometer's bias, measured on the training ground truth (tuning.accelerometer_biases), out of
+# the attitude filters after the search (the search unchanged; each bag member the bias of its own five sequences):
+# nested 1.440 against 1.446 (reports/bias/euroc-nested-attitude-S5-acc-bias-after.md), adopted by the rule written
+# first (reports/bias/attitude-form.md); test 1.987 against v9.5's 2.125 (`tune_bias --dataset euroc --forms attitude
+# --rest-offset --acc-bias after --bag --settings ... --start reports/bias/euroc-v9-start-attitude.yaml`).
 prior:
 - -0.002297370786463396
 - 0.022120807783496708
@@ -121,9 +126,9 @@ attitude:
   velocity_time: 3.0
   acc_noise: 0.05
   acc_bias:
-  - 0.0
-  - 0.0
-  - 0.0
+  - -0.01871192112820082
+  - 0.11637623745016784
+  - 0.06707490948693474
   rest:
     block: 100
     gyro_std: 0.02
@@ -148,9 +153,9 @@ attitude_bag:
   velocity_time: 3.0
   acc_noise: 0.05
   acc_bias:
-  - 0.0
-  - 0.0
-  - 0.0
+  - -0.017556228302657136
+  - 0.11221306198486056
+  - 0.06537923740204754
   rest:
     block: 100
     gyro_std: 0.02
@@ -174,9 +179,9 @@ attitude_bag:
   velocity_time: 2.0
   acc_noise: 0.05
   acc_bias:
-  - 0.0
-  - 0.0
-  - 0.0
+  - -0.01799131774457755
+  - 0.11453239472796835
+  - 0.06929609514630433
   rest:
     block: 100
     gyro_std: 0.02
@@ -200,9 +205,9 @@ attitude_bag:
   velocity_time: 3.0
   acc_noise: 0.05
   acc_bias:
-  - 0.0
-  - 0.0
-  - 0.0
+  - -0.018514379113193733
+  - 0.11461326876494671
+  - 0.06817477330246076
   rest:
     block: 100
     gyro_std: 0.02
@@ -226,9 +231,9 @@ attitude_bag:
   velocity_time: 1.0
   acc_noise: 0.05
   acc_bias:
-  - 0.0
-  - 0.0
-  - 0.0
+  - -0.01998352391625927
+  - 0.11880192977236018
+  - 0.06195548182872783
   rest:
     block: 100
     gyro_std: 0.02
@@ -252,9 +257,9 @@ attitude_bag:
   velocity_time: 2.0
   acc_noise: 0.05
   acc_bias:
-  - 0.0
-  - 0.0
-  - 0.0
+  - -0.018572630431861782
+  - 0.11524627330964476
+  - 0.06480350381881379
   rest:
     block: 100
     gyro_std: 0.02
@@ -278,9 +283,9 @@ attitude_bag:
   velocity_time: 2.0
   acc_noise: 0.05
   acc_bias:
-  - 0.0
-  - 0.0
-  - 0.0
+  - -0.01965344726065547
+  - 0.12285049614122648
+  - 0.07284036542325423
   rest:
     block: 100
     gyro_std: 0.02
