@@ -70,7 +70,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         search = tuning.Search(forms=tuple(args.forms or tuning.SPACES), sweeps=args.sweeps,
                                settings=tuple(args.settings) if args.settings else None, rest_offset=args.rest_offset,
-                               acc_bias=args.acc_bias == "search", acc_bias_after=args.acc_bias == "after", tails_from=tuning.TAILS_FROM if args.with_tails else None, bag=args.bag)
+                               acc_bias=args.acc_bias == "search", acc_bias_after=args.acc_bias == "after",
+                               tails_from=tuning.TAILS_FROM if args.with_tails else None, bag=args.bag)
     except ValueError as e:
         p.error(str(e))
     if args.nested:

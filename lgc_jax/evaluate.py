@@ -218,12 +218,16 @@ def gravity_disagreement_deg(seq: Sequence, seconds: float = 1.0) -> float:
     the ground truth's body-frame vertical over the same samples (the first with ground truth). At a start at rest both are the IMU's up, so
     this is how far the ground truth's tilt sits from what gravity shows (an accelerometer bias of 0.1 m/s^2
     gives ~0.6 deg): an attitude that gravity holds cannot come closer to that ground truth's tilt."""
-    n = max(1, round(seconds / float(np.median(np.diff(seq.t)))))
-    first = np.flatnonzero(seq.gt_valid)[:n]  # the first samples with ground truth (TUM-VI's has gaps)
+    first = _first_with_ground_truth(seq, seconds)
     with jax.enable_x64(True):
         up_gt = np.asarray(_matrices(jnp.asarray(seq.q_gt_wxyz[first], jnp.float64)))[:, 2, :].mean(axis=0)
     up_acc = np.asarray(seq.acc[first], np.float64).mean(axis=0)
     return float(_angle_deg(up_acc, up_gt))
+
+
+def _first_with_ground_truth(seq: Sequence, seconds: float) -> np.ndarray:
+    """The indices of the first ``seconds`` of samples that have ground truth (TUM-VI's has gaps)."""
+    return np.flatnonzero(seq.gt_valid)[: max(1, round(seconds / float(np.median(np.diff(seq.t)))))]
 
 
 def gravity_markdown(dataset: str, estimator: bias.BiasEstimator, data_dir=None, label: str = "the shipped estimator") -> str:
@@ -242,7 +246,7 @@ def gravity_markdown(dataset: str, estimator: bias.BiasEstimator, data_dir=None,
             rots = attitude(w, with_bias(raw_gyro, estimator, "attitude")(w))
             ref = reference(w)
             tilt = tilt_errors_deg(rots, ref.rots)[np.asarray(ref.valid)]
-            spread = np.linalg.norm(np.asarray(w.gyro[: round(1.0 / float(np.median(np.diff(w.t))))], np.float64).std(axis=0))
+            spread = np.linalg.norm(np.asarray(w.gyro[_first_with_ground_truth(w, 1.0)], np.float64).std(axis=0))
             lines.append(f"| {split} | {seq.name} | {gravity_disagreement_deg(w):.2f} | {spread:.3f} | {np.sqrt(np.mean(tilt**2)):.2f} | "
                          f"{score(ref, rots)['aoe_deg']:.2f} |")
     return "\n".join(lines + [""])

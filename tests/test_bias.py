@@ -161,16 +161,13 @@ def test_online_filter_converges_and_streams_its_batch_output(x64, tilting):
     assert np.abs(estimated[-1] - BIAS).max() < 0.1 * np.abs(estimated[100] - BIAS).max()
 
 
-def _tilt_errors(rots_a_Nx3x3, rots_b_Nx3x3) -> np.ndarray:
-    """[N] rad: the angle between the two attitudes' world vertical seen in the body frame."""
-    return np.arccos(np.clip((rots_a_Nx3x3[:, 2, :] * rots_b_Nx3x3[:, 2, :]).sum(axis=1), -1.0, 1.0))
-
-
 @pytest.mark.parametrize("steer", ["attitude", "tilt"])
 def test_steered_output_integrates_to_the_filters_attitude_and_streams(x64, tilting, steer):
     """``OnlineFilter(steer=...)``: started 3 deg off in tilt, the output integrated (scipy, from that start)
     is the attitude the filter carries for it (``out_rot``), and gravity brings its tilt to the truth, where
     the bias-only output keeps the start's error; in chunks it gives its batch output."""
+    from lgc_jax import evaluate
+
     gyro, acc, dt, rots = tilting
     rot0 = (Rotation.from_rotvec([0.05, 0.0, 0.0]) * Rotation.from_matrix(rots[0])).as_matrix()
     config = bias.OnlineConfig(prior_std=5e-3, velocity_std=1.0)
@@ -193,9 +190,9 @@ def test_steered_output_integrates_to_the_filters_attitude_and_streams(x64, tilt
     np.testing.assert_allclose(steered[done], np.asarray(state.core.out_rot), atol=1e-9)
     unsteered = integrated(np.asarray(bias.OnlineFilter(config).rates(gyro, acc[:-1], dt, np.zeros(3), rot0_3x3=rot0)))
     tail = slice(len(dt) // 2, None)
-    assert _tilt_errors(steered, rots)[0] == pytest.approx(0.05, abs=1e-6)
-    assert _tilt_errors(steered, rots)[tail].max() < 0.005
-    assert _tilt_errors(unsteered, rots)[tail].min() > 0.04
+    assert np.radians(evaluate.tilt_errors_deg(steered, rots))[0] == pytest.approx(0.05, abs=1e-6)
+    assert np.radians(evaluate.tilt_errors_deg(steered, rots))[tail].max() < 0.005
+    assert np.radians(evaluate.tilt_errors_deg(unsteered, rots))[tail].min() > 0.04
 
 
 def test_smoother_carries_the_whole_log_back_to_its_start(x64, tilting):
