@@ -25,6 +25,9 @@ attitude (the others estimate the initial tilt from the accelerometer; the headi
 * ``OnlineFilter.smoothed_rates``: offline, the same filter followed by a Rauch-Tung-Striebel pass backwards,
   so that every block's bias is estimated from the whole log (the first seconds get what the filter learns
   later); unlike ``offline_bias`` the bias may drift.
+* ``with_tilt_of`` / ``rates_between``: the ``composite`` form, offline: the attitude of the smoother's rates
+  (its heading from the whole log's bias) turned, at every sample, to the steered filter's vertical (its tilt
+  held by gravity), given back as rates.
 
 All take a Gaussian prior on the bias: its mean ``prior_3`` (rad/s, per axis: the mean bias of the training
 sequences, or about zero when a network already learned that mean) and a covariance ``prior_cov_3x3`` (the
@@ -388,6 +391,21 @@ def _tilt_rotation(up_from_3, up_to_3):
 
 
 @jax.jit
+def with_tilt_of(rots_Nx3x3, rots_tilt_Nx3x3) -> jax.Array:
+    """``[N, 3, 3]`` each of ``rots`` turned by the smallest body-frame rotation that puts its vertical on
+    ``rots_tilt``'s (``_tilt_rotation``): the heading of the one, the tilt of the other (world-from-body)."""
+    turn_Nx3 = jax.vmap(_tilt_rotation)(rots_Nx3x3[:, 2], rots_tilt_Nx3x3[:, 2])
+    return rots_Nx3x3 @ so3.exp(turn_Nx3)
+
+
+@jax.jit
+def rates_between(rots_Np1x3x3, dt_N) -> jax.Array:
+    """``[N, 3]`` the constant rates that take each attitude to the next, ``log(R_n^T R_{n+1}) / dt_n``: what
+    ``integrate.integrate`` turns back into ``rots`` from ``rots[0]``."""
+    return so3.log(so3.relative(rots_Np1x3x3[:-1], rots_Np1x3x3[1:])) / dt_N[:, None]
+
+
+@jax.jit
 def _smooth_blocks(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_KxM):
     """``(core after the K blocks, [K, 3] the smoothed bias of each block)``: the filter forwards, then a
     Rauch-Tung-Striebel pass backwards on its error state, each block's estimate informed by the whole log.
@@ -562,13 +580,17 @@ class BiasEstimator:
     # training sequence left out: a bag; reports/bias/bagging.md); ``attitude`` is then the choice on all of them.
     attitude_bag: tuple[OnlineConfig, ...] = ()
     steer: str = "attitude"  # how the attitude form steers (STEERING): to the filter's attitude, or its tilt only
+    # The composite form (offline; reports/bias/composite.md): the smoother's heading with the attitude form's tilt.
+    composite: bool = False
 
     @property
     def forms(self) -> tuple[str, ...]:
-        """The forms this estimator has (``FORMS``; ``attitude`` only when configured)."""
-        return tuple(f for f in FORMS if getattr(self, f) is not None)
+        """The forms this estimator has (``FORMS``; ``attitude`` only when configured, ``composite`` when set)."""
+        return tuple(f for f in FORMS if (self.composite if f == "composite" else getattr(self, f) is not None))
 
     def __post_init__(self):
+        if self.composite and self.attitude is None:
+            raise ValueError("composite: set, but there is no attitude form (no `attitude:` section) to take the tilt from")
         if self.attitude_bag and self.attitude is None:
             raise ValueError("attitude_bag: set, but there is no attitude form (no `attitude:` section)")
         if self.steer not in STEERING[1:]:
@@ -607,10 +629,23 @@ class BiasEstimator:
             return np.mean([OnlineFilter(c, steer=self.steer).rates(rates_Nx3, acc_Nx3, dt_N, *self._prior(c.prior_weight), rot0_3x3=rot0_3x3)
                             for c in self.attitude_bag or (self.attitude,)], axis=0)
 
+    def composite_rates(self, rates_Nx3, acc_Np1x3, dt_N, rot0_3x3=None) -> np.ndarray:
+        """``[N, 3]`` float64, offline: rates that integrate from ``rot0_3x3`` (default: the first sample's tilt) to
+        the smoother's attitude with the attitude form's tilt (``with_tilt_of``; reports/bias/composite.md)."""
+        with jax.enable_x64(True):
+            acc = jnp.asarray(acc_Np1x3, jnp.float64)
+            rot0 = tilt_from_acc(acc[0]) if rot0_3x3 is None else jnp.asarray(rot0_3x3, jnp.float64)
+            dt = jnp.asarray(dt_N, jnp.float64)
+            heading, tilt = (integrate.integrate(jnp.asarray(r), dt, rot0) for r in
+                             (self.smoother_rates(rates_Nx3, acc[:-1], dt_N), self.attitude_rates(rates_Nx3, acc[:-1], dt_N, rot0)))
+            return np.asarray(rates_between(with_tilt_of(heading, tilt), dt))
+
     def rates(self, form: str, rates_Nx3, acc_Np1x3, dt_N, rot0_3x3=None) -> np.ndarray:
         """``[N, 3]`` float64: ``rates`` less the bias of one of the forms (``FORMS``); ``acc_Np1x3`` is the
         specific force at the ``N + 1`` samples (the filters and the smoother take the first ``N``);
-        ``rot0_3x3``, the attitude at sample 0, only the ``attitude`` form uses."""
+        ``rot0_3x3``, the attitude at sample 0, only the ``attitude`` and ``composite`` forms use."""
+        if form == "composite":
+            return self.composite_rates(rates_Nx3, acc_Np1x3, dt_N, rot0_3x3)
         if form == "attitude":
             return self.attitude_rates(rates_Nx3, acc_Np1x3[:-1], dt_N, rot0_3x3)
         if form == "online":
@@ -623,5 +658,6 @@ class BiasEstimator:
 
 
 BIAS_FORMS = ("online", "offline", "smoother")  # the forms that take a bias alone from their input
-FORMS = (*BIAS_FORMS, "attitude")  # what BiasEstimator.rates applies: the rows <input>+<form>
+FORMS = (*BIAS_FORMS, "attitude", "composite")  # what BiasEstimator.rates applies: the rows <input>+<form>
+OFFLINE_FORMS = ("offline", "smoother", "composite")  # the forms that see the whole log (the others are causal)
 _offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile per input length

@@ -179,12 +179,14 @@ def correct_parser() -> argparse.ArgumentParser:
         "to the log's timestamps (default: when the log's rate is more than 2 %% off the weights')",
     )  # fmt: skip
     p.add_argument(
-        "--bias", choices=("online", "offline", "smoother", "attitude", "none"), default=None,
+        "--bias", choices=("online", "offline", "smoother", "attitude", "composite", "none"), default=None,
         help="follow the network with its bias estimator (lgc_jax.bias; the weights' bias.yaml): online = causal, "
         "what a robot would run; offline = one constant bias fitted on the whole log; smoother = the online "
         "filter's bias smoothed over the whole log (time-varying, not causal); attitude = causal, the filter "
         "steered to its own attitude: the rates integrated from --q0 give it, gravity holding the tilt (an "
-        "estimator with an attitude: section, as the raw gyro's of euroc and tumvi) (default: online when the "
+        "estimator with an attitude: section, as the raw gyro's of euroc and tumvi); composite = offline, the "
+        "smoother's heading with the attitude form's tilt, from --q0 too (an estimator with composite: true, as the "
+        "raw gyro's of tumvi) (default: online when the "
         "weights carry an estimator, as euroc and tumvi do; none otherwise)",
     )  # fmt: skip
     p.add_argument(
@@ -257,9 +259,9 @@ def _estimator(spec: str, mode: str | None, dataset: str, network: bool = True, 
                 raise ValueError(f"--bias {mode}: the weights {spec} carry no bias estimator ({path} is missing)")
             return None
     estimator = tuning.load_estimator(path)
-    if mode == "attitude" and estimator.attitude is None:
-        raise ValueError(f"--bias attitude: the bias estimator {path} has no attitude form (no `attitude:` section); "
-                         "--no-network uses the dataset's, which has one")
+    if mode in ("attitude", "composite") and mode not in estimator.forms:
+        raise ValueError(f"--bias {mode}: the bias estimator {path} has no {mode} form (no `{mode}:` "
+                         + ("section); --no-network uses the dataset's, which has one" if mode == "attitude" else "true)"))
     return estimator
 
 
@@ -348,7 +350,7 @@ def correct_main(argv: list[str] | None = None) -> int:
         else:
             rates = rates_of(log.imu_Nx6)
         if q0 is None:
-            q0 = _tilt_wxyz(log.imu_Nx6[0, 3:]) if args.bias == "attitude" else (1.0, 0.0, 0.0, 0.0)
+            q0 = _tilt_wxyz(log.imu_Nx6[0, 3:]) if args.bias in ("attitude", "composite") else (1.0, 0.0, 0.0, 0.0)
         if estimator is not None:
             rates = _remove_bias(estimator, args.bias or "online", log, rates, q0)
             print(f"  bias estimator ({args.bias or 'online'}): mean |correction| {np.abs(log.imu_Nx6[:, :3] - rates).mean(axis=0)} rad/s")

@@ -139,6 +139,7 @@ BIAS_SOURCES = {
     "offline": "less one constant bias fitted on the whole sequence (offline)",
     "smoother": "less the filter's bias smoothed over the whole sequence (offline)",
     "attitude": "followed by the causal filter steered to its own attitude or tilt (gravity holds the tilt; OnlineFilter(steer=...))",
+    "composite": "turned to the smoother's heading with the attitude filter's tilt (offline; bias.with_tilt_of)",
 }
 
 
@@ -238,17 +239,62 @@ def gravity_markdown(dataset: str, estimator: bias.BiasEstimator, data_dir=None,
               "second with ground truth (`evaluate.gravity_disagreement_deg`; both the IMU's up at a start at rest; "
               "`gyro spread`, rad/s, the norm of the gyro's standard deviation over that second, says whether it rests). "
               f"`tilt RMS`, `AOE`: the raw gyro with the attitude form of {label}, over the valid samples. Made by "
-              f"`python -m experiments.gravity_vs_ground_truth --dataset {dataset}`."), "",
+              f"`python -m experiments.diagnose gravity --dataset {dataset}`."), "",
              "| split | sequence | start | gyro spread | tilt RMS | AOE |", "| --- | --- | --- | --- | --- | --- |"]
     for split in ("train", "test"):
         for seq in data.load_sequences(dataset, split, data_dir):
             w = evaluation_window(seq)
-            rots = attitude(w, with_bias(raw_gyro, estimator, "attitude")(w))
-            ref = reference(w)
-            tilt = tilt_errors_deg(rots, ref.rots)[np.asarray(ref.valid)]
+            parts = error_parts(reference(w), attitude(w, with_bias(raw_gyro, estimator, "attitude")(w)))
             spread = np.linalg.norm(np.asarray(w.gyro[_first_with_ground_truth(w, 1.0)], np.float64).std(axis=0))
-            lines.append(f"| {split} | {seq.name} | {gravity_disagreement_deg(w):.2f} | {spread:.3f} | {np.sqrt(np.mean(tilt**2)):.2f} | "
-                         f"{score(ref, rots)['aoe_deg']:.2f} |")
+            lines.append(f"| {split} | {seq.name} | {gravity_disagreement_deg(w):.2f} | {spread:.3f} | {parts['tilt_rms_deg']:.2f} | "
+                         f"{parts['aoe_deg']:.2f} |")
+    return "\n".join(lines + [""])
+
+
+def error_parts(ref: Reference, rots_Np1x3x3) -> dict:
+    """``{"aoe_deg", "yaw_rms_deg", "tilt_rms_deg"}`` of one estimate over the valid samples: the AOE, and its
+    heading and tilt parts (``metrics.yaw_errors``, ``tilt_errors_deg``): gravity sees the tilt, not the heading."""
+    tilt = tilt_errors_deg(rots_Np1x3x3, ref.rots)[np.asarray(ref.valid)]
+    scores = score(ref, rots_Np1x3x3)
+    return {"aoe_deg": scores["aoe_deg"], "yaw_rms_deg": scores["yaw_rms_deg"], "tilt_rms_deg": float(np.sqrt(np.mean(tilt**2)))}
+
+
+def rest_seconds(seq: Sequence, config: bias.RestConfig, expected_3) -> float:
+    """Seconds of ``seq`` in blocks at rest (``bias.rest_blocks``, ``expected_3`` the bias in motion): the only
+    time the heading's bias can be measured from the IMU alone."""
+    m = config.block
+    k = (len(seq.t) - 1) // m * m
+    with jax.enable_x64(True):
+        gyro, acc = (jnp.asarray(np.asarray(x[:k], np.float64).reshape(-1, m, 3)) for x in (seq.gyro, seq.acc))
+        at_rest = np.asarray(bias.rest_blocks(config, gyro, acc, jnp.asarray(expected_3, jnp.float64)))
+    return float(np.diff(seq.t)[:k].reshape(-1, m).sum(axis=1)[at_rest].sum())
+
+
+def error_budget_markdown(dataset: str, estimator: bias.BiasEstimator, data_dir=None, label: str = "the shipped estimator") -> str:
+    """Per training and test sequence: the AOE of the raw gyro, of the oracle constant bias (a bound) and of
+    the raw gyro with each of ``estimator``'s forms, split into its heading and tilt parts (``error_parts``),
+    and the seconds at rest (``rest_seconds``, the attitude form's detector, or the online form's). A
+    diagnosis: it chooses nothing."""
+    forms = estimator.forms
+    rest = (estimator.attitude or estimator.online).rest
+    expected = bias.shrunk_prior(estimator.prior, estimator.prior_cov, (estimator.attitude or estimator.online).prior_weight)[0]
+    lines = [f"# Where the error is: heading against tilt, {dataset}", "",
+             ("Degrees over the valid samples: AOE / yaw RMS / tilt RMS (`evaluate.error_parts`; the yaw is the heading "
+              "error about the world vertical, which gravity does not see, the tilt the angle between the two verticals). "
+              f"Rows: the raw gyro, the best constant bias fitted to the sequence's own ground truth (`oracle`, not a "
+              f"method), and the raw gyro with each form of {label} (on the training sequences in-sample: they chose its "
+              f"prior and settings). `rest`: seconds the estimator's rest detector accepts (`evaluate.rest_seconds`). Made by `python -m experiments.diagnose error-budget --dataset {dataset}`."), "",
+             "| split | sequence | seconds | rest | raw | oracle | " + " | ".join(forms) + " |", "|" + " --- |" * (6 + len(forms))]
+    for split in ("train", "test"):
+        for seq in data.load_sequences(dataset, split, data_dir):
+            w = evaluation_window(seq)
+            ref = reference(w)
+            methods = {"raw": raw_gyro, "oracle": oracle_constant_bias, **{f: with_bias(raw_gyro, estimator, f) for f in forms}}
+            cells = []
+            for method in methods.values():
+                parts = error_parts(ref, attitude(w, method(w)))
+                cells.append(f"{parts['aoe_deg']:.2f} / {parts['yaw_rms_deg']:.2f} / {parts['tilt_rms_deg']:.2f}")
+            lines.append(f"| {split} | {seq.name} | {w.t[-1] - w.t[0]:.0f} | {rest_seconds(w, rest, expected):.1f} | " + " | ".join(cells) + " |")
     return "\n".join(lines + [""])
 
 
@@ -537,6 +583,6 @@ def mode(method: str) -> str:
     "offline" (the whole log) or "bound" (uses the test ground truth)."""
     if method == "oracle_bias":
         return "bound"
-    if method.endswith(("+offline", "+smoother")) or method == "static_bias":
+    if method.endswith(tuple(f"+{form}" for form in bias.OFFLINE_FORMS)) or method == "static_bias":
         return "offline"
     return "online"

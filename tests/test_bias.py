@@ -554,3 +554,57 @@ def test_accelerometer_bias_after_the_search_leaves_the_search_as_it_was(x64, da
     assert after == tuning.with_forms(plain, {"attitude": dataclasses.replace(plain.attitude, acc_bias=after.attitude.acc_bias)})
     with pytest.raises(ValueError, match="one or the other"):
         tuning.Search(acc_bias=True, acc_bias_after=True)
+
+
+def test_with_tilt_of_takes_one_heading_and_the_other_tilt(x64):
+    """``with_tilt_of`` (scipy, float64): attitudes turned 3 deg about the world vertical (another heading) and
+    others turned 4 deg about a world horizontal axis (another tilt) give the second's vertical, turned from the
+    first about world-horizontal axes only; ``rates_between`` integrates back (scipy) to the attitudes it came from."""
+    rng = np.random.default_rng(7)
+    base = Rotation.random(50, random_state=rng)
+    heading = Rotation.from_rotvec([0.0, 0.0, np.radians(3.0)]) * base
+    tilted = Rotation.from_rotvec(np.radians(4.0) * np.array([0.6, 0.8, 0.0])) * base
+    out = np.asarray(bias.with_tilt_of(jnp.asarray(heading.as_matrix()), jnp.asarray(tilted.as_matrix())))
+    np.testing.assert_allclose(out[:, 2], tilted.as_matrix()[:, 2], atol=1e-12)
+    turn = (Rotation.from_matrix(out) * heading.inv()).as_rotvec()  # world frame
+    assert np.abs(turn[:, 2]).max() < 1e-12 and np.linalg.norm(turn, axis=1).max() > np.radians(3.9)
+
+    # A smooth path this time: consecutive attitudes 0.6 deg or less apart.
+    path = Rotation.from_rotvec(np.cumsum(rng.normal(0, 0.005, (201, 3)), axis=0)) * Rotation.from_matrix(out[0])
+    dt = rng.uniform(4e-3, 6e-3, 200)
+    rates = np.asarray(bias.rates_between(jnp.asarray(path.as_matrix()), jnp.asarray(dt)))
+    rebuilt = [path[0]]
+    for w, d in zip(rates, dt):
+        rebuilt.append(rebuilt[-1] * Rotation.from_rotvec(w * d))
+    np.testing.assert_allclose(np.stack([r.as_matrix() for r in rebuilt]), path.as_matrix(), atol=1e-12)
+
+
+def test_composite_form_has_the_smoothers_heading_and_the_attitude_forms_tilt(x64, tilting):
+    """``BiasEstimator(composite=True).rates("composite", ...)``, integrated (scipy) from the start attitude: its
+    vertical is the attitude form's and its heading the smoother's (the turn between them is horizontal); with no
+    attitude form it is refused, and an estimator without the flag does not list the form; its rows are offline."""
+    from lgc_jax import evaluate
+
+    gyro, acc, dt, rots = tilting
+    n = 6000  # 30 s
+    gyro, acc, dt, rots = gyro[:n], acc[: n + 1], dt[:n], rots[: n + 1]
+    config = bias.OnlineConfig(prior_std=5e-3, velocity_std=1.0)
+    est = bias.BiasEstimator(prior=(0.0, 0.0, 0.0), smoother=config, attitude=dataclasses.replace(config, gravity_std=0.2),
+                             steer="tilt", composite=True)
+    assert est.forms == ("online", "offline", "smoother", "attitude", "composite")
+    assert "composite" not in dataclasses.replace(est, composite=False).forms
+
+    def integrated(rates_Nx3):
+        out = [Rotation.from_matrix(rots[0])]
+        for step in Rotation.from_rotvec(rates_Nx3 * dt[:, None]):
+            out.append(out[-1] * step)
+        return out
+
+    composite, steered, smoothed = (integrated(est.rates(f, gyro, acc, dt, rots[0])) for f in ("composite", "attitude", "smoother"))
+    verticals = [np.stack([r.as_matrix()[2] for r in x]) for x in (composite, steered)]
+    np.testing.assert_allclose(verticals[0], verticals[1], atol=1e-9)
+    turn = np.stack([(c * s.inv()).as_rotvec() for c, s in zip(composite, smoothed)])  # world frame
+    assert np.abs(turn[:, 2]).max() < 1e-7 and np.linalg.norm(turn, axis=1).max() > 1e-4
+    with pytest.raises(ValueError, match="composite: set, but there is no attitude form"):
+        bias.BiasEstimator(composite=True)
+    assert evaluate.mode("raw+composite") == "offline" and evaluate.mode("raw+attitude") == "online"  # its rows' mode

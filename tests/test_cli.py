@@ -390,3 +390,28 @@ def test_attitude_form_starts_where_its_rates_are_integrated_from(capsys, seq, a
     rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--no-network", "--bias", "attitude", "--estimator",
                          tmp_path / "plain.yaml", "--out", tmp_path / "p.csv")
     assert rc == 2 and "plain.yaml has no attitude form" in err and not (tmp_path / "p.csv").exists()
+
+
+def test_composite_form_from_the_first_tilt_and_refused_where_not_set(capsys, seq, asl_dir, tmp_path):
+    """``--bias composite``: the estimator's composite rates (the smoother's heading, the attitude form's tilt),
+    integrated from the first sample's accelerometer tilt; an estimator without ``composite: true`` is refused by
+    name and writes nothing."""
+    from lgc_jax import bias, tuning
+
+    imu_csv = asl_dir / "mav0" / "imu0" / "data.csv"
+    base = tuning.with_forms(tuning.load_estimator("euroc"), {"attitude": tuning.load_estimator("euroc").online})
+    tuning.write_estimator(dataclasses.replace(base, composite=True), tmp_path / "composite.yaml", "a test estimator")
+    tuning.write_estimator(base, tmp_path / "plain.yaml", "a test estimator")
+    dt = np.diff(seq.t)
+    dt = np.append(dt, dt[-1])
+    acc, gyro = seq.acc.astype(np.float64), seq.gyro.astype(np.float64)
+    with jax.enable_x64(True):
+        tilt = np.asarray(bias.tilt_from_acc(jnp.asarray(acc[0])))
+    rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--no-network", "--bias", "composite", "--estimator",
+                         tmp_path / "composite.yaml", "--out", tmp_path / "c.csv")
+    assert rc == 0, err
+    expected = dataclasses.replace(base, composite=True).composite_rates(gyro, np.concatenate([acc, acc[-1:]]), dt, tilt)
+    np.testing.assert_allclose(read_output(tmp_path / "c.csv")[2], expected, rtol=0, atol=1e-8)
+    rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--no-network", "--bias", "composite", "--estimator",
+                         tmp_path / "plain.yaml", "--out", tmp_path / "p.csv")
+    assert rc == 2 and "plain.yaml has no composite form" in err and not (tmp_path / "p.csv").exists()

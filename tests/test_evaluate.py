@@ -284,3 +284,33 @@ def test_gravity_disagreement_is_the_angle_between_the_accelerometer_and_the_gro
     assert evaluate.gravity_disagreement_deg(dataclasses.replace(seq, acc=turn.apply(gravity))) == pytest.approx(2.0, abs=1e-9)
     turned = (Rotation.from_rotvec([np.radians(2.0), 0.0, 0.0]) * rots).as_matrix()
     np.testing.assert_allclose(evaluate.tilt_errors_deg(turned, rots.as_matrix()), 2.0, atol=1e-9)
+
+
+def test_error_parts_split_a_heading_turn_from_a_tilt(data_dir):
+    """On MH_01's first second, the ground truth turned 3 deg about the world vertical is 3 deg of AOE, all
+    heading (yaw RMS 3, tilt 0); turned 2 deg about a horizontal world axis, 2 deg, all tilt (yaw ~0: a small
+    tilt changes the error's heading angle at second order only)."""
+    seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0].slice(0, 201)
+    ref = evaluate.reference(seq)
+    rots = Rotation.from_matrix(ref.rots)
+    heading = evaluate.error_parts(ref, (Rotation.from_rotvec([0.0, 0.0, np.radians(3.0)]) * rots).as_matrix())
+    tilt = evaluate.error_parts(ref, (Rotation.from_rotvec([np.radians(2.0), 0.0, 0.0]) * rots).as_matrix())
+    assert heading["aoe_deg"] == pytest.approx(3.0, abs=1e-6) and heading["yaw_rms_deg"] == pytest.approx(3.0, abs=1e-6)
+    assert heading["tilt_rms_deg"] == pytest.approx(0.0, abs=1e-6)
+    assert tilt["aoe_deg"] == pytest.approx(2.0, abs=1e-6) and tilt["tilt_rms_deg"] == pytest.approx(2.0, abs=1e-6)
+    assert tilt["yaw_rms_deg"] < 1e-3
+
+
+def test_rest_seconds_count_the_blocks_that_rest(data_dir):
+    """Five seconds of MH_01's clock with the gyro at the expected bias and the specific force gravity: all five
+    at rest; the gyro shaken (0.1 rad/s samples) over the first two: three."""
+    seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0].slice(0, 1001)
+    expected = np.array([-0.002, 0.02, 0.08])
+    rng = np.random.default_rng(0)
+    still = dataclasses.replace(seq, gyro=np.tile(expected, (1001, 1)) + 1e-4 * rng.standard_normal((1001, 3)),
+                                acc=np.tile([0.0, 0.0, 9.81], (1001, 1)))
+    shaken = dataclasses.replace(still, gyro=still.gyro + np.where(np.arange(1001)[:, None] < 400, 0.1, 0.0) * rng.standard_normal((1001, 3)))
+    config = bias.RestConfig(block=100)
+    seconds = float(seq.t[1000] - seq.t[0])
+    assert evaluate.rest_seconds(still, config, expected) == pytest.approx(seconds, abs=1e-9)
+    assert evaluate.rest_seconds(shaken, config, expected) == pytest.approx(float(seq.t[1000] - seq.t[400]), abs=1e-9)
