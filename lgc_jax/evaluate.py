@@ -276,8 +276,8 @@ def error_budget_markdown(dataset: str, estimator: bias.BiasEstimator, data_dir=
     and the seconds at rest (``rest_seconds``, the attitude form's detector, or the online form's). A
     diagnosis: it chooses nothing."""
     forms = estimator.forms
-    rest = (estimator.attitude or estimator.online).rest
-    expected = bias.shrunk_prior(estimator.prior, estimator.prior_cov, (estimator.attitude or estimator.online).prior_weight)[0]
+    detector = estimator.attitude or estimator.online  # whose rest detector, and prior, the rest seconds use
+    expected = bias.shrunk_prior(estimator.prior, estimator.prior_cov, detector.prior_weight)[0]
     lines = [f"# Where the error is: heading against tilt, {dataset}", "",
              ("Degrees over the valid samples: AOE / yaw RMS / tilt RMS (`evaluate.error_parts`; the yaw is the heading "
               "error about the world vertical, which gravity does not see, the tilt the angle between the two verticals). "
@@ -294,7 +294,7 @@ def error_budget_markdown(dataset: str, estimator: bias.BiasEstimator, data_dir=
             for method in methods.values():
                 parts = error_parts(ref, attitude(w, method(w)))
                 cells.append(f"{parts['aoe_deg']:.2f} / {parts['yaw_rms_deg']:.2f} / {parts['tilt_rms_deg']:.2f}")
-            lines.append(f"| {split} | {seq.name} | {w.t[-1] - w.t[0]:.0f} | {rest_seconds(w, rest, expected):.1f} | " + " | ".join(cells) + " |")
+            lines.append(f"| {split} | {seq.name} | {w.t[-1] - w.t[0]:.0f} | {rest_seconds(w, detector.rest, expected):.1f} | " + " | ".join(cells) + " |")
     return "\n".join(lines + [""])
 
 
