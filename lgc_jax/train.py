@@ -287,7 +287,8 @@ class Progress:
         if self.quiet or (val is None and (epoch % self.every or epoch == self.total)):
             return
         left = (self.total - epoch) * step_s
-        text = f"epoch {epoch:5d}/{self.total}  loss {loss:10.4f}  lr {lr:.2e}  {step_s * 1e3:5.0f} ms/epoch"
+        loss_text = f"{loss:10.4f}" if epoch else f"{'-':>10}"  # no training step yet (a NaN later still shows)
+        text = f"epoch {epoch:5d}/{self.total}  loss {loss_text}  lr {lr:.2e}  {step_s * 1e3:5.0f} ms/epoch"
         text += f"  left {int(left // 60):3d}m{int(left % 60):02d}s"
         if val is not None:
             text += f"  val {val:.4f}"
@@ -341,7 +342,7 @@ def train(
     start_epoch = int(state.epoch)
     step_times: list[float] = []
     wall_start = time.perf_counter()
-    loss = float("nan")  # shown as nan on the validation line of the untrained model
+    loss = float("nan")  # no training loss yet: the untrained model's validation line shows "-"
 
     step_cfg = _step_config(cfg)
 
