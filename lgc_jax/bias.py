@@ -25,7 +25,7 @@ attitude (the others estimate the initial tilt from the accelerometer; the headi
 * ``OnlineFilter.smoothed_rates``: offline, the same filter followed by a Rauch-Tung-Striebel pass backwards,
   so that every block's bias is estimated from the whole log (the first seconds get what the filter learns
   later); unlike ``offline_bias`` the bias may drift.
-* ``with_tilt_of`` / ``rates_between``: the ``composite`` form, offline: the attitude of the smoother's rates
+* ``with_tilt_of`` (and ``integrate.rates_between``): the ``composite`` form, offline: the attitude of the smoother's rates
   (its heading from the whole log's bias) turned, at every sample, to the steered filter's vertical (its tilt
   held by gravity), given back as rates.
 
@@ -399,13 +399,6 @@ def with_tilt_of(rots_Nx3x3, rots_tilt_Nx3x3) -> jax.Array:
 
 
 @jax.jit
-def rates_between(rots_Np1x3x3, dt_N) -> jax.Array:
-    """``[N, 3]`` the constant rates that take each attitude to the next, ``log(R_n^T R_{n+1}) / dt_n``: what
-    ``integrate.integrate`` turns back into ``rots`` from ``rots[0]``."""
-    return so3.log(so3.relative(rots_Np1x3x3[:-1], rots_Np1x3x3[1:])) / dt_N[:, None]
-
-
-@jax.jit
 def _smooth_blocks(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_KxM):
     """``(core after the K blocks, [K, 3] the smoothed bias of each block)``: the filter forwards, then a
     Rauch-Tung-Striebel pass backwards on its error state, each block's estimate informed by the whole log.
@@ -546,7 +539,7 @@ def best_constant_bias(rates_Nx3, dt_N, rots_gt_Np1x3x3, valid_Np1, every: int =
     """
     rates_Nx3, dt_N, rots_gt = jnp.asarray(rates_Nx3), jnp.asarray(dt_N), jnp.asarray(rots_gt_Np1x3x3)
     keep = jnp.asarray(valid_Np1)[::every]
-    steps = so3.log(so3.relative(rots_gt[:-1], rots_gt[1:])) / dt_N[:, None]
+    steps = integrate.rates_between(rots_gt, dt_N)
     both = jnp.asarray(valid_Np1)[:-1] & jnp.asarray(valid_Np1)[1:]
     start = jnp.where(both[:, None], rates_Nx3 - steps, 0.0).sum(axis=0) / jnp.maximum(both.sum(), 1)
 
@@ -638,12 +631,12 @@ class BiasEstimator:
             dt = jnp.asarray(dt_N, jnp.float64)
             heading, tilt = (integrate.integrate(jnp.asarray(r), dt, rot0) for r in
                              (self.smoother_rates(rates_Nx3, acc[:-1], dt_N), self.attitude_rates(rates_Nx3, acc[:-1], dt_N, rot0)))
-            return np.asarray(rates_between(with_tilt_of(heading, tilt), dt))
+            return np.asarray(integrate.rates_between(with_tilt_of(heading, tilt), dt))
 
     def rates(self, form: str, rates_Nx3, acc_Np1x3, dt_N, rot0_3x3=None) -> np.ndarray:
         """``[N, 3]`` float64: ``rates`` less the bias of one of the forms (``FORMS``); ``acc_Np1x3`` is the
         specific force at the ``N + 1`` samples (the filters and the smoother take the first ``N``);
-        ``rot0_3x3``, the attitude at sample 0, only the ``attitude`` and ``composite`` forms use."""
+        ``rot0_3x3``, the attitude at sample 0, only the ``ATTITUDE_FORMS`` use."""
         if form == "composite":
             return self.composite_rates(rates_Nx3, acc_Np1x3, dt_N, rot0_3x3)
         if form == "attitude":
@@ -660,4 +653,5 @@ class BiasEstimator:
 BIAS_FORMS = ("online", "offline", "smoother")  # the forms that take a bias alone from their input
 FORMS = (*BIAS_FORMS, "attitude", "composite")  # what BiasEstimator.rates applies: the rows <input>+<form>
 OFFLINE_FORMS = ("offline", "smoother", "composite")  # the forms that see the whole log (the others are causal)
+ATTITUDE_FORMS = ("attitude", "composite")  # the forms whose rates integrate to their attitude from rot0_3x3
 _offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile per input length

@@ -240,7 +240,7 @@ def _estimator(spec: str, mode: str | None, dataset: str, network: bool = True, 
     """The bias estimator that follows the weights ``spec`` (their bias.yaml), None for ``--bias none`` or
     when they carry none (an error when one was asked for); without the network, ``dataset``'s raw-gyro one;
     ``given`` (``--estimator``) instead of either. ``--bias attitude`` wants one with an attitude section."""
-    from lgc_jax import pretrained, tuning
+    from lgc_jax import bias, pretrained, tuning
 
     if given is not None:
         if mode == "none":
@@ -259,7 +259,7 @@ def _estimator(spec: str, mode: str | None, dataset: str, network: bool = True, 
                 raise ValueError(f"--bias {mode}: the weights {spec} carry no bias estimator ({path} is missing)")
             return None
     estimator = tuning.load_estimator(path)
-    if mode in ("attitude", "composite") and mode not in estimator.forms:
+    if mode in bias.ATTITUDE_FORMS and mode not in estimator.forms:
         raise ValueError(f"--bias {mode}: the bias estimator {path} has no {mode} form (no `{mode}:` "
                          + ("section); --no-network uses the dataset's, which has one" if mode == "attitude" else "true)"))
     return estimator
@@ -313,7 +313,7 @@ def correct_main(argv: list[str] | None = None) -> int:
     runtime.configure(devices=1, x64=True)  # float64 for the integration
     import numpy as np
 
-    from lgc_jax import bags, imu_log, resample, stream, trajectory
+    from lgc_jax import bags, bias, imu_log, resample, stream, trajectory
     from lgc_jax.config import ConfigError
     from lgc_jax.data import DataError, registry
 
@@ -350,7 +350,7 @@ def correct_main(argv: list[str] | None = None) -> int:
         else:
             rates = rates_of(log.imu_Nx6)
         if q0 is None:
-            q0 = _tilt_wxyz(log.imu_Nx6[0, 3:]) if args.bias in ("attitude", "composite") else (1.0, 0.0, 0.0, 0.0)
+            q0 = _tilt_wxyz(log.imu_Nx6[0, 3:]) if args.bias in bias.ATTITUDE_FORMS else (1.0, 0.0, 0.0, 0.0)
         if estimator is not None:
             rates = _remove_bias(estimator, args.bias or "online", log, rates, q0)
             print(f"  bias estimator ({args.bias or 'online'}): mean |correction| {np.abs(log.imu_Nx6[:, :3] - rates).mean(axis=0)} rad/s")

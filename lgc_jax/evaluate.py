@@ -95,16 +95,12 @@ def static_bias(seq: Sequence) -> np.ndarray:
     return gyro[:-1] - gyro[still].mean(axis=0)
 
 
-@jax.jit
-def _increments(rots_Np1x3x3):
-    return so3.log(so3.relative(rots_Np1x3x3[:-1], rots_Np1x3x3[1:]))
-
-
 def ground_truth_rates(seq: Sequence) -> np.ndarray:
-    """``[N, 3]`` ``w_n = log(R_n^T R_{n+1}) / dt_n`` from the ground truth: what a perfect gyro would give."""
+    """``[N, 3]`` ``w_n = log(R_n^T R_{n+1}) / dt_n`` from the ground truth (``integrate.rates_between``): what a
+    perfect gyro would give."""
     with jax.enable_x64(True):
-        steps = _increments(_matrices(jnp.asarray(seq.q_gt_wxyz, jnp.float64)))
-    return np.asarray(steps) / np.diff(seq.t)[:, None]
+        rots = _matrices(jnp.asarray(seq.q_gt_wxyz, jnp.float64))
+        return np.asarray(integrate.rates_between(rots, jnp.asarray(np.diff(seq.t), jnp.float64)))
 
 
 # One jit for every model: configs are hashable and static, so each (config, sequence length) compiles once.
@@ -285,11 +281,11 @@ def error_budget_markdown(dataset: str, estimator: bias.BiasEstimator, data_dir=
               f"method), and the raw gyro with each form of {label} (on the training sequences in-sample: they chose its "
               f"prior and settings). `rest`: seconds the estimator's rest detector accepts (`evaluate.rest_seconds`). Made by `python -m experiments.diagnose error-budget --dataset {dataset}`."), "",
              "| split | sequence | seconds | rest | raw | oracle | " + " | ".join(forms) + " |", "|" + " --- |" * (6 + len(forms))]
+    methods = {"raw": raw_gyro, "oracle": oracle_constant_bias, **{f: with_bias(raw_gyro, estimator, f) for f in forms}}
     for split in ("train", "test"):
         for seq in data.load_sequences(dataset, split, data_dir):
             w = evaluation_window(seq)
             ref = reference(w)
-            methods = {"raw": raw_gyro, "oracle": oracle_constant_bias, **{f: with_bias(raw_gyro, estimator, f) for f in forms}}
             cells = []
             for method in methods.values():
                 parts = error_parts(ref, attitude(w, method(w)))

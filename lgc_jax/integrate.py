@@ -86,6 +86,13 @@ def block_products(mats_NxTx3x3: jax.Array, k: int) -> jax.Array:
     return m
 
 
+@jax.jit
+def rates_between(rots_Np1x3x3: jax.Array, dt_N: jax.Array) -> jax.Array:
+    """``[N, 3]`` the constant rates that take each attitude to the next, ``log(R_n^T R_{n+1}) / dt_n``: the
+    inverse of ``integrate``, which turns them back into ``rots`` from ``rots[0]``."""
+    return so3.log(so3.relative(rots_Np1x3x3[:-1], rots_Np1x3x3[1:])) / dt_N[:, None]
+
+
 def block_increments(rates_NxTx3: jax.Array, dt: jax.Array | float, k: int) -> jax.Array:
     """``Omega^(k)_j``, the integrated rotation over samples ``kj .. kj+k-1``: ``[..., T // k, 3, 3]``."""
     return block_products(increments(rates_NxTx3, dt), k)

@@ -430,9 +430,9 @@ def bagged_nested_scores(rates_of: RatesOf, windows: typing.Sequence[Sequence], 
         if one.rest_offset:
             median = _replace(median, "rest.offset", tuple(float(x) for x in np.mean([f.attitude.rest.offset for f in folds], axis=0)))
         rows = {"attitude": single, "attitude bag": bagged(single, folds), "attitude median": with_forms(single, {"attitude": median})}
+        dt, rot0 = np.diff(window.t), evaluate.start_attitude(window)
         for row, est in rows.items():
-            rates = dataclasses.replace(est, **priors[i]).rates("attitude", inputs[i], window.acc, np.diff(window.t),
-                                                               evaluate.start_attitude(window))
+            rates = dataclasses.replace(est, **priors[i]).rates("attitude", inputs[i], window.acc, dt, rot0)
             scores[row][window.name] = mean_aoe([window], [rates])
             log(f"  {row}: {scores[row][window.name]:.3f}")
     return scores

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from lgc_jax import bias
+from lgc_jax import bias, integrate
 
 RATE_HZ = 200.0
 BIAS = np.array([1.5e-3, -2.0e-3, 0.8e-3])  # rad/s
@@ -559,7 +559,7 @@ def test_accelerometer_bias_after_the_search_leaves_the_search_as_it_was(x64, da
 def test_with_tilt_of_takes_one_heading_and_the_other_tilt(x64):
     """``with_tilt_of`` (scipy, float64): attitudes turned 3 deg about the world vertical (another heading) and
     others turned 4 deg about a world horizontal axis (another tilt) give the second's vertical, turned from the
-    first about world-horizontal axes only; ``rates_between`` integrates back (scipy) to the attitudes it came from."""
+    first about world-horizontal axes only; ``integrate.rates_between`` integrates back (scipy) to the attitudes it came from."""
     rng = np.random.default_rng(7)
     base = Rotation.random(50, random_state=rng)
     heading = Rotation.from_rotvec([0.0, 0.0, np.radians(3.0)]) * base
@@ -572,7 +572,7 @@ def test_with_tilt_of_takes_one_heading_and_the_other_tilt(x64):
     # A smooth path this time: consecutive attitudes 0.6 deg or less apart.
     path = Rotation.from_rotvec(np.cumsum(rng.normal(0, 0.005, (201, 3)), axis=0)) * Rotation.from_matrix(out[0])
     dt = rng.uniform(4e-3, 6e-3, 200)
-    rates = np.asarray(bias.rates_between(jnp.asarray(path.as_matrix()), jnp.asarray(dt)))
+    rates = np.asarray(integrate.rates_between(jnp.asarray(path.as_matrix()), jnp.asarray(dt)))
     rebuilt = [path[0]]
     for w, d in zip(rates, dt):
         rebuilt.append(rebuilt[-1] * Rotation.from_rotvec(w * d))
