@@ -38,7 +38,7 @@ def main() -> None:
     sample = jax.jit(data.sample_train_batch, static_argnames=("window", "max_offset"))
     augment = jax.jit(data.augment)
     key = jax.random.key(0)
-    epoch = lambda: augment(key, sample(source, key).imu)  # noqa: E731
+    epoch = lambda: augment(key, sample(source, key).imu)
     figures["epoch_batch_compile_s"] = common.time_compile(epoch)
     figures["epoch_batch_s"] = common.time_call(epoch, args.repeats)["median_s"]
     figures["validation_batch_s"] = common.time_call(lambda: data.validation_batch(train), args.repeats)["median_s"]

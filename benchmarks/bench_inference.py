@@ -106,7 +106,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from benchmarks import common
-from lgc_jax import model, pretrained, tuning
+from lgc_jax import bias, model, pretrained
 
 
 def main() -> None:
@@ -135,7 +135,7 @@ def main() -> None:
     # The shipped euroc's own estimator (its bias.yaml), the dataset's (lgc-jax correct --no-network's), and the
     # shipped smoother (offline: --bias smoother).
     shipped = pretrained.load_estimator("euroc")
-    dataset = tuning.load_estimator("euroc")
+    dataset = bias.load_estimator("euroc")
     for name, estimator, form in (("with_online_bias", shipped, "online"), ("with_dataset_filter", dataset, "online"),
                                   ("with_smoother", shipped, "smoother"), ("with_attitude_filter", dataset, "attitude")):
         common.time_compile(then(estimator, form))

@@ -57,7 +57,7 @@ def main() -> None:
     for dtype in ("float32", "float64"):
         args_jax = (jnp.array(rates, dtype), jnp.array(dt, dtype), jnp.array(rot0, dtype))
         for method in integrate.METHODS:
-            run = lambda: integrate.integrate(*args_jax, method=method)  # noqa: E731
+            run = lambda args=args_jax, method=method: integrate.integrate(*args, method=method)
             key = f"{method}_{dtype}"
             figures[f"{key}_compile_s"] = common.time_compile(run)
             figures[f"{key}_s"] = common.time_call(run, repeats=args.repeats)["median_s"]

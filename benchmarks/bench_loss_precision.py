@@ -47,7 +47,7 @@ def main() -> None:
 
     def loss_and_grad(dtype):
         cfg = dataclasses.replace(losses.LossConfig(), dtype=dtype)
-        f = lambda r: losses.increment_loss(r, batch.dt, batch.q_gt_wxyz, batch.valid, cfg)  # noqa: E731
+        f = lambda r: losses.increment_loss(r, batch.dt, batch.q_gt_wxyz, batch.valid, cfg)
         return jax.jit(jax.value_and_grad(f))
 
     runs = {dtype: loss_and_grad(dtype) for dtype in ("float32", "float64")}
@@ -61,7 +61,7 @@ def main() -> None:
         figures[f"f{fraction:g}_grad_rel_err_f32"] = float(np.linalg.norm(g32 - g64) / np.linalg.norm(g64))
     rates = rates_gt.astype(jnp.float32)
     for dtype, run in runs.items():
-        figures[f"loss_grad_{dtype}_s"] = common.time_call(lambda: run(rates), repeats=args.repeats)["median_s"]
+        figures[f"loss_grad_{dtype}_s"] = common.time_call(lambda run=run: run(rates), repeats=args.repeats)["median_s"]
     figures["peak_rss_mib"] = common.peak_rss_mib()
     common.report(figures, args.json)
 

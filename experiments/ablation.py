@@ -16,7 +16,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--dataset", choices=("euroc", "tumvi"), required=True)
     p.add_argument("--reports", type=Path, default=Path("reports"))
     args = p.parse_args(argv)
-    from lgc_jax import reproduce
+    from lgc_jax.research import reproduce
 
     root, ds = args.reports, args.dataset
     out = root / f"{ds}-ablation.md"

@@ -46,8 +46,9 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import runtime
 
     runtime.configure(devices=1, x64=True, compilation_cache=True)
+    from lgc_jax import bias
     from lgc_jax import config as config_lib
-    from lgc_jax import crossfit, tuning
+    from lgc_jax.research import crossfit
 
     name = args.dataset if args.recipe == "faithful" else f"{args.dataset}_{args.recipe}"
     overrides = {"train": {"epochs": args.epochs}} if args.epochs else {}
@@ -64,7 +65,7 @@ def main(argv: list[str] | None = None) -> int:
         seed, sep, path = spec.partition("=")
         if not sep or not seed.isdigit():
             p.error(f"--estimator wants SEED=YAML, got {spec!r}")
-        estimators[f"seed{seed}"] = tuning.load_estimator(path)
+        estimators[f"seed{seed}"] = bias.load_estimator(path)
     out = args.out or Path("reports") / f"{args.dataset}-{args.recipe}-crossfit"
     crossfit.score(crossfit.fold_ensembles(dirs), args.dataset, out, args.data_dir, estimators)
     folders = [out]

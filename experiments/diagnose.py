@@ -27,13 +27,13 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import runtime
 
     runtime.configure(devices=1, x64=True)
-    from lgc_jax import evaluate, tuning
+    from lgc_jax import bias, evaluate
 
     writer, suffix = REPORTS[args.report]
     out = args.out or Path("reports") / f"{args.dataset}-{suffix}.md"
-    path = tuning.default_config_path(args.dataset)
+    path = bias.default_config_path(args.dataset)
     label = f"`{path.relative_to(path.parents[2])}`"
-    out.write_text(getattr(evaluate, writer)(args.dataset, tuning.load_estimator(path), args.data_dir, label))
+    out.write_text(getattr(evaluate, writer)(args.dataset, bias.load_estimator(path), args.data_dir, label))
     print(out.read_text())
     return 0
 

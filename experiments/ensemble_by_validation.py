@@ -31,7 +31,7 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import runtime
 
     runtime.configure(devices=1, x64=True)
-    from lgc_jax import reproduce
+    from lgc_jax.research import reproduce
 
     out = args.out or Path("reports") / f"{args.dataset}-validation-top{args.k}"
     reproduce.score_validation_ensemble(run_dirs, args.k, args.dataset, out, args.data_dir, args.select_on)

@@ -80,7 +80,8 @@ def reported(write, out: Path) -> int:
 
 
 def _evaluate(args) -> None:
-    from lgc_jax import baselines, evaluate, pretrained, runs, tuning
+    from lgc_jax import baselines, bias, evaluate, pretrained, runs
+    from lgc_jax.research import tuning
 
     priors: dict = {}
     if args.run:
@@ -91,9 +92,9 @@ def _evaluate(args) -> None:
         sources = {"lgc_net": f"shipped weights {args.weights!r} (lgc_jax/weights/{args.weights})"}
         shipped = pretrained.load_estimator(args.weights)
         if shipped is not None:  # its own estimator, measured at export on the training sequences
-            priors["lgc_net"] = evaluate.estimator_fields(shipped)
+            priors["lgc_net"] = tuning.estimator_fields(shipped)
     if args.estimator:
-        priors["lgc_net"] = evaluate.estimator_fields(tuning.load_estimator(args.estimator))
+        priors["lgc_net"] = tuning.estimator_fields(bias.load_estimator(args.estimator))
         sources["lgc_net"] += f"; its estimator {args.estimator}"
     models = {"lgc_net": (cfg.model, weights)}
     for spec in args.extra_run:
@@ -107,7 +108,7 @@ def _evaluate(args) -> None:
     sequences = args.sequences or (cfg.data.test if dataset == cfg.data.dataset else None)
     extra = baselines.methods([name for name in args.baselines.split(",") if name])
     if args.bias:  # measured once here: the export records the prior the rows used
-        priors = evaluate.model_priors(models, dataset, args.data_dir, priors)
+        priors = tuning.model_priors(models, dataset, args.data_dir, priors)
     table = evaluate.evaluate_to_dir(
         args.out, dataset, models, sources, sequences, args.data_dir, priors=priors, with_bias=args.bias, extra=extra
     )
@@ -115,7 +116,7 @@ def _evaluate(args) -> None:
         aoe = {m: {seq: v["aoe_deg"] for seq, v in table[m].items() if seq != "average"} for m in table if m != "paper"}
         estimator, with_bias = None, None
         if args.bias:
-            estimator = dataclasses.replace(tuning.load_estimator(dataset), **priors["lgc_net"])
+            estimator = dataclasses.replace(bias.load_estimator(dataset), **priors["lgc_net"])
             with_bias = {form: aoe[f"lgc_net+{form}"] for form in estimator.forms}
         if args.run:
             folder = pretrained.export(args.run, args.export, aoe["lgc_net"], estimator=estimator,

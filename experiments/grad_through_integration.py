@@ -77,7 +77,7 @@ def main(argv: list[str] | None = None) -> None:
     # same matrix rotated: its singular values are those of J_r^-1 times dt for every n.
     m = int(seq.rate_hz)
     rates = gyro_Nx3[:m] @ (jnp.eye(3) + theta["M"]).T - theta["b"]
-    final = lambda w: so3.log(integrate.integrate(w, dt_Nm1[:m], rots_gt_Nx3x3[0])[-1])  # noqa: E731
+    final = lambda w: so3.log(integrate.integrate(w, dt_Nm1[:m], rots_gt_Nx3x3[0])[-1])
     jac = jax.jacfwd(final)(rates)
     eps, k = 1e-6, m // 2
     bump = jnp.zeros_like(rates).at[k, 2].set(eps)

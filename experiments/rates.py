@@ -24,7 +24,8 @@ def main(argv: list[str] | None = None) -> int:
 
     runtime.tune_malloc()
     runtime.configure(devices=1, x64=True)
-    from lgc_jax import data, pretrained, rate_study
+    from lgc_jax import data, pretrained
+    from lgc_jax.research import rate_study
 
     try:
         cfg, weights, _ = pretrained.load(args.weights)

@@ -42,7 +42,7 @@ def main(argv: list[str] | None = None) -> int:
 
     runtime.configure(devices=1, x64=True, compilation_cache=True)
     from lgc_jax import config as config_lib
-    from lgc_jax import reproduce
+    from lgc_jax.research import reproduce
 
     overrides = {"train": {"epochs": args.epochs}} if args.epochs else {}
     for setting in args.settings:

@@ -22,12 +22,13 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import runtime
 
     runtime.configure(devices=1, x64=True)
-    from lgc_jax import data, evaluate, tuning
+    from lgc_jax import bias, data, evaluate
+    from lgc_jax.research import tuning
 
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(args.dataset, "train", args.data_dir)]
     inputs = [evaluate.raw_gyro(w) for w in windows]
     fits = tuning.training_fits(evaluate.raw_gyro, windows)
-    config = tuning.form_config(tuning.load_estimator(args.dataset), args.form)
+    config = tuning.form_config(bias.load_estimator(args.dataset), args.form)
     offsets = tuning.rest_offsets(config, inputs, windows, fits)
     print("| sequence | x | y | z |  (mrad/s; empty: no rest)\n| --- | --- | --- | --- |")
     for w, row in zip(windows, offsets):

@@ -33,12 +33,12 @@ def main(argv: list[str] | None = None) -> int:
 
     runtime.configure(devices=1, x64=True)
     from experiments.evaluate import reported
-    from lgc_jax import evaluate, tuning
+    from lgc_jax import bias, evaluate
 
     def write() -> None:
         extra = {}
         for name, _, path in specs:
-            estimator = tuning.load_estimator(path)
+            estimator = bias.load_estimator(path)
             extra |= {f"{name}+{form}": (evaluate.with_bias(evaluate.raw_gyro, estimator, form),
                                          f"the raw gyro {evaluate.BIAS_SOURCES[form]} ({path})") for form in estimator.forms}
         evaluate.evaluate_to_dir(args.out, args.dataset, {}, {}, data_dir=args.data_dir, extra=extra)

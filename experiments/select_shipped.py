@@ -22,7 +22,7 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import runtime
 
     runtime.configure(devices=1, x64=True)
-    from lgc_jax import reproduce
+    from lgc_jax.research import reproduce
 
     out = args.out or Path("reports") / f"{args.dataset}-selection.md"
     out.parent.mkdir(parents=True, exist_ok=True)

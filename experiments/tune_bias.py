@@ -61,7 +61,8 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import runtime
 
     runtime.configure(devices=1, x64=True)
-    from lgc_jax import tuning
+    from lgc_jax import bias
+    from lgc_jax.research import crossfit, tuning
 
     try:
         tuning.spaces(args.settings)
@@ -79,9 +80,14 @@ def main(argv: list[str] | None = None) -> int:
         tuning.nested_and_write(args.dataset, report, search, args.start, args.data_dir)
         print(report.read_text())
         return 0
-    out = args.out or tuning.default_config_path(args.dataset)
+    out = args.out or bias.default_config_path(args.dataset)
     report = args.report or Path("reports") / "bias" / f"{args.dataset}.md"
-    tuning.tune_and_write(args.dataset, out, report, search, args.weights, args.run, args.data_dir, args.prior_cov, args.start,
+    if args.cross_fitted:
+        rates_of = crossfit.out_of_fold(args.cross_fitted)
+        what = f"the out-of-fold outputs of {', '.join(map(str, args.cross_fitted))}"
+    else:
+        rates_of, what = tuning.input_to_tune(args.weights, args.run)
+    tuning.tune_and_write(args.dataset, out, report, rates_of, what, search, args.data_dir, args.prior_cov, args.start,
                           args.cross_fitted)
     print(f"wrote {out} and {report}")
     return 0

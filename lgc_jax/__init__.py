@@ -42,7 +42,7 @@ _EXPORTS = {
     "load_ensemble": ("lgc_jax.ensemble", "load"),
     "BiasEstimator": ("lgc_jax.bias", "BiasEstimator"),
     "OnlineFilter": ("lgc_jax.bias", "OnlineFilter"),
-    "read_imu_log": ("lgc_jax.imu_log", "read"),
+    "read_imu_log": ("lgc_jax.data.imu_log", "read"),
     "configure": ("lgc_jax.runtime", "configure"),
 }
 

@@ -46,11 +46,14 @@ from __future__ import annotations
 import dataclasses
 import functools
 import typing
+from pathlib import Path
 
 import jax
 import jax.numpy as jnp
 import numpy as np
+import yaml
 
+from lgc_jax import config as config_lib
 from lgc_jax import integrate, so3
 
 GRAVITY = 9.80665  # m/s^2, only the scale of the acceleration gates
@@ -139,8 +142,27 @@ def blocks(x_Nx_, m: int):
     return x_Nx_[:n].reshape(-1, m, *x_Nx_.shape[1:])
 
 
-def _offline_residuals(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prior_chol_3x3, rot_init, rest_mean_3, rest_seconds):
-    """The weighted residual vector of parameters ``p = [b (3), initial tilt (2)]`` (least squares)."""
+def bucket(n: int) -> int:
+    """The padded length of ``n``: the smallest of 1, 2, 3, 4, 6, 8, 12, ... (``2^i`` and ``3 * 2^i``) that
+    holds it. Logs of any lengths then compile a few programs each (a jit compiles once per shape, ~5 s on
+    CPU), at most a third of them padding."""
+    size = 1
+    while size < n:
+        size = size * 3 // 2 if size & (size - 1) == 0 and size > 1 else size * 4 // 3 if size > 2 else size + 1
+    return size
+
+
+def padded(x_Kx_, size: int):
+    """``x`` grown to ``size`` rows along its first axis by repeating its last row (finite values: a masked
+    step's arithmetic stays finite, and so do gradients through the ``where`` that drops it)."""
+    x = jnp.asarray(x_Kx_)
+    return jnp.concatenate([x, jnp.repeat(x[-1:], size - x.shape[0], axis=0)]) if size > x.shape[0] else x
+
+
+def _offline_residuals(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prior_chol_3x3, rot_init, rest_mean_3, rest_seconds,
+                       window_valid_W):
+    """The weighted residual vector of parameters ``p = [b (3), initial tilt (2)]`` (least squares); the gravity
+    residuals of the windows not ``window_valid_W`` (padding) are zero."""
 
     def residuals(p):
         bias, tilt = p[:3], p[3:]
@@ -150,7 +172,7 @@ def _offline_residuals(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3
         direction = force / jnp.linalg.norm(force, axis=-1, keepdims=True)
         return jnp.concatenate(
             [
-                direction[:, :2].ravel() / config.gravity_std,
+                jnp.where(window_valid_W[:, None], direction[:, :2], 0.0).ravel() / config.gravity_std,
                 (rest_mean_3 - bias) * jnp.sqrt(rest_seconds) / config.rest_std,
                 jax.scipy.linalg.solve_triangular(prior_chol_3x3, bias - prior_3, lower=True),  # whitened
             ]
@@ -177,28 +199,36 @@ def shrunk_prior(prior_3, prior_cov_3x3, weight: float) -> tuple[np.ndarray, np.
     return weight * prior, cov + (1.0 - weight) ** 2 * np.outer(prior, prior)
 
 
-def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prior_cov_3x3=None) -> tuple[jax.Array, dict]:
+def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prior_cov_3x3=None, n_valid=None) -> tuple[jax.Array, dict]:
     """The constant bias ``[3]`` (rad/s) of a whole log, and diagnostics ``{"rest_s", "tilt0", "cost"}``.
 
     ``gyro_Nx3`` are the rates of the ``N`` sample periods (raw, or already corrected by a network),
     ``acc_Np1x3`` the specific force at the ``N + 1`` samples, ``dt_N`` the periods (s); the prior is
     ``N(prior_3, prior_covariance(config.prior_std, prior_cov_3x3))`` (``prior_std_no_rest`` instead of
     ``prior_std`` when it is set and no block rests). Jit-able; float64 advised (the residuals are ~1e-4 rad).
+    ``n_valid`` (traced): only the first ``n_valid`` periods are the log, the rest padding (``bucket``) that
+    changes nothing; None: all ``N``.
     """
     gyro_Nx3, acc_Np1x3, dt_N = jnp.asarray(gyro_Nx3), jnp.asarray(acc_Np1x3), jnp.asarray(dt_N)
     prior_3 = jnp.asarray(prior_3, gyro_Nx3.dtype)
+    n = jnp.asarray(gyro_Nx3.shape[0] if n_valid is None else n_valid)
     m = config.rest.block
     gyro_blocks, acc_blocks = blocks(gyro_Nx3, m), blocks(acc_Np1x3[:-1], m)
-    rest = rest_blocks(config.rest, gyro_blocks, acc_blocks, prior_3)
+    rest = rest_blocks(config.rest, gyro_blocks, acc_blocks, prior_3) & (jnp.arange(gyro_blocks.shape[0]) < n // m)
     n_rest = rest.sum()
     prior_std = jnp.where((n_rest == 0) & (config.prior_std_no_rest > 0), config.prior_std_no_rest, config.prior_std)
     prior_chol = jnp.linalg.cholesky(prior_covariance(prior_std, prior_cov_3x3, gyro_Nx3.dtype))
     rest_mean = jnp.where(  # of the bias in motion
         n_rest > 0, (gyro_blocks.mean(axis=1) * rest[:, None]).sum(axis=0) / jnp.maximum(n_rest, 1) - jnp.asarray(config.rest.offset), prior_3
     )
-    rest_seconds = n_rest * m * dt_N.mean()  # 0 when no rest: the term drops out
-    rot_init = tilt_from_acc(acc_Np1x3[: config.tilt_samples].mean(axis=0))
-    residuals = _offline_residuals(config, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prior_chol, rot_init, rest_mean, rest_seconds)
+    mean_dt = jnp.where(jnp.arange(dt_N.shape[0]) < n, dt_N, 0.0).sum() / n
+    rest_seconds = n_rest * m * mean_dt  # 0 when no rest: the term drops out
+    first = acc_Np1x3[: config.tilt_samples]
+    in_log = (jnp.arange(first.shape[0]) <= n)[:, None]
+    rot_init = tilt_from_acc(jnp.where(in_log, first, 0.0).sum(axis=0) / in_log.sum())
+    window_valid = jnp.arange(acc_Np1x3.shape[0] // config.window) < (n + 1) // config.window
+    residuals = _offline_residuals(config, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prior_chol, rot_init, rest_mean, rest_seconds,
+                                   window_valid)
     p, cost = _levenberg_marquardt(residuals, jnp.concatenate([prior_3, jnp.zeros(2, gyro_Nx3.dtype)]), config.iterations)
     return p[:3], {"rest_s": rest_seconds, "tilt0": p[3:], "cost": cost}
 
@@ -320,7 +350,8 @@ class OnlineFilter:
         k = len(dt) // m
         core, biases, steers = state.core, np.zeros((0, 3), dtype), np.zeros((0, 3), dtype)
         if k:
-            core, (biases, steers) = _scan_blocks(self.config, state.core, *(blocks(x, m) for x in (gyro, acc, dt)), steer=self.steer)
+            scan = functools.partial(_scan_blocks, self.config, steer=self.steer)
+            core, (biases, steers) = _in_pieces(scan, state.core, [blocks(x, m) for x in (gyro, acc, dt)])
         # The bias (and steering) in use at every sample: its block's, then the newest for the samples still pending.
         rates = gyro - _per_sample(biases, core.bias, m, len(dt))
         if self.steer:
@@ -358,15 +389,43 @@ def _started(core: FilterCore, acc_3) -> FilterCore:
 STEERING = (None, "attitude", "tilt")  # OnlineFilter's steer: none (gyro - b), to the filter's attitude, to its tilt
 
 
+PIECE_BLOCKS = 64  # the most blocks one compiled scan takes: a longer log runs in pieces, so any length compiles
+
+
+def _in_pieces(scan, carry, inputs_K: list, reverse: bool = False):
+    """``scan(carry, *inputs, valid) -> (carry, outputs)`` over the ``K`` blocks of ``inputs_K`` in pieces of
+    ``PIECE_BLOCKS``, the last padded, with ``valid`` marking the real blocks: a log of any length runs one
+    compiled program (fewer blocks than a piece, as a stream's chunks: their ``bucket``, one of a dozen). The
+    outputs are the ``K`` blocks' (padding dropped)."""
+    k = len(inputs_K[0])
+    starts = list(range(0, k, PIECE_BLOCKS))
+    pieces = []
+    for start in reversed(starts) if reverse else starts:
+        n = min(PIECE_BLOCKS, k - start)
+        size = PIECE_BLOCKS if k >= PIECE_BLOCKS else bucket(n)
+        piece = jax.tree.map(lambda x, start=start, n=n, size=size: padded(x[start : start + n], size), inputs_K)
+        carry, out = scan(carry, *piece, jnp.arange(size) < n)
+        pieces.append(jax.tree.map(lambda o, n=n: o[:n], out))
+    pieces = pieces[::-1] if reverse else pieces
+    return carry, jax.tree.map(lambda *o: jnp.concatenate(o), *pieces)
+
+
+def _kept(valid, new, old):
+    """``new`` where the block is ``valid``, else ``old`` (a padded block leaves the state as it was)."""
+    return jax.tree.map(lambda a, b: jnp.where(valid, a, b), new, old)
+
+
 @functools.partial(jax.jit, static_argnames="steer")
-def _scan_blocks(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_KxM, steer: str | None = None):
-    """``(core after the K blocks, ([K, 3] the bias in use during each block, [K, 3] its steering))``."""
+def _scan_blocks(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_KxM, valid_K, steer: str | None = None):
+    """``(core after the valid blocks, ([K, 3] the bias in use during each block, [K, 3] its steering))``;
+    the blocks not ``valid_K`` are padding (``bucket``) and change nothing."""
     def body(s, block):
-        new = _filter_block(c, s, *block)[0]
-        return (_steered(s, new, block[0], block[2], steer) if steer else new), (s.bias, s.steer)
+        gyro, acc, dt, valid = block
+        new = _filter_block(c, s, gyro, acc, dt)[0]
+        return _kept(valid, _steered(s, new, gyro, dt, steer) if steer else new, s), (s.bias, s.steer)
 
     acc_KxMx3 = acc_KxMx3 - jnp.asarray(c.acc_bias, acc_KxMx3.dtype)
-    return jax.lax.scan(body, _started(core, acc_KxMx3[0, 0]), (gyro_KxMx3, acc_KxMx3, dt_KxM))
+    return jax.lax.scan(body, _started(core, acc_KxMx3[0, 0]), (gyro_KxMx3, acc_KxMx3, dt_KxM, valid_K))
 
 
 def _steered(s: FilterCore, new: FilterCore, gyro_Mx3, dt_M, steer: str) -> FilterCore:
@@ -398,32 +457,46 @@ def with_tilt_of(rots_Nx3x3, rots_tilt_Nx3x3) -> jax.Array:
     return rots_Nx3x3 @ so3.exp(turn_Nx3)
 
 
-@jax.jit
 def _smooth_blocks(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_KxM):
     """``(core after the K blocks, [K, 3] the smoothed bias of each block)``: the filter forwards, then a
-    Rauch-Tung-Striebel pass backwards on its error state, each block's estimate informed by the whole log.
+    Rauch-Tung-Striebel pass backwards on its error state, each block's estimate informed by the whole log
+    (both in pieces: ``_in_pieces``).
 
     The error at a block's start relative to the filter's state there, ``e_k``, follows from the one after
     it: ``e_k = C_k (e_{k+1} + u_k)`` with ``C_k = P_k F_k^T (F_k P_k F_k^T + Q_k)^-1`` and ``u_k`` the
     update the filter applied at the block's end (``e_{k+1} + u_k`` is the error relative to the prediction);
     the last block's end is the filter's own estimate (``e = 0``).
     """
+    core, history = _in_pieces(functools.partial(_smooth_forward, c), core, [gyro_KxMx3, acc_KxMx3, dt_KxM])
+    _, smoothed_Kx3 = _in_pieces(_smooth_backward, jnp.zeros(9, core.bias.dtype), list(history), reverse=True)
+    return core, smoothed_Kx3
+
+
+@jax.jit
+def _smooth_forward(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_KxM, valid_K):
+    """The filter over the blocks, keeping what the backward pass needs: each block's starting bias and
+    covariance and its ``BlockStep``; the blocks not ``valid_K`` are padding and change nothing."""
 
     def forward(s, block):
-        new, step = _filter_block(c, s, *block)
-        return new, (s.bias, s.cov, step)
+        new, step = _filter_block(c, s, *block[:3])
+        return _kept(block[3], new, s), (s.bias, s.cov, step)
 
     acc_KxMx3 = acc_KxMx3 - jnp.asarray(c.acc_bias, acc_KxMx3.dtype)
-    core, (bias_Kx3, cov_Kx9x9, steps) = jax.lax.scan(forward, _started(core, acc_KxMx3[0, 0]), (gyro_KxMx3, acc_KxMx3, dt_KxM))
+    return jax.lax.scan(forward, _started(core, acc_KxMx3[0, 0]), (gyro_KxMx3, acc_KxMx3, dt_KxM, valid_K))
+
+
+@jax.jit
+def _smooth_backward(error_next_9, bias_Kx3, cov_Kx9x9, steps: BlockStep, valid_K):
+    """The Rauch-Tung-Striebel pass over the blocks, last first: ``(the error at the first block's start,
+    [K, 3] the smoothed biases)``; a padded block passes the error through."""
 
     def backward(error_next, block):
-        bias_3, cov, step = block
+        bias_3, cov, step, valid = block
         gain = jnp.linalg.solve(step.predicted_cov, _matmul(step.transition, cov)).T  # P F^T (F P F^T + Q)^-1
-        error = gain @ (error_next + step.update)
+        error = jnp.where(valid, gain @ (error_next + step.update), error_next)
         return error, bias_3 + error[3:6]
 
-    _, smoothed_Kx3 = jax.lax.scan(backward, jnp.zeros(9, core.bias.dtype), (bias_Kx3, cov_Kx9x9, steps), reverse=True)
-    return core, smoothed_Kx3
+    return jax.lax.scan(backward, error_next_9, (bias_Kx3, cov_Kx9x9, steps, valid_K), reverse=True)
 
 
 def _matmul(a_IxJ, b_JxK):
@@ -560,7 +633,7 @@ class BiasEstimator:
     ``prior`` is the mean best constant bias (``best_constant_bias``) of the input over the training
     sequences: for the raw gyro the IMU's typical bias, for a network's output what it leaves on average;
     ``prior_cov`` (rad^2/s^2, 3 rows, or empty for none) the covariance of those biases across the
-    sequences. The other settings are chosen on the training sequences (``lgc_jax.tuning``).
+    sequences. The other settings are chosen on the training sequences (``lgc_jax.research.tuning``).
     """
 
     prior: tuple[float, float, float] = (0.0, 0.0, 0.0)
@@ -604,8 +677,12 @@ class BiasEstimator:
     def offline_rates(self, rates_Nx3, acc_Np1x3, dt_N) -> np.ndarray:
         """``[N, 3]`` float64: ``rates - b``, one constant from the whole log."""
         with jax.enable_x64(True):
-            args = [jnp.asarray(x, jnp.float64) for x in (rates_Nx3, acc_Np1x3, dt_N)]
-            return np.asarray(args[0] - _offline_jit(self.offline, *args, *self._prior(self.offline.prior_weight))[0])
+            n = len(dt_N)
+            size = 1 << (n - 1).bit_length()  # a power of two: one program for logs from half its length (~10 s a compile)
+            rates, acc, dt = (padded(jnp.asarray(x, jnp.float64), size + extra) for x, extra in ((rates_Nx3, 0), (acc_Np1x3, 1), (dt_N, 0)))
+            dt = jnp.where(jnp.arange(size) < n, dt, 0.0)  # padded periods turn nothing
+            bias_3 = _offline_jit(self.offline, rates, acc, dt, *self._prior(self.offline.prior_weight), n_valid=n)[0]
+            return np.asarray(jnp.asarray(rates_Nx3, jnp.float64) - bias_3)
 
     def smoother_rates(self, rates_Nx3, acc_Nx3, dt_N) -> np.ndarray:
         """``[N, 3]`` float64: ``rates - b_n``, the bias of the ``smoother`` filter smoothed over the whole log."""
@@ -654,4 +731,83 @@ BIAS_FORMS = ("online", "offline", "smoother")  # the forms that take a bias alo
 FORMS = (*BIAS_FORMS, "attitude", "composite")  # what BiasEstimator.rates applies: the rows <input>+<form>
 OFFLINE_FORMS = ("offline", "smoother", "composite")  # the forms that see the whole log (the others are causal)
 ATTITUDE_FORMS = ("attitude", "composite")  # the forms whose rates integrate to their attitude from rot0_3x3
-_offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile per input length
+# --- generic: an IMU the project knows nothing about ---------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True)
+class GenericSettings:
+    """The generic estimator's settings, in physical units and seconds (``generic_estimator`` turns them into
+    samples at a log's rate): no dataset prior, a bias anywhere in a MEMS gyro's physical range."""
+
+    block_s: float = 0.5  # s: one filter update, one rest decision
+    window_s: float = 10.0  # s: one gravity residual of the offline fit
+    tilt_s: float = 1.0  # s: the offline fit's first guess of the tilt averages the accelerometer over this
+    prior_std: float = 0.05  # rad/s (2.9 deg/s): the bias's spread about zero, per axis
+    bias_walk: float = 1e-4  # rad/s/sqrt(s)
+    gyro_noise: float = 2e-3  # rad/s/sqrt(Hz), when the log does not measure its own (no rest) nor the user gives it
+    rest_factor: float = 4.0  # a rest block's per-sample gyro spread is at most this times the noise's
+    rest_gyro_std: float = 0.01  # rad/s: that bound when the noise is not known
+    bias_range: float = 0.2  # rad/s: rest needs no prior: any mean gyro within this of zero may be a bias
+    gravity_std: float = 0.3  # rad
+    gravity_gate: float = 0.3  # m/s^2
+    velocity_std: float = 1.0  # m/s
+    velocity_time: float = 0.3  # s
+    offline_gravity_std: float = 0.1  # rad
+    offline_prior_std: float = 0.05  # rad/s: the offline fit's prior_std
+    steer: str = "tilt"
+
+
+GENERIC_CONFIG = Path(__file__).resolve().parent / "configs" / "generic.yaml"  # the chosen GenericSettings
+
+
+def generic_settings(path: str | Path = GENERIC_CONFIG) -> GenericSettings:
+    """The shipped ``GenericSettings`` (chosen on EuRoC and TUM-VI together: ``python -m experiments.generic``)."""
+    return config_lib.load(GenericSettings, path)
+
+
+def write_generic_settings(settings: GenericSettings, header: str, path: str | Path = GENERIC_CONFIG) -> None:
+    Path(path).write_text(f"# {header}\n" + yaml.safe_dump(config_lib.to_dict(settings), sort_keys=False))
+
+
+def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings: GenericSettings = GenericSettings()) -> BiasEstimator:
+    """A ``BiasEstimator`` for an IMU of unknown bias at ``rate_hz``: zero prior mean, ``settings.prior_std``
+    about it, every block and window the same seconds at any rate; ``gyro_noise`` (rad/s/sqrt(Hz): measured at
+    the log's rest, ``identity.measure``, or from a datasheet) sets the filter's noise and the rest bound."""
+    samples = lambda seconds: max(int(round(seconds * rate_hz)), 2)
+    density = settings.gyro_noise if gyro_noise is None else gyro_noise
+    spread = settings.rest_gyro_std if gyro_noise is None else settings.rest_factor * gyro_noise * np.sqrt(rate_hz)
+    rest = RestConfig(block=samples(settings.block_s), gyro_std=float(spread), bias_range=settings.bias_range)
+    online = OnlineConfig(block=samples(settings.block_s), gyro_noise=density, bias_walk=settings.bias_walk,
+                          prior_std=settings.prior_std, gravity_std=settings.gravity_std, gravity_gate=settings.gravity_gate,
+                          velocity_std=settings.velocity_std, velocity_time=settings.velocity_time, rest=rest)  # fmt: skip
+    offline = OfflineConfig(window=samples(settings.window_s), gravity_std=settings.offline_gravity_std,
+                            prior_std=settings.offline_prior_std, tilt_samples=samples(settings.tilt_s), rest=rest)
+    return BiasEstimator(online=online, offline=offline, smoother=online, attitude=online, steer=settings.steer)
+
+
+_offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile per padded length
+
+
+# --- files: an estimator is a YAML of its fields (unknown keys rejected) ---------------------------------------
+
+CONFIGS = Path(__file__).resolve().parent / "configs"
+
+
+def default_config_path(dataset: str) -> Path:
+    """``lgc_jax/configs/bias_<dataset>.yaml``: the estimator of the raw gyro, shipped with the package."""
+    return CONFIGS / f"bias_{dataset}.yaml"
+
+
+def load_estimator(path_or_dataset: str | Path) -> BiasEstimator:
+    """A ``BiasEstimator`` from YAML (unknown keys rejected), or the shipped one of a dataset by name."""
+    path = Path(path_or_dataset)
+    if not path.suffix:
+        path = default_config_path(str(path_or_dataset))
+    return config_lib.load(BiasEstimator, path)
+
+
+def write_estimator(estimator: BiasEstimator, path: str | Path, header: str) -> None:
+    """``estimator`` as YAML at ``path``, ``header`` (its provenance) as comment lines above it."""
+    text = yaml.safe_dump(config_lib.to_dict(estimator), sort_keys=False)
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    Path(path).write_text("".join(f"# {line}\n" for line in header.splitlines()) + text)

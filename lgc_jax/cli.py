@@ -23,6 +23,7 @@ from pathlib import Path
 from lgc_jax import distributed
 
 REPO = Path(__file__).resolve().parents[1]
+GENERIC = "generic"  # --weights generic: the generic estimator (lgc_jax.bias.generic_estimator), no network
 CONFIGS = REPO / "experiments" / "configs"
 DATASETS = ("euroc", "tumvi")
 RECIPES = ("faithful", "beyond")
@@ -155,9 +156,16 @@ def correct_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("input", type=Path, metavar="INPUT", help="the IMU log")
     p.add_argument(
-        "--weights", required=True, metavar="NAME|RUN_DIR",
-        help="shipped weights: euroc, tumvi (each with its bias estimator), euroc-faithful, tumvi-faithful (the "
-        "paper's recipe); or a training run directory (its best weights)",
+        "--weights", default=GENERIC, metavar="NAME|RUN_DIR",
+        help="generic (the default: no network, the generic estimator for an IMU the project does not know, no "
+        "dataset prior, its noise measured from the log; --bias offline by default); shipped weights: euroc, tumvi (each with its bias "
+        "estimator), euroc-faithful, tumvi-faithful (the paper's recipe); or a training run directory (its best "
+        "weights). All but generic check first that the log is of the IMU they were fitted to",
+    )  # fmt: skip
+    p.add_argument(
+        "--gyro-noise", type=float, default=None, metavar="RAD_S_SQRT_HZ",
+        help="with --weights generic: the gyro's noise density from its datasheet (rad/s/sqrt(Hz); default: "
+        "measured where the log rests, else 2e-3)",
     )  # fmt: skip
     p.add_argument(
         "--out", type=Path, required=True,
@@ -198,6 +206,11 @@ def correct_parser() -> argparse.ArgumentParser:
         "--estimator", type=Path, default=None, metavar="YAML",
         help="the bias estimator to apply instead of the weights' (with --no-network: instead of the dataset's), a "
         "YAML of tune_bias, e.g. reports/bias/tumvi-v6.yaml (the estimator before v8)",
+    )  # fmt: skip
+    p.add_argument(
+        "--force", action="store_true",
+        help="correct the log even when it does not look like the IMU the weights and estimator were fitted to "
+        "(its rate, noise and bias at rest: lgc_jax/configs/imu_<dataset>.yaml); the differences are printed",
     )  # fmt: skip
     p.add_argument("--topic", default=None, help="a bag's sensor_msgs/Imu topic (default: its only one)")
     p.add_argument(
@@ -240,16 +253,12 @@ def _estimator(spec: str, mode: str | None, dataset: str, network: bool = True, 
     """The bias estimator that follows the weights ``spec`` (their bias.yaml), None for ``--bias none`` or
     when they carry none (an error when one was asked for); without the network, ``dataset``'s raw-gyro one;
     ``given`` (``--estimator``) instead of either. ``--bias attitude`` wants one with an attitude section."""
-    from lgc_jax import bias, pretrained, tuning
+    from lgc_jax import bias, pretrained
 
     if given is not None:
-        if mode == "none":
-            raise ValueError(f"--estimator {given} with --bias none: choose --bias online, offline, smoother or attitude")
         path = Path(given)
     elif not network:
-        if mode == "none":
-            raise ValueError("--no-network --bias none would leave the log as it is: choose --bias online, offline, smoother or attitude")
-        path = tuning.default_config_path(dataset)
+        path = bias.default_config_path(dataset)
     elif mode == "none":
         return None
     else:
@@ -258,7 +267,7 @@ def _estimator(spec: str, mode: str | None, dataset: str, network: bool = True, 
             if mode is not None:
                 raise ValueError(f"--bias {mode}: the weights {spec} carry no bias estimator ({path} is missing)")
             return None
-    estimator = tuning.load_estimator(path)
+    estimator = bias.load_estimator(path)
     if mode in bias.ATTITUDE_FORMS and mode not in estimator.forms:
         raise ValueError(f"--bias {mode}: the bias estimator {path} has no {mode} form (no `{mode}:` "
                          + ("section); --no-network uses the dataset's, which has one" if mode == "attitude" else "true)"))
@@ -301,21 +310,61 @@ def _attitude_wxyz(t_s_N, rates_Nx3, q0_wxyz):
     return np.asarray(so3.quat_wxyz_from_matrix(rots))
 
 
+def check_flags(args) -> None:
+    """The flag combinations ``correct`` refuses, before it reads anything (a ValueError naming them)."""
+    if args.weights == GENERIC:
+        if args.estimator is not None:
+            raise ValueError(f"--estimator {args.estimator} with --weights generic: the generic estimator is built for the log")
+        if args.bias == "none":
+            raise ValueError("--weights generic --bias none would leave the log as it is: choose --bias attitude, online, offline or smoother")
+        if args.bias == "composite":
+            raise ValueError("--weights generic has no composite form: choose --bias attitude, online, offline or smoother")
+    elif args.gyro_noise is not None:
+        raise ValueError(f"--gyro-noise is for --weights generic (the {args.weights} estimator's noise was tuned)")
+    if args.gyro_noise is not None and not args.gyro_noise > 0:
+        raise ValueError(f"--gyro-noise {args.gyro_noise}: expected a positive noise density (rad/s/sqrt(Hz))")
+    if args.estimator is not None and args.bias == "none":
+        raise ValueError(f"--estimator {args.estimator} with --bias none: choose --bias online, offline, smoother or attitude")
+    if not args.network and args.bias == "none":
+        raise ValueError("--no-network --bias none would leave the log as it is: choose --bias online, offline, smoother or attitude")
+
+
+def check_identity(log, dataset: str, source, force: bool) -> None:
+    """Compares the log with the IMU ``dataset``'s pipelines were fitted to (``lgc_jax.identity``): a rate off
+    is a warning; a noise or a bias at rest of another sensor a ValueError, unless ``force`` (then a warning)."""
+    from lgc_jax import identity
+
+    if not identity.path(dataset).is_file():
+        return
+    recorded, measured = identity.load(dataset), identity.measure(log.t_s, log.imu_Nx6[:, :3], log.imu_Nx6[:, 3:])
+    warning = identity.rate_warning(recorded, measured)
+    if warning:
+        print(f"warning: {source}: {warning}", file=sys.stderr)
+    problems = identity.check(recorded, measured)
+    if problems:
+        text = f"{source}: this is not the IMU the {dataset} weights and estimator were fitted to: {'; '.join(problems)}"
+        if not force:
+            raise ValueError(text + ". Correcting it with them would corrupt its gyro: use --weights generic (the "
+                             "default, for any IMU), train and tune on your own IMU, or pass --force to correct it anyway")
+        print(f"warning: {text} (--force: corrected anyway)", file=sys.stderr)
+
+
 def correct_main(argv: list[str] | None = None) -> int:
     args = correct_parser().parse_args(argv)
     try:
         q0 = parse_quaternion(args.q0) if args.q0 else None
+        check_flags(args)
     except ValueError as e:
         return _error(e)
     from lgc_jax import runtime
 
     runtime.tune_malloc()  # before JAX allocates: see its docstring
-    runtime.configure(devices=1, x64=True)  # float64 for the integration
+    runtime.configure(devices=1, x64=True, compilation_cache=True)  # float64 for the integration; compiled programs kept
     import numpy as np
 
-    from lgc_jax import bags, bias, imu_log, resample, stream, trajectory
+    from lgc_jax import bias, identity, resample, stream, trajectory
     from lgc_jax.config import ConfigError
-    from lgc_jax.data import DataError, registry
+    from lgc_jax.data import DataError, bags, imu_log, registry
 
     try:
         is_bag = bags.is_bag(args.input)
@@ -327,17 +376,27 @@ def correct_main(argv: list[str] | None = None) -> int:
         log, topic = bags.read_imu(args.input, args.topic) if is_bag else (imu_log.read(args.input), None)
         n = len(log.t_s)
         print(f"  {n} samples, {log.t_s[-1] - log.t_s[0]:.1f} s at {log.rate_hz:.2f} Hz; {log.how}")
-        print(f"loading the weights {args.weights}")
-        cfg, weights, what = _load_weights(args.weights)
-        dataset = cfg.data.dataset
-        trained_hz = float(registry()[dataset]["rate_hz"])
-        print(f"  {what}: variant {cfg.model.variant}, trained on {dataset} at {trained_hz:g} Hz")
-        resampled, warning = imu_log.check_rate(log, dataset, args.resample)
-        if warning:
-            print(f"warning: {args.input}: {warning}", file=sys.stderr)
-        print(f"correcting {n} samples" + (f", resampled to {trained_hz:g} Hz and back" if resampled and args.network else "")
-              + ("" if args.network else f", no network: the raw gyro and the {args.estimator or dataset} estimator"))
-        estimator = _estimator(args.weights, args.bias, dataset, args.network, args.estimator)  # its errors before the work
+        if args.weights == GENERIC:
+            args.network, args.bias, resampled = False, args.bias or "offline", False  # its online forms trail (docs)
+            measured = identity.measure(log.t_s, log.imu_Nx6[:, :3], log.imu_Nx6[:, 3:])
+            noise = args.gyro_noise or measured.gyro_noise
+            estimator = bias.generic_estimator(log.rate_hz, noise, bias.generic_settings())
+            print(f"correcting {n} samples, no network: the generic estimator ({args.bias}; gyro noise "
+                  + (f"{noise:.2e} rad/s/sqrt(Hz), {'given' if args.gyro_noise else f'measured over {measured.rest_s:.1f} s of rest'})"
+                     if noise else "not measured: the log never rests; --gyro-noise gives it)"))
+        else:
+            print(f"loading the weights {args.weights}")
+            cfg, weights, what = _load_weights(args.weights)
+            dataset = cfg.data.dataset
+            trained_hz = float(registry()[dataset]["rate_hz"])
+            print(f"  {what}: variant {cfg.model.variant}, trained on {dataset} at {trained_hz:g} Hz")
+            resampled, warning = imu_log.check_rate(log, dataset, args.resample)  # a rate far off: an error first
+            check_identity(log, dataset, args.input, args.force)
+            if warning and not identity.path(dataset).is_file():  # else check_identity warned
+                print(f"warning: {args.input}: {warning}", file=sys.stderr)
+            print(f"correcting {n} samples" + (f", resampled to {trained_hz:g} Hz and back" if resampled and args.network else "")
+                  + ("" if args.network else f", no network: the raw gyro and the {args.estimator or dataset} estimator"))
+            estimator = _estimator(args.weights, args.bias, dataset, args.network, args.estimator)  # its errors before the work
         start = time.perf_counter()
 
         def rates_of(imu_Mx6):

@@ -529,49 +529,26 @@ def evaluate_to_dir(
 
     With ``with_bias``, every input (the raw gyro and each model) is also followed by the dataset's bias
     estimator (``lgc_jax/configs/bias_<dataset>.yaml``) in its forms, rows ``<input>+online``,
-    ``<input>+offline``, ``<input>+smoother`` and ``<input>+attitude`` where it has one; a model's estimator is its own (``priors[name]``: ``estimator_fields``; else measured
-    on the training sequences, ``model_priors``), and the ``oracle_bias`` row
-    bounds them all.
+    ``<input>+offline``, ``<input>+smoother`` and ``<input>+attitude`` where it has one; a model's estimator is
+    the dataset's with the fields ``priors[name]`` (its prior, measured on its output: e.g.
+    ``lgc_jax.research.tuning.model_priors``), and the ``oracle_bias`` row bounds them all.
     """
-    from lgc_jax import tuning  # imports this module
-
+    priors = dict(priors or {})
+    if with_bias and set(models) - set(priors):
+        raise ValueError(f"with_bias: no estimator fields (priors) given for {sorted(set(models) - set(priors))}")
     seqs = data.load_sequences(dataset, list(sequences) if sequences else "test", data_dir)
     inputs = {name: network(cfg, weights) for name, (cfg, weights) in models.items()}
     extra = dict(extra or {})
     methods = dict(BASELINES) | {name: m for name, (m, _) in extra.items()} | inputs
     sources = BASELINE_SOURCES | {n: s for n, (_, s) in extra.items()} | dict(sources)
     if with_bias:
-        base = tuning.load_estimator(dataset)
-        priors = model_priors(models, dataset, data_dir, priors)
+        base = bias.load_estimator(dataset)
         inputs_with = {"raw": (raw_gyro, base)}
         inputs_with |= {name: (inputs[name], dataclasses.replace(base, **prior)) for name, prior in priors.items()}
         rows, row_sources = bias_rows(inputs_with)
         methods, sources = methods | rows, sources | row_sources
     results = evaluate(methods, seqs)
     return write_report(results, out_dir, dataset, sources)
-
-
-def estimator_fields(estimator: bias.BiasEstimator) -> dict:
-    """The fields that make an estimator a model's own (``dataclasses.replace(base, **fields)`` rebuilds it): its
-    prior and its forms' settings (for a refit, the dataset's with ``prior_weight`` chosen for the model's
-    output: ``tuning.refit_prior``)."""
-    return {f.name: getattr(estimator, f.name) for f in dataclasses.fields(estimator)}
-
-
-def model_priors(models: Mapping[str, tuple[model.ModelConfig, Weights]], dataset: str, data_dir=None, given=None) -> dict:
-    """name -> the estimator fields of each model's output (``estimator_fields``): ``given[name]``, else measured
-    on the training sequences of ``dataset`` (``tuning.refit_prior`` of the dataset's estimator)."""
-    from lgc_jax import tuning
-
-    given, out, windows = dict(given or {}), {}, None
-    base = tuning.load_estimator(dataset)
-    for name, (cfg, weights) in models.items():
-        if name in given:
-            out[name] = dict(given[name])
-            continue
-        windows = windows or [evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
-        out[name] = estimator_fields(tuning.refit_prior(base, network(cfg, weights), windows))
-    return out
 
 
 def mode(method: str) -> str:

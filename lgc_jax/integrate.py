@@ -56,7 +56,7 @@ def integrate(rates_NxTx3: jax.Array, dt: jax.Array | float, rot0: jax.Array, me
     omegas = increments(rates_NxTx3, dt)  # [..., T, 3, 3]
     r0 = jnp.broadcast_to(_initial_matrix(rot0, omegas.dtype), omegas.shape[:-3] + (3, 3))
     if method == "scan":
-        step = lambda r, omega: (r @ omega,) * 2  # noqa: E731
+        step = lambda r, omega: (r @ omega,) * 2
         # scan runs over the leading axis: move time first.
         _, rots = jax.lax.scan(step, r0, jnp.moveaxis(omegas, -3, 0))
         rots = jnp.moveaxis(rots, 0, -3)

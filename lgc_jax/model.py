@@ -328,7 +328,7 @@ def materialise(fn, x):
     branch, so no copy is made either.
     """
     v = x.reshape(-1)[0]
-    return lax.cond((v == v) | jnp.isnan(v), fn, lambda y: -fn(y), x)  # noqa: PLR0124 (always true, on purpose)
+    return lax.cond((v == v) | jnp.isnan(v), fn, lambda y: -fn(y), x)
 
 
 def replication_pad_left(x_BxTxC, n: int):
@@ -527,7 +527,7 @@ def _build(config: ModelConfig, key, imu_mean_6, imu_std_6) -> nnx.Module:
     return LGCNet(config, imu_mean_6, imu_std_6, rngs=rngs)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _graphdef(config: ModelConfig) -> nnx.GraphDef:
     abstract = nnx.eval_shape(lambda: _build(config, jax.random.key(0), np.zeros(6), np.ones(6)))
     return nnx.split(abstract)[0]

@@ -31,8 +31,8 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from lgc_jax import bias, model, runs
 from lgc_jax import config as config_lib
-from lgc_jax import model, runs
 from lgc_jax.checkpoint import Checkpoints
 from lgc_jax.config import ExperimentConfig
 from lgc_jax.runs import Weights
@@ -78,10 +78,8 @@ def available(root: str | Path = WEIGHTS_ROOT) -> list[str]:
 
 def load_estimator(name: str, root: str | Path = WEIGHTS_ROOT):
     """The ``BiasEstimator`` shipped beside the weights ``name``, or None when they have none."""
-    from lgc_jax import tuning
-
     path = Path(root) / name / BIAS
-    return tuning.load_estimator(path) if path.is_file() else None
+    return bias.load_estimator(path) if path.is_file() else None
 
 
 def load(name: str, root: str | Path = WEIGHTS_ROOT) -> Pretrained:
@@ -111,8 +109,6 @@ def reship(source: str, name: str, estimator, aoe_deg: Mapping[str, float],
            aoe_with_bias: Mapping[str, Mapping[str, float]], note: str, root: str | Path = WEIGHTS_ROOT) -> Path:
     """Ships the shipped weights ``source`` again as ``root/name`` with a bias estimator (``bias.yaml``) and
     the AOE measured now, alone and followed by it; ``note`` says why in info.json. Returns the folder."""
-    from lgc_jax import tuning
-
     src, folder = Path(root) / source, Path(root) / name
     folder.mkdir(parents=True, exist_ok=True)
     for file in (WEIGHTS, CONFIG):
@@ -124,7 +120,7 @@ def reship(source: str, name: str, estimator, aoe_deg: Mapping[str, float],
     info["aoe_deg"] = {k: float(v) for k, v in aoe_deg.items()}
     for form, aoe in aoe_with_bias.items():
         info[f"aoe_deg_{form}"] = {k: float(v) for k, v in aoe.items()}
-    tuning.write_estimator(estimator, folder / BIAS, f"The bias estimator that follows the weights {name!r}.")
+    bias.write_estimator(estimator, folder / BIAS, f"The bias estimator that follows the weights {name!r}.")
     (folder / INFO).write_text(json.dumps(info, indent=1))
     return folder
 
@@ -171,8 +167,6 @@ def export(
     for form, aoe in (aoe_with_bias or {}).items():
         info[f"aoe_deg_{form}"] = {k: float(v) for k, v in aoe.items()}
     if estimator is not None:
-        from lgc_jax import tuning
-
-        tuning.write_estimator(estimator, folder / BIAS, f"The bias estimator that follows the weights {name!r}.")
+        bias.write_estimator(estimator, folder / BIAS, f"The bias estimator that follows the weights {name!r}.")
     (folder / INFO).write_text(json.dumps(info, indent=1))
     return folder

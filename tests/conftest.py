@@ -2,22 +2,69 @@
 
 * ``x64``: runs a test with float64 enabled in JAX (``jax.enable_x64``); other tests run in
   JAX's default float32 mode.
+* ``_jax_config_restored`` (every test): the commands a test runs in-process switch float64 on globally, as
+  their processes need (``runtime.configure``); the flags in ``RESTORED_FLAGS`` are given back after each test,
+  so that no test's mode leaks into the next (a float64 cotangent in a float32 test, once). Set
+  ``LGC_JAX_REPORT_LEAKS=FILE`` to append the names of the tests that changed one.
 * ``data_dir``: the folder holding the real EuRoC / TUM-VI npz files. It is ``$LGC_JAX_DATA`` when
   set, else ``../shared/data`` beside the repository. A test that needs it is skipped when it is
   absent, except under CI (``$CI`` set), where a missing data folder fails the test.
 
-The tests keep nothing on disk outside their temporary folders: the on-disk compilation cache that
-the training command turns on is off here (``$LGC_JAX_COMPILATION_CACHE`` empty).
+The tests keep nothing on disk outside their temporary folders: the on-disk compilation cache that the
+commands turn on is a folder of this run's (``$LGC_JAX_COMPILATION_CACHE``), shared by the processes the tests
+start (xdist's workers and the commands they run), and removed at the end.
 """
 
 import os
+import shutil
+import tempfile
 from pathlib import Path
 
 import jax
 import pytest
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
-os.environ["LGC_JAX_COMPILATION_CACHE"] = ""
+CACHE_ENV = "LGC_JAX_COMPILATION_CACHE"
+
+
+def pytest_configure(config):
+    if "PYTEST_XDIST_WORKER" not in os.environ:  # the controller, before it starts any worker
+        config.lgc_jax_cache = tempfile.mkdtemp(prefix="lgc_jax-test-xla-")
+        os.environ[CACHE_ENV] = config.lgc_jax_cache
+
+
+# The modules whose tests run longest (multi-process training, real-data evaluation) start first, so that the
+# workers finish together; each module stays on one worker (``--dist loadgroup``), its module fixtures made once.
+FIRST = ("test_distributed.py", "test_reproduce.py", "test_evaluate.py", "test_train.py")
+
+
+def pytest_collection_modifyitems(config, items):
+    rank = {name: i for i, name in enumerate(FIRST)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(FIRST)))
+    for item in items:
+        if item.path.name in ("test_distributed.py", "test_reproduce.py"):
+            item.add_marker(pytest.mark.xdist_group(item.path.stem))
+
+
+def pytest_unconfigure(config):
+    if getattr(config, "lgc_jax_cache", None):
+        shutil.rmtree(config.lgc_jax_cache, ignore_errors=True)
+
+
+RESTORED_FLAGS = ("jax_enable_x64", "jax_compilation_cache_dir", "jax_persistent_cache_min_compile_time_secs",
+                  "jax_default_matmul_precision")
+
+
+@pytest.fixture(autouse=True)
+def _jax_config_restored(request):
+    before = {name: getattr(jax.config, name) for name in RESTORED_FLAGS}
+    yield
+    changed = {name: value for name, value in before.items() if getattr(jax.config, name) != value}
+    for name, value in changed.items():
+        jax.config.update(name, value)
+    if changed and os.environ.get("LGC_JAX_REPORT_LEAKS"):
+        with open(os.environ["LGC_JAX_REPORT_LEAKS"], "a") as f:
+            f.write(f"{request.node.nodeid} {sorted(changed)}\n")
 
 
 @pytest.fixture

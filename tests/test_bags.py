@@ -42,8 +42,8 @@ def _messages(ts, seq, pose: bool):
         stamp = T["builtin_interfaces/msg/Time"](sec=int(ns[i] // 10**9), nanosec=int(ns[i] % 10**9))
         return T["std_msgs/msg/Header"](stamp=stamp, frame_id=frame, **({"seq": i} if "seq" in header_fields else {}))
 
-    vec = lambda a: T["geometry_msgs/msg/Vector3"](x=float(a[0]), y=float(a[1]), z=float(a[2]))  # noqa: E731
-    quat = lambda q: T["geometry_msgs/msg/Quaternion"](w=float(q[0]), x=float(q[1]), y=float(q[2]), z=float(q[3]))  # noqa: E731
+    vec = lambda a: T["geometry_msgs/msg/Vector3"](x=float(a[0]), y=float(a[1]), z=float(a[2]))
+    quat = lambda q: T["geometry_msgs/msg/Quaternion"](w=float(q[0]), x=float(q[1]), y=float(q[2]), z=float(q[3]))
     cov = np.arange(9, dtype=np.float64) * 1e-4
     for i in range(seq.n):
         yield "/imu0", int(ns[i]) + 3000, T["sensor_msgs/msg/Imu"](

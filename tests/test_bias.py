@@ -129,7 +129,7 @@ def test_rest_offsets_are_measured_where_there_is_rest(x64, offset_at_rest):
     one without; each window's held-out offset is the mean of the others' that rest."""
     from types import SimpleNamespace
 
-    from lgc_jax import tuning
+    from lgc_jax.research import tuning
 
     gyro, acc, *_ = offset_at_rest
     moving, moving_acc, *_ = synthetic(30.0, tilting=True)
@@ -271,7 +271,7 @@ def test_prior_covariance_must_be_a_covariance():
 
 
 def test_held_out_priors_leave_each_window_out():
-    from lgc_jax import tuning
+    from lgc_jax.research import tuning
 
     fits = np.random.default_rng(0).normal(size=(4, 3))
     for i, prior in enumerate(tuning.held_out_priors(fits, covariance=True)):
@@ -285,7 +285,7 @@ def test_held_out_priors_leave_each_window_out():
 def test_coordinate_search_moves_one_setting_at_a_time_to_the_minimum():
     """A separable bowl with its minimum on the grid (block 50, gravity_std 0.1, rest.gyro_std 0.04): reached in
     the first sweep, confirmed by the second; every configuration tried is in the trace."""
-    from lgc_jax import tuning
+    from lgc_jax.research import tuning
 
     def objective(c):
         return (c.block - 50) ** 2 / 1e3 + (np.log(c.gravity_std) - np.log(0.1)) ** 2 + 1e3 * (c.rest.gyro_std - 0.04) ** 2
@@ -303,7 +303,8 @@ def test_nested_scores_leave_each_window_out_of_its_search(x64, data_dir, monkey
     """``tuning.nested_scores`` on a one-setting space (the offline prior weight, 1 or 0): window i is scored with
     the weight of lowest held-out mean over the *other* windows, recomputed here, and with the prior of those
     windows. Zero is a poor prior mean for EuRoC's raw gyro (78 mrad/s on z), so every fold keeps 1."""
-    from lgc_jax import data, evaluate, tuning
+    from lgc_jax import data, evaluate
+    from lgc_jax.research import tuning
 
     seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0]
     windows = [evaluate.evaluation_window(dataclasses.replace(seq.slice(a, a + 3000), name=f"w{k}"))
@@ -327,7 +328,8 @@ def test_bagged_nested_scores_leave_each_window_out_twice(x64, data_dir, monkeyp
     """``tuning.bagged_nested_scores`` on a one-setting space (the attitude form's prior weight, 1 or 0): every
     search on EuRoC's raw gyro keeps 1 (zero is a poor prior mean for it), so the single choice, the bag and the
     median all score window i as the form with weight 1 and the prior of the other windows does."""
-    from lgc_jax import data, evaluate, tuning
+    from lgc_jax import data, evaluate
+    from lgc_jax.research import tuning
 
     seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0]
     windows = [evaluate.evaluation_window(dataclasses.replace(seq.slice(a, a + 2000), name=f"w{k}"))
@@ -351,7 +353,8 @@ def test_bagged_nested_scores_leave_each_window_out_twice(x64, data_dir, monkeyp
 def test_nested_scores_with_tails_judge_each_tail_with_its_sequence(x64, data_dir, monkeypatch):
     """With ``tails_from`` every fold's search scores the other windows' tails too, and window i's tail (which
     keeps its sequence's name: ``lookup`` tells them apart) is scored, beside it, with what that search chose."""
-    from lgc_jax import data, evaluate, tuning
+    from lgc_jax import data, evaluate
+    from lgc_jax.research import tuning
 
     seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0]
     windows = [evaluate.evaluation_window(dataclasses.replace(seq.slice(a, a + 3000), name=f"w{k}"))
@@ -378,7 +381,8 @@ def test_nested_scores_with_tails_judge_each_tail_with_its_sequence(x64, data_di
 def test_a_search_over_fewer_settings_tries_only_those(x64, data_dir, monkeypatch):
     """``settings`` restricts every form's space (``tuning.spaces``): the trace of ``tune`` names no other
     setting, and a name no form knows is refused with the known ones listed."""
-    from lgc_jax import data, evaluate, tuning
+    from lgc_jax import data, evaluate
+    from lgc_jax.research import tuning
 
     assert set(tuning.spaces(["prior_std", "window"])["offline"]) == {"prior_std", "window"}
     assert set(tuning.spaces(["prior_std", "window"])["online"]) == {"prior_std"}
@@ -417,7 +421,8 @@ def test_estimator_commands_refuse_bad_arguments(capsys, tmp_path):
 def test_refit_prior_keeps_or_drops_a_rest_offset_on_its_held_out_score(x64, data_dir, monkeypatch):
     """For a network's output (here the raw gyro itself) ``refit_prior`` measures the online form's rest offset
     again, or drops it: what it returns scores no worse, held out, than every weight with either choice."""
-    from lgc_jax import data, evaluate, tuning
+    from lgc_jax import data, evaluate
+    from lgc_jax.research import tuning
 
     seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0]
     windows = [evaluate.evaluation_window(dataclasses.replace(seq.slice(a, a + 3000), name=f"w{k}"))
@@ -448,16 +453,14 @@ def test_best_constant_bias_finds_the_bias_from_ground_truth(x64):
 
 
 def test_estimator_yaml_round_trip(tmp_path):
-    from lgc_jax import tuning
-
     cov = ((4e-6, 0.0, 1e-6), (0.0, 1e-6, 0.0), (1e-6, 0.0, 2e-6))
     online = bias.OnlineConfig(block=50, rest=bias.RestConfig(offset=(1e-4, -2e-4, 3e-4)))
     est = bias.BiasEstimator(prior=(1e-3, 2e-3, 3e-3), prior_cov=cov, online=online, attitude=online,
                              attitude_bag=(online, dataclasses.replace(online, gravity_std=0.1)))
-    tuning.write_estimator(est, tmp_path / "b.yaml", "a header\nof two lines")
-    assert tuning.load_estimator(tmp_path / "b.yaml") == est
+    bias.write_estimator(est, tmp_path / "b.yaml", "a header\nof two lines")
+    assert bias.load_estimator(tmp_path / "b.yaml") == est
     for dataset in ("euroc", "tumvi"):
-        assert isinstance(tuning.load_estimator(dataset), bias.BiasEstimator)  # the shipped ones load
+        assert isinstance(bias.load_estimator(dataset), bias.BiasEstimator)  # the shipped ones load
 
 
 def test_tilt_steering_turns_the_vertical_and_no_heading(x64):
@@ -483,7 +486,8 @@ def test_accelerometer_bias_is_measured_and_taken_out(x64, tilting):
     """``tuning.accelerometer_biases`` recovers a known accelerometer bias from the ground truth of a moving,
     tilting platform; ``OnlineConfig.acc_bias`` takes it from the accelerometer, so the filter on the biased
     accelerometer gives what it gives on the true one."""
-    from lgc_jax import data, tuning
+    from lgc_jax import data
+    from lgc_jax.research import tuning
 
     acc_bias, speed = np.array([0.05, -0.12, 0.08]), 1.0
     gyro, acc, dt, rots = synthetic(60.0, tilting=True, speed=speed)
@@ -508,7 +512,7 @@ def test_attitude_bag_outputs_the_mean_of_its_filters(x64, tilting):
     """``BiasEstimator.attitude_bag``: a bag of one gives the attitude form's rates, a bag of two the mean of its
     two filters' (each with its own settings), a bag with another block size too; a new ``attitude`` (``tuning.with_forms``) drops the bag; a bag
     with no attitude form, or a bagged search of another form, is refused."""
-    from lgc_jax import tuning
+    from lgc_jax.research import tuning
 
     gyro, acc, dt, rots = tilting
     a, b = bias.OnlineConfig(prior_std=5e-3, velocity_std=1.0), bias.OnlineConfig(prior_std=1e-3, gravity_std=0.2)
@@ -538,7 +542,8 @@ def test_attitude_bag_outputs_the_mean_of_its_filters(x64, tilting):
 def test_accelerometer_bias_after_the_search_leaves_the_search_as_it_was(x64, data_dir, monkeypatch):
     """``Search(acc_bias_after=True)``: the settings the search chooses without the accelerometer bias, then the
     bias measured on all the windows (``accelerometer_biases``) in the chosen filter; not with ``acc_bias``."""
-    from lgc_jax import data, evaluate, tuning
+    from lgc_jax import data, evaluate
+    from lgc_jax.research import tuning
 
     seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0]
     windows = [evaluate.evaluation_window(dataclasses.replace(seq.slice(a, a + 2000), name=f"w{k}"))

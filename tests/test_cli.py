@@ -19,19 +19,12 @@ from fixtures_runs import random_weights, write_run
 from scipy.spatial.transform import Rotation
 
 import lgc_jax
-from lgc_jax import cli, data, imu_log, pretrained, stream, trajectory
+from lgc_jax import cli, data, pretrained, stream, trajectory
 from lgc_jax.config import ExperimentConfig
+from lgc_jax.data import imu_log
 
 SAMPLES = 1200
 Q0 = "0.9,0.1,-0.3,0.2"  # not normalised: the tool normalises it
-
-
-@pytest.fixture(autouse=True)
-def _keep_x64():
-    """The commands switch float64 on, as their processes need; give the other tests back their mode."""
-    before = jax.config.jax_enable_x64
-    yield
-    jax.config.update("jax_enable_x64", before)
 
 
 @pytest.fixture(scope="module")
@@ -131,12 +124,15 @@ def test_correct_a_plain_csv(capsys, seq, run_dir, expected, tmp_path, header, s
 def test_a_different_rate_is_resampled_or_warned_about(capsys, seq, run_dir, tmp_path):
     log = write_plain(tmp_path / "slow.csv", seq, "temp,t,ax,ay,az,gx,gy,gz", seconds(seq, 1.05))
     rc, out, err = correct(capsys, log, "--weights", run_dir, "--out", tmp_path / "rates.csv")
-    assert rc == 0 and err == "" and "correcting 1200 samples, resampled to 200 Hz and back" in out
+    assert rc == 0 and "correcting 1200 samples, resampled to 200 Hz and back" in out
     assert len(read_output(tmp_path / "rates.csv")[1]) == SAMPLES  # at the log's own times
-    rc, _, err = correct(capsys, log, "--weights", run_dir, "--out", tmp_path / "rates.csv", "--no-resample")
-    assert rc == 0 and (tmp_path / "rates.csv").is_file()
-    (line,) = err.splitlines()
-    assert line.startswith(f"warning: {log}: sample rate 190.4") and "-4.8% from the 200 Hz" in line
+    (line,) = err.splitlines()  # the rate is warned about in every path, resampled or not
+    assert line.startswith(f"warning: {log}: sample rate 190.4") and "-4.8% from the 200.00 Hz of the euroc IMU" in line
+    for path in (["--no-resample"], ["--no-network"]):
+        rc, _, err = correct(capsys, log, "--weights", run_dir, "--out", tmp_path / "rates.csv", *path)
+        assert rc == 0 and (tmp_path / "rates.csv").is_file()
+        (line,) = err.splitlines()
+        assert line.startswith(f"warning: {log}: sample rate 190.4") and "-4.8%" in line, path
 
 
 def _edited(path: Path, edit) -> Path:
@@ -328,10 +324,10 @@ def test_shipped_weights_apply_their_bias_estimator(capsys, seq, asl_dir, tmp_pa
 
 
 def test_no_network_is_the_raw_gyro_and_the_datasets_estimator(capsys, seq, asl_dir, tmp_path):
-    from lgc_jax import tuning
+    from lgc_jax import bias
 
     imu_csv = asl_dir / "mav0" / "imu0" / "data.csv"
-    estimator = tuning.load_estimator("euroc")
+    estimator = bias.load_estimator("euroc")
     dt = np.diff(seq.t)
     dt = np.append(dt, dt[-1])
     acc, gyro = seq.acc.astype(np.float64), seq.gyro.astype(np.float64)
@@ -346,7 +342,7 @@ def test_no_network_is_the_raw_gyro_and_the_datasets_estimator(capsys, seq, asl_
     assert rc == 2 and "--no-network --bias none" in err and not (tmp_path / "n.csv").exists()
     # --estimator: another estimator's YAML instead (here the dataset's with another prior)
     other = dataclasses.replace(estimator, prior=(0.0, 0.02, 0.08))
-    tuning.write_estimator(other, tmp_path / "other.yaml", "a test estimator")
+    bias.write_estimator(other, tmp_path / "other.yaml", "a test estimator")
     rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--no-network", "--bias", "offline", "--estimator",
                          tmp_path / "other.yaml", "--out", tmp_path / "e.csv")
     assert rc == 0, err
@@ -364,13 +360,14 @@ def test_attitude_form_starts_where_its_rates_are_integrated_from(capsys, seq, a
     """``--bias attitude``: the steered filter's rates, started at ``--q0`` when given, else at the first
     sample's accelerometer tilt, which ``--integrate`` then starts from too; an estimator with no attitude
     section is refused by name."""
-    from lgc_jax import bias, so3, tuning
+    from lgc_jax import bias, so3
+    from lgc_jax.research import tuning
 
     imu_csv = asl_dir / "mav0" / "imu0" / "data.csv"
-    base = tuning.load_estimator("euroc")
+    base = bias.load_estimator("euroc")
     steered = tuning.with_forms(base, {"attitude": base.online})
-    tuning.write_estimator(steered, tmp_path / "steered.yaml", "a test estimator")
-    tuning.write_estimator(tuning.with_forms(base, {"attitude": None}), tmp_path / "plain.yaml", "a test estimator")
+    bias.write_estimator(steered, tmp_path / "steered.yaml", "a test estimator")
+    bias.write_estimator(tuning.with_forms(base, {"attitude": None}), tmp_path / "plain.yaml", "a test estimator")
     dt = np.diff(seq.t)
     dt = np.append(dt, dt[-1])
     acc, gyro = seq.acc.astype(np.float64), seq.gyro.astype(np.float64)
@@ -396,12 +393,13 @@ def test_composite_form_from_the_first_tilt_and_refused_where_not_set(capsys, se
     """``--bias composite``: the estimator's composite rates (the smoother's heading, the attitude form's tilt),
     integrated from the first sample's accelerometer tilt; an estimator without ``composite: true`` is refused by
     name and writes nothing."""
-    from lgc_jax import bias, tuning
+    from lgc_jax import bias
+    from lgc_jax.research import tuning
 
     imu_csv = asl_dir / "mav0" / "imu0" / "data.csv"
-    base = tuning.with_forms(tuning.load_estimator("euroc"), {"attitude": tuning.load_estimator("euroc").online})
-    tuning.write_estimator(dataclasses.replace(base, composite=True), tmp_path / "composite.yaml", "a test estimator")
-    tuning.write_estimator(base, tmp_path / "plain.yaml", "a test estimator")
+    base = tuning.with_forms(bias.load_estimator("euroc"), {"attitude": bias.load_estimator("euroc").online})
+    bias.write_estimator(dataclasses.replace(base, composite=True), tmp_path / "composite.yaml", "a test estimator")
+    bias.write_estimator(base, tmp_path / "plain.yaml", "a test estimator")
     dt = np.diff(seq.t)
     dt = np.append(dt, dt[-1])
     acc, gyro = seq.acc.astype(np.float64), seq.gyro.astype(np.float64)

@@ -1,4 +1,4 @@
-"""Cross-fitting (lgc_jax.crossfit): the folds, their configs, and the out-of-fold output of fold runs."""
+"""Cross-fitting (lgc_jax.research.crossfit): the folds, their configs, and the out-of-fold output of fold runs."""
 
 import dataclasses
 import itertools
@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from lgc_jax import config as config_lib
-from lgc_jax import crossfit, data, distributed, evaluate, runs
+from lgc_jax import data, distributed, evaluate, runs
 from lgc_jax.config import ExperimentConfig
+from lgc_jax.research import crossfit
 from tests.fixtures_runs import random_weights, write_run
 
 EUROC_TRAIN = data.split_names("euroc", "train")

@@ -1,5 +1,5 @@
 """Multi-process training (jax.distributed on 127.0.0.1): 2 processes x 1 device train like 1 process x 2 devices
-and like 1 x 1; a killed 2-process run resumes with 1 process; process 0 alone writes the run files; bad input
+(1 x 2 against 1 x 1: test_train.py's one-step test); a killed 2-process run resumes with 1 process; process 0 alone writes the run files; bad input
 fails fast. Every run is an ``lgc-jax train`` subprocess with a timeout; the launcher stops its processes."""
 
 import dataclasses
@@ -65,33 +65,18 @@ def final_state(run_dir: Path) -> train.TrainState:
 
 @pytest.fixture(scope="module")
 def layouts(cli, tmp_path_factory):
-    """The three-epoch run as 2 processes x 1 device, 1 x 2 and 1 x 1: {layout: (run directory, process)}."""
+    """The three-epoch run as 2 processes x 1 device and 1 x 2: {layout: (run directory, process)}."""
     root = tmp_path_factory.mktemp("layouts")
-    args = {"2x1": ["--local-processes", "2"], "1x2": ["--devices", "2"], "1x1": []}
+    args = {"2x1": ["--local-processes", "2"], "1x2": ["--devices", "2"]}
     return {name: (root / name, cli(THREE, root / name, *a)) for name, a in args.items()}
 
 
-def test_two_processes_train_like_one_process_with_two_devices_and_with_one(layouts):
-    """2 x 1 runs the same partitioned program as 1 x 2 (measured: bitwise equal); 1 x 1 reduces in another order.
-
-    Against 1 x 1, float32 round-off: |diff| <= 1e-5 |x| + 1e-3 lr (measured: 6.8e-7, lr 3e-3), the bound of the
-    one-step test in test_train.py, for all but a few elements: Adam divides a near-zero gradient by its own
-    size, so round-off in it moves that element by up to a step an epoch (measured once: 1 of 8,192 kernel
-    elements 4.2e-6 off, 1.4e-3 lr).
-    """
+def test_two_processes_train_like_one_process_with_two_devices(layouts):
+    """2 x 1 runs the same partitioned program as 1 x 2 (measured: bitwise equal). One process with one device
+    reduces in another order: ``test_train.py::test_one_step_on_one_and_two_devices_agree`` bounds that."""
     states = {name: final_state(run_dir) for name, (run_dir, _) in layouts.items()}
     assert int(states["2x1"].epoch) == 3
     jax.tree.map(np.testing.assert_array_equal, states["2x1"], states["1x2"])
-    lr, epochs = THREE.optim.lr, THREE.train.epochs
-
-    def near(a, b):
-        a, b = np.asarray(a, np.float64), np.asarray(b, np.float64)
-        beyond = ~np.isclose(a, b, rtol=1e-5, atol=1e-3 * lr)
-        assert beyond.sum() <= max(1, a.size // 1000), f"{beyond.sum()} of {a.size} elements beyond round-off"
-        np.testing.assert_allclose(a, b, rtol=0, atol=2 * epochs * lr)
-
-    jax.tree.map(near, states["2x1"].params, states["1x1"].params)
-    jax.tree.map(near, states["2x1"].model_state, states["1x1"].model_state)
 
 
 def test_process_0_alone_writes_the_run_files(layouts):

@@ -12,8 +12,8 @@ import zipfile
 import numpy as np
 import pytest
 
-from lgc_jax import data
 import lgc_jax.data.download as dl
+from lgc_jax import data
 
 # ------------------------------------------------------------------------------ network
 

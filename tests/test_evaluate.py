@@ -178,6 +178,27 @@ def test_shipped_weights_reproduce_their_recorded_aoe(data_dir, name):
     assert_reproduces_recorded_aoe(pretrained.load(name), data_dir, estimator)
 
 
+# The no-network pipelines: the raw gyro and each form of lgc_jax/configs/bias_<dataset>.yaml, as scored on the
+# test split when that estimator was chosen (`python -m experiments.score_estimator`, rows <version>+<form>).
+RECORDED_ESTIMATORS = {"euroc": ("reports/euroc-v9.6/results.json", "v9.6"),
+                       "tumvi": ("reports/tumvi-v10/results.json", "v10")}
+
+
+@pytest.mark.parametrize("dataset", sorted(RECORDED_ESTIMATORS))
+def test_shipped_estimators_reproduce_their_recorded_aoe(data_dir, dataset):
+    path, version = RECORDED_ESTIMATORS[dataset]
+    table = json.loads((REPO_ROOT / path).read_text())
+    estimator = bias.load_estimator(dataset)
+    recorded = {form: table[f"{version}+{form}"] for form in estimator.forms}
+    methods = {form: evaluate.with_bias(evaluate.raw_gyro, estimator, form) for form in estimator.forms}
+    seqs = data.load_sequences(dataset, "test", data_dir)
+    assert sorted(s.name for s in seqs) == sorted(n for n in recorded["online"] if n != "average")
+    for r in evaluate.evaluate(methods, seqs):
+        for form in methods:
+            got = r.estimates[form].metrics["aoe_deg"]
+            assert got == pytest.approx(recorded[form][r.window.name]["aoe_deg"], abs=0.01), (form, r.window.name)
+
+
 def test_bias_rows_on_a_real_sequence(fake_run, tmp_path, data_dir):
     """Every input followed by the estimator, online and offline (fit and smoother) and the steered attitude
     filter (online), and the oracle, as named rows with their mode; on MH_04 the estimator takes the raw gyro
@@ -221,11 +242,9 @@ def test_cli_reports_missing_shipped_weights(tmp_path):
 def test_cli_scores_a_model_with_the_estimator_it_is_given(fake_run, tmp_path, data_dir, x64):
     """``--estimator YAML``: the `lgc_net+online` row is that estimator's online filter after the network, as the
     library computes it (here a prior 5 mrad/s off on every axis, which no measured prior would be)."""
-    from lgc_jax import tuning
-
     seq = evaluate.evaluation_window(data.load_sequences("euroc", [CLI_SEQUENCE], data_dir)[0])
-    given = dataclasses.replace(tuning.load_estimator("euroc"), prior=(5e-3, 5e-3, 5e-3), prior_cov=())
-    tuning.write_estimator(given, tmp_path / "est.yaml", "test")
+    given = dataclasses.replace(bias.load_estimator("euroc"), prior=(5e-3, 5e-3, 5e-3), prior_cov=())
+    bias.write_estimator(given, tmp_path / "est.yaml", "test")
     out = tmp_path / "eval"
     cmd = [sys.executable, "-m", "experiments.evaluate", "--run", str(fake_run), "--estimator", str(tmp_path / "est.yaml"),
            "--data-dir", str(data_dir), "--out", str(out), "--sequences", CLI_SEQUENCE]  # fmt: skip

@@ -210,7 +210,7 @@ def test_padded_depthwise_equals_padding_first(k, dilation, left, right):
     x = jax.random.normal(kx, (2, 1100, 5), jnp.float32)  # 2 chunks of the kernel-gradient loop + a remainder
     w = jax.random.normal(kw, (k, 5), jnp.float32) / math.sqrt(k)
     fast, fast_vjp = jax.vjp(lambda x, w: model.depthwise_conv_padded(x, w, dilation, left, right), x, w)
-    padded_first = lambda x, w: model.depthwise_conv(model.zero_pad_time(x, left, right), w, dilation)  # noqa: E731
+    padded_first = lambda x, w: model.depthwise_conv(model.zero_pad_time(x, left, right), w, dilation)
     plain, plain_vjp = jax.vjp(padded_first, x, w)
     np.testing.assert_array_equal(fast, plain)  # the same sums in the same order
     g = jax.random.normal(kg, fast.shape, jnp.float32)
@@ -260,7 +260,8 @@ def test_materialise_is_the_identity():
 
 def test_batchnorm_gelu_vjp_and_values():
     z = 3.0 + 2.0 * jax.random.normal(jax.random.key(0), (3, 50, 4), jnp.float32)
-    scale = jnp.array([1.0, 0.5, 2.0, -1.0]); bias = jnp.array([0.0, 0.1, -0.2, 0.3])
+    scale = jnp.array([1.0, 0.5, 2.0, -1.0])
+    bias = jnp.array([0.0, 0.1, -0.2, 0.3])
 
     def reference(z, scale, bias):
         mean = jnp.mean(z, axis=(0, 1))

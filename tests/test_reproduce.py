@@ -9,8 +9,8 @@ import jax
 import numpy as np
 import pytest
 
-from lgc_jax import reproduce
 from lgc_jax.config import TrainConfig
+from lgc_jax.research import reproduce
 from tests.test_train import TINY
 
 QUICK = dataclasses.replace(

@@ -146,7 +146,7 @@ def test_no_nan_values_or_gradients_at_zero_and_pi(x64, dtype):
     axis = np.array([0.3, -0.5, 0.8]) / np.linalg.norm([0.3, -0.5, 0.8])
     points = jnp.array([axis * 0.0, axis * 1e-8, axis * (np.pi - 1e-6), axis * np.pi], dtype)
     for name, f in FUNCTIONS.items():
-        scalar = lambda v: jnp.sum(f(v) * jnp.arange(1, f(v).size + 1, dtype=dtype).reshape(f(v).shape))  # noqa: E731
+        scalar = lambda v, f=f: jnp.sum(f(v) * jnp.arange(1, f(v).size + 1, dtype=dtype).reshape(f(v).shape))
         for p in points:
             assert np.isfinite(np.asarray(f(p))).all(), (name, p)
             assert np.isfinite(np.asarray(jax.grad(scalar)(p))).all(), (name, p)
@@ -154,7 +154,7 @@ def test_no_nan_values_or_gradients_at_zero_and_pi(x64, dtype):
     for p in points:
         rot = so3.exp(p)
         assert np.isfinite(np.asarray(jax.grad(lambda r: jnp.sum(so3.log(r)))(rot))).all()
-        assert np.isfinite(np.asarray(jax.grad(lambda r: so3.geodesic_angle(r, rot))(rot))).all()
+        assert np.isfinite(np.asarray(jax.grad(lambda r, rot=rot: so3.geodesic_angle(r, rot))(rot))).all()
     # Gradient of exp at 0 is hat(.) exactly: d exp(v) / dv_i = hat(e_i).
     jac0 = np.asarray(jax.jacfwd(so3.exp)(jnp.zeros(3, dtype)))
     np.testing.assert_allclose(np.moveaxis(jac0, -1, 0), so3.hat(jnp.eye(3, dtype=dtype)), atol=1e-7)

@@ -8,7 +8,7 @@ Two ways in, one conversion:
 * :func:`convert` takes what the user already has: an archive (.zip, a zip of per-sequence zips,
   .tar) or a folder holding ``mav0/`` (or holding such folders / archives), reads only the two
   csv files per sequence, and writes the npz files once every sequence has been read. A ROS bag
-  (EuRoC ships one per sequence) is read by :func:`lgc_jax.bags.read_sequence`: its IMU topic and
+  (EuRoC ships one per sequence) is read by :func:`lgc_jax.data.bags.read_sequence`: its IMU topic and
   its ground-truth pose topic.
 
 The URLs below are the ones believed correct when this was written (this project's machines have
@@ -33,7 +33,7 @@ import urllib.request
 import zipfile
 import zlib
 
-from lgc_jax import bags
+from lgc_jax.data import bags
 from lgc_jax.data.readers import asl_to_sequence, save_npz, sequence_name
 from lgc_jax.data.sequence import DataError, DataNotFoundError, registry
 
@@ -291,7 +291,7 @@ def _from_tar(path: pathlib.Path, label: str, dataset: str, work: pathlib.Path, 
             for prefix, members in _asl_prefixes(list(files), dataset).items():
                 name = sequence_name(prefix.rstrip("/") or path.name, dataset)
                 if _wants(name, wanted):
-                    opener = lambda m: tf.extractfile(files[m])  # noqa: E731
+                    opener = lambda m: tf.extractfile(files[m])
                     found.append(_copy_members(opener, members, label, prefix, dataset, work, name))
             return found
     except (tarfile.TarError, EOFError) as e:

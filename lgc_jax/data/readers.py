@@ -298,7 +298,7 @@ def synchronised(name: str, dataset: str, labels, imu_ns, imu_Nx6, gt_ns, p_Mx3,
     tg = (gt_ns - t0) * 1e-9
     k = np.clip(np.searchsorted(gt_ns, imu_ns, side="right") - 1, 0, len(gt_ns) - 2)
     s = (ti - tg[k]) / (tg[k + 1] - tg[k])
-    lerp = lambda a: a[k] + s[:, None] * (a[k + 1] - a[k])  # noqa: E731
+    lerp = lambda a: a[k] + s[:, None] * (a[k + 1] - a[k])
     p = lerp(p_Mx3)
     att = slerp(q[k], q[k + 1], s)
     v = lerp(v_Mx3) if v_Mx3 is not None else np.gradient(p, ti, axis=0)

@@ -83,7 +83,7 @@ def sample_train_batch(
         source = jax.tree.map(lambda a: jnp.repeat(a, per_sequence, axis=0), source)
 
     def one(imu, dt, q, valid, o):
-        cut = lambda a, n: jax.lax.dynamic_slice_in_dim(a, o, n, axis=0)  # noqa: E731
+        cut = lambda a, n: jax.lax.dynamic_slice_in_dim(a, o, n, axis=0)
         return Batch(cut(imu, window), cut(dt, window), cut(q, window + 1), cut(valid, window + 1))
 
     return jax.vmap(one)(source.imu, source.dt, source.q_gt_wxyz, source.valid, offsets)

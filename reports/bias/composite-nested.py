@@ -12,15 +12,17 @@ import numpy as np
 from lgc_jax import runtime
 
 runtime.configure(devices=1, x64=True)
-from lgc_jax import data, evaluate, tuning
+from lgc_jax import bias, data, evaluate  # noqa: E402 (after runtime.configure)
+from lgc_jax.research import tuning  # noqa: E402 (after runtime.configure)
 
 ds = sys.argv[1]
-S3 = ("prior_std", "bias_walk", "gravity_std"); S5 = S3 + ("velocity_std", "velocity_time")
+S3 = ("prior_std", "bias_walk", "gravity_std")
+S5 = S3 + ("velocity_std", "velocity_time")
 if ds == "euroc":
-    att = (tuning.Search(forms=("attitude",), settings=S5, rest_offset=True, acc_bias_after=True), tuning.load_estimator("reports/bias/euroc-v9-start-attitude.yaml"))
+    att = (tuning.Search(forms=("attitude",), settings=S5, rest_offset=True, acc_bias_after=True), bias.load_estimator("reports/bias/euroc-v9-start-attitude.yaml"))
     smo = (tuning.Search(forms=("smoother",), settings=S5, rest_offset=True), tuning.DEFAULTS)
 else:
-    att = (tuning.Search(forms=("attitude",), settings=S3), tuning.load_estimator("reports/bias/tumvi-v9.1-start-tilt.yaml"))
+    att = (tuning.Search(forms=("attitude",), settings=S3), bias.load_estimator("reports/bias/tumvi-v9.1-start-tilt.yaml"))
     smo = (tuning.Search(forms=("smoother",)), tuning.DEFAULTS)
 windows = [evaluate.evaluation_window(s) for s in data.load_sequences(ds, "train")]
 fits = tuning.training_fits(evaluate.raw_gyro, windows)

@@ -16,10 +16,11 @@ import numpy as np
 from lgc_jax import runtime
 
 runtime.configure(devices=1, x64=True)
-import jax
-import jax.numpy as jnp
+import jax  # noqa: E402 (after runtime.configure)
+import jax.numpy as jnp  # noqa: E402 (after runtime.configure)
 
-from lgc_jax import bias, data, evaluate, tuning
+from lgc_jax import bias, data, evaluate  # noqa: E402 (after runtime.configure)
+from lgc_jax.research import tuning  # noqa: E402 (after runtime.configure)
 
 
 def two_pass(est, x, acc_Np1, d, r0):
@@ -52,7 +53,7 @@ def composite(est, x, acc_Np1, d, r0):
 def main(screen: str, dataset: str) -> None:
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train")]
     priors = tuning.held_out_priors(tuning.training_fits(evaluate.raw_gyro, windows), True)
-    shipped, scores = tuning.load_estimator(dataset), {}
+    shipped, scores = bias.load_estimator(dataset), {}
     for w, prior in zip(windows, priors):
         est, x, d, r0 = dataclasses.replace(shipped, **prior), evaluate.raw_gyro(w), np.diff(w.t), evaluate.start_attitude(w)
         rates = {"two-pass": two_pass, "composite": composite}[screen](est, x, w.acc, d, r0)

@@ -1,0 +1,103 @@
+"""The generic estimator's settings (``bias.GenericSettings``) chosen on the training sequences of known IMUs,
+and scored crossed: chosen on one IMU, scored on the other's test sequences, beside VQF and the trivial fix.
+
+    result = study(data_dir)          # {"choices": ..., "test": {dataset: {row: {sequence: AOE}}}}
+    text = markdown(result)
+
+Each log gets the estimator built for it alone (``generic_for``): its rate and, where it rests, its noise
+measured from itself (``identity.measure``); nothing of its dataset.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import typing
+
+import numpy as np
+
+from lgc_jax import baselines, bias, data, evaluate, identity
+from lgc_jax.data import Sequence
+
+# The settings searched (all combinations) for each mode's form; the offline fit uses the prior alone.
+GRIDS = {"online": {"prior_std": (0.005, 0.01, 0.02, 0.05), "bias_walk": (3e-5, 1e-4, 3e-4), "steer": ("tilt", "attitude")},
+         "offline": {"offline_prior_std": (0.005, 0.01, 0.02, 0.05)}}  # fmt: skip
+FORMS = {"online": "attitude", "offline": "offline"}  # the row's mode -> the estimator form it uses
+PEERS = ("vqf", "vqf_offline")
+
+
+def generic_for(seq: Sequence, settings: bias.GenericSettings) -> bias.BiasEstimator:
+    """The generic estimator of one log: its own rate, and its own noise where it rests."""
+    measured = identity.measure(seq.t, seq.gyro, seq.acc)
+    return bias.generic_estimator(measured.rate_hz, measured.gyro_noise, settings)
+
+
+def generic_method(settings: bias.GenericSettings, form: str) -> evaluate.Method:
+    def rates(seq: Sequence) -> np.ndarray:
+        return evaluate.with_bias(evaluate.raw_gyro, generic_for(seq, settings), form)(seq)
+
+    return rates
+
+
+def _aoe(windows: typing.Sequence[Sequence], method: evaluate.Method) -> dict[str, float]:
+    return {w.name: evaluate.score(evaluate.reference(w), evaluate.attitude(w, method(w)))["aoe_deg"] for w in windows}
+
+
+def grid_scores(windows: typing.Sequence[Sequence], mode: str, log=print) -> list[tuple[dict, dict[str, float]]]:
+    """Every point of ``GRIDS[mode]`` with its AOE on each of ``windows``."""
+    grid, out = GRIDS[mode], []
+    for values in itertools.product(*grid.values()):
+        point = dict(zip(grid, values))
+        aoe = _aoe(windows, generic_method(dataclasses.replace(bias.GenericSettings(), **point), FORMS[mode]))
+        out.append((point, aoe))
+        log(f"  {mode} {point}: {np.mean(list(aoe.values())):.3f}")
+    return out
+
+
+def choose(scores: list[tuple[dict, dict[str, float]]], names: typing.Collection[str]) -> bias.GenericSettings:
+    """The grid point of lowest mean AOE over the windows ``names``."""
+    best = min(scores, key=lambda row: np.mean([row[1][n] for n in names]))[0]
+    return dataclasses.replace(bias.GenericSettings(), **best)
+
+
+def study(data_dir=None, log=print) -> dict:
+    """Settings chosen on EuRoC's, TUM-VI's and both training splits; each choice scored on both test splits,
+    beside the defaults, VQF (online, offline), the static-start bias and the raw gyro."""
+    windows = {(ds, split): [evaluate.evaluation_window(s) for s in data.load_sequences(ds, split, data_dir)]
+               for ds in ("euroc", "tumvi") for split in ("train", "test")}  # fmt: skip
+    train = windows["euroc", "train"] + windows["tumvi", "train"]
+    tuned_on = {"euroc": [w.name for w in windows["euroc", "train"]], "tumvi": [w.name for w in windows["tumvi", "train"]],
+                "both": [w.name for w in train]}  # fmt: skip
+    scores = {mode: grid_scores(train, mode, log) for mode in FORMS}
+    choices = {(name, mode): choose(scores[mode], names) for name, names in tuned_on.items() for mode in FORMS}
+    peers = {"raw": evaluate.raw_gyro, "static_bias": evaluate.static_bias, **{p: baselines.method(p) for p in PEERS}}
+    test = {}
+    for ds in ("euroc", "tumvi"):
+        rows = {f"generic defaults +{mode}": generic_method(bias.GenericSettings(), form) for mode, form in FORMS.items()}
+        rows |= {f"generic tuned on {name} +{mode}": generic_method(choices[name, mode], FORMS[mode]) for name, mode in choices}
+        test[ds] = {row: _aoe(windows[ds, "test"], method) for row, method in (rows | peers).items()}
+        log(f"{ds}: " + ", ".join(f"{row} {np.mean(list(v.values())):.2f}" for row, v in test[ds].items()))
+    return {"choices": {f"{n} {m}": dataclasses.asdict(c) for (n, m), c in choices.items()},
+            "shipped": dataclasses.asdict(shipped(choices)),
+            "train": {mode: [[point, aoe] for point, aoe in rows] for mode, rows in scores.items()}, "test": test}
+
+
+def shipped(choices: dict) -> bias.GenericSettings:
+    """The settings to ship: the online form's chosen on both IMUs, and the offline fit's prior."""
+    return dataclasses.replace(choices["both", "online"], offline_prior_std=choices["both", "offline"].offline_prior_std)
+
+
+def markdown(result: dict) -> str:
+    lines = ["# The generic estimator, crossed", "",
+             "Test AOE (deg) of the generic estimator (`bias.generic_estimator`, each log's own rate and noise, no",
+             "dataset prior), its settings chosen on the training sequences of EuRoC, TUM-VI or both (the grid",
+             f"`research.generic.GRIDS`: {GRIDS}), beside VQF with its defaults and the static-start bias.",
+             "Made by `python -m experiments.generic`.", ""]  # fmt: skip
+    for ds, rows in result["test"].items():
+        names = list(next(iter(rows.values())))
+        lines += [f"## {ds}", "", "| row | " + " | ".join(names) + " | mean |", "|" + " --- |" * (len(names) + 2)]
+        for row, by in rows.items():
+            lines.append(f"| {row} | " + " | ".join(f"{by[n]:.2f}" for n in names) + f" | {np.mean(list(by.values())):.2f} |")
+        lines.append("")
+    lines += ["## Choices", ""] + [f"- {k}: {v}" for k, v in result["choices"].items()]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,61 @@
+"""The generic estimator: settings in seconds, so that a 100, 200 or 400 Hz log behaves alike; a known bias
+recovered at each rate with no prior (the online filter at each rate, the offline fit through the tool); the
+online form streams its batch output; ``lgc-jax correct`` with no ``--weights`` uses it and changes a foreign
+gyro by its bias."""
+
+import numpy as np
+import pytest
+
+from lgc_jax import bias, cli, identity
+from tests.test_identity import BIAS, DENSITY, synthetic
+
+LARGE_BIAS = BIAS + np.array([0.0, 0.0, 0.07])  # rad/s: EuRoC-sized on z, far from any prior
+
+
+def log_at(rate_hz: float):
+    t, gyro, acc = synthetic(rate_hz, rest_s=10.0, seconds=30.0)
+    return t, gyro + (LARGE_BIAS - BIAS), acc
+
+
+@pytest.mark.parametrize("rate_hz", [100.0, 200.0, 400.0])
+def test_a_known_bias_is_recovered_alike_at_any_rate(rate_hz, x64):
+    t, gyro, acc = log_at(rate_hz)
+    measured = identity.measure(t, gyro, acc)
+    estimator = bias.generic_estimator(rate_hz, measured.gyro_noise, bias.generic_settings())
+    assert estimator.online.block == round(bias.generic_settings().block_s * rate_hz)  # seconds, not samples
+    assert estimator.offline.window == round(bias.generic_settings().window_s * rate_hz)
+    dt = np.diff(t)
+    online = estimator.online_rates(gyro[:-1], acc[:-1], dt)
+    rest = (t[:-1] > 5.0) & (t[:-1] < 10.0)  # the last seconds of rest: the output should read zero
+    np.testing.assert_allclose(online[rest].mean(axis=0), 0.0, atol=2e-3)  # the noise of 5 s of samples, ~0.5e-3
+
+
+def test_the_online_form_streams_its_batch_output(x64):
+    t, gyro, acc = log_at(200.0)
+    gyro, acc, dt = gyro[:-1], acc[:-1], np.diff(t)
+    estimator = bias.generic_estimator(200.0, DENSITY)
+    filt = bias.OnlineFilter(estimator.online)  # the steered forms stream alike: test_bias.py
+    batch = filt.rates(gyro, acc, dt, estimator.prior, rot0_3x3=np.eye(3))
+    state, chunks, start = filt.init(estimator.prior, rot0_3x3=np.eye(3)), [], 0
+    for size in (37, 500, 1, 2200, 999999):
+        state, out = filt.step(state, gyro[start : start + size], acc[start : start + size], dt[start : start + size])
+        chunks.append(out)
+        start += size
+    np.testing.assert_allclose(np.concatenate(chunks), batch, rtol=0, atol=1e-9)
+
+
+def test_correct_without_weights_is_the_generic_estimator(tmp_path, capsys):
+    t, gyro, acc = log_at(200.0)
+    csv = tmp_path / "robot.csv"
+    np.savetxt(csv, np.column_stack([t, gyro, acc]), delimiter=",", fmt="%.9f", header="time [s],gx,gy,gz,ax,ay,az", comments="")
+    assert cli.correct_main([str(csv), "--out", str(tmp_path / "out.csv")]) == 0  # the offline fit
+    out = capsys.readouterr().out
+    assert "the generic estimator (offline" in out and "measured over" in out
+    corrected = np.loadtxt(tmp_path / "out.csv", delimiter=",", skiprows=1)[:, 1:4]
+    assert np.median(np.abs(corrected - gyro)) < 0.1  # a bias, not a rewrite of the motion
+    np.testing.assert_allclose(np.median(gyro - corrected, axis=0), LARGE_BIAS, atol=1.5e-3)  # 2 % of the largest
+    assert cli.correct_main([str(csv), "--out", str(tmp_path / "online.csv"), "--bias", "online"]) == 0
+    corrected = np.loadtxt(tmp_path / "online.csv", delimiter=",", skiprows=1)[:, 1:4]
+    np.testing.assert_allclose(np.median(gyro - corrected, axis=0), LARGE_BIAS, atol=3e-3)  # the causal filter
+    assert cli.correct_main([str(csv), "--out", str(tmp_path / "x.csv"), "--bias", "none"]) == 2
+    assert "--weights generic --bias none" in capsys.readouterr().err
