@@ -27,27 +27,15 @@ REPO_ROOT = Path(__file__).resolve().parents[1]
 CACHE_ENV = "LGC_JAX_COMPILATION_CACHE"
 
 
-# One thread a process: the workers (one a core) and the processes the tests start share the cores, and XLA's
-# thread pools spin while they wait for a core (measured: 28.6 CPU-minutes for the suite with them, TESTS_NOTE).
-ONE_THREAD = "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1"
-
-
 def pytest_configure(config):
     if "PYTEST_XDIST_WORKER" not in os.environ:  # the controller, before it starts any worker
         config.lgc_jax_cache = tempfile.mkdtemp(prefix="lgc_jax-test-xla-")
         os.environ[CACHE_ENV] = config.lgc_jax_cache
-        os.environ["XLA_FLAGS"] = f"{os.environ.get('XLA_FLAGS', '')} {ONE_THREAD}".strip()
 
 
-# The multi-process module starts first, beside the in-process tests of the other worker (two multi-process
-# modules at once oversubscribe the cores); each of them stays on one worker (``--dist loadgroup``), its module
-# fixtures made once.
-FIRST = ("test_distributed.py",)
-
-
+# Each multi-process module stays on one worker (``--dist loadgroup``): its module fixtures are made once.
+# (Measured and not kept: those modules first, 15.4 min against 12.8; one XLA thread a process, 15.3 min.)
 def pytest_collection_modifyitems(config, items):
-    rank = {name: i for i, name in enumerate(FIRST)}
-    items.sort(key=lambda item: rank.get(item.path.name, len(FIRST)))
     for item in items:
         if item.path.name in ("test_distributed.py", "test_reproduce.py"):
             item.add_marker(pytest.mark.xdist_group(item.path.stem))
