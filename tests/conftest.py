@@ -33,14 +33,6 @@ def pytest_configure(config):
         os.environ[CACHE_ENV] = config.lgc_jax_cache
 
 
-# Each multi-process module stays on one worker (``--dist loadgroup``): its module fixtures are made once.
-# (Measured and not kept: those modules first, 15.4 min against 12.8; one XLA thread a process, 15.3 min.)
-def pytest_collection_modifyitems(config, items):
-    for item in items:
-        if item.path.name in ("test_distributed.py", "test_reproduce.py"):
-            item.add_marker(pytest.mark.xdist_group(item.path.stem))
-
-
 def pytest_unconfigure(config):
     if getattr(config, "lgc_jax_cache", None):
         shutil.rmtree(config.lgc_jax_cache, ignore_errors=True)
