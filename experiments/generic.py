@@ -29,11 +29,11 @@ def main(argv: list[str] | None = None) -> int:
     (args.out / "results.json").write_text(json.dumps(result, indent=1))
     (args.out / "results.md").write_text(generic.markdown(result))
     if args.ship:
-        from lgc_jax import bias
+        from lgc_jax import bias, config
 
-        bias.write_generic_settings(bias.GenericSettings(**result["shipped"]), "Generic estimator settings, chosen on the "
-                                    "EuRoC and TUM-VI training sequences together: `python -m experiments.generic --ship` "
-                                    "(reports/generic/results.md)")
+        config.dump(bias.GenericSettings(**result["shipped"]), bias.GENERIC_CONFIG, "Generic estimator settings, chosen on the "
+                    "EuRoC and TUM-VI training sequences together: `python -m experiments.generic --ship` "
+                    "(reports/generic/results.md)")
     print((args.out / "results.md").read_text())
     return 0
 

@@ -23,7 +23,7 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     import numpy as np
 
-    from lgc_jax import bias, data, identity
+    from lgc_jax import bias, config, data, identity
 
     seqs = data.load_sequences(args.dataset, "train", args.data_dir)
     measured = [identity.measure(s.t, s.gyro, s.acc) for s in seqs]
@@ -35,7 +35,7 @@ def main(argv: list[str] | None = None) -> int:
     ident = identity.of_logs(args.dataset, measured, estimator.prior, np.sqrt(np.diag(cov)),
                              how=f"the {args.dataset} training sequences ({names})")
     out = args.out or identity.path(args.dataset)
-    identity.write(ident, out, f"IMU identity of {args.dataset}: `python -m experiments.imu_identity --dataset {args.dataset}`")
+    config.dump(ident, out, f"IMU identity of {args.dataset}: `python -m experiments.imu_identity --dataset {args.dataset}`")
     print(f"wrote {out}: {ident}")
     return 0
 

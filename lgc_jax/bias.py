@@ -51,12 +51,12 @@ from pathlib import Path
 import jax
 import jax.numpy as jnp
 import numpy as np
-import yaml
 
 from lgc_jax import config as config_lib
 from lgc_jax import integrate, so3
 
 GRAVITY = 9.80665  # m/s^2, only the scale of the acceleration gates
+CONFIGS = Path(__file__).resolve().parent / "configs"  # the shipped estimators, IMU identities, generic settings
 # d(horizontal world specific force / g) / d(world tilt error): f_hat = (I - [dtheta]x) g e_z gives
 # f_x / g = -dtheta_y, f_y / g = dtheta_x.
 _TILT_JACOBIAN_2x3 = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0]])
@@ -757,16 +757,12 @@ class GenericSettings:
     steer: str = "tilt"
 
 
-GENERIC_CONFIG = Path(__file__).resolve().parent / "configs" / "generic.yaml"  # the chosen GenericSettings
+GENERIC_CONFIG = CONFIGS / "generic.yaml"  # the chosen GenericSettings
 
 
 def generic_settings(path: str | Path = GENERIC_CONFIG) -> GenericSettings:
     """The shipped ``GenericSettings`` (chosen on EuRoC and TUM-VI together: ``python -m experiments.generic``)."""
     return config_lib.load(GenericSettings, path)
-
-
-def write_generic_settings(settings: GenericSettings, header: str, path: str | Path = GENERIC_CONFIG) -> None:
-    Path(path).write_text(f"# {header}\n" + yaml.safe_dump(config_lib.to_dict(settings), sort_keys=False))
 
 
 def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings: GenericSettings = GenericSettings()) -> BiasEstimator:
@@ -790,8 +786,6 @@ _offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile
 
 # --- files: an estimator is a YAML of its fields (unknown keys rejected) ---------------------------------------
 
-CONFIGS = Path(__file__).resolve().parent / "configs"
-
 
 def default_config_path(dataset: str) -> Path:
     """``lgc_jax/configs/bias_<dataset>.yaml``: the estimator of the raw gyro, shipped with the package."""
@@ -808,6 +802,4 @@ def load_estimator(path_or_dataset: str | Path) -> BiasEstimator:
 
 def write_estimator(estimator: BiasEstimator, path: str | Path, header: str) -> None:
     """``estimator`` as YAML at ``path``, ``header`` (its provenance) as comment lines above it."""
-    text = yaml.safe_dump(config_lib.to_dict(estimator), sort_keys=False)
-    Path(path).parent.mkdir(parents=True, exist_ok=True)
-    Path(path).write_text("".join(f"# {line}\n" for line in header.splitlines()) + text)
+    config_lib.dump(estimator, path, header)

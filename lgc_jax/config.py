@@ -136,8 +136,11 @@ def to_dict(config) -> dict:
     return plain(dataclasses.asdict(config))
 
 
-def dump(config, path: str | Path) -> None:
-    Path(path).write_text(yaml.safe_dump(to_dict(config), sort_keys=False))
+def dump(config, path: str | Path, header: str = "") -> None:
+    """``config`` as YAML at ``path`` (its folder made), ``header`` (its provenance) as comment lines above it."""
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    comments = "".join(f"# {line}\n" for line in header.splitlines())
+    Path(path).write_text(comments + yaml.safe_dump(to_dict(config), sort_keys=False))
 
 
 # --- The experiment schema (one YAML file per dataset: experiments/configs/*.yaml) -------------------------

@@ -160,7 +160,3 @@ def load(dataset_or_path: str | Path) -> ImuIdentity:
     return config_lib.load(ImuIdentity, p if p.suffix else path(str(dataset_or_path)))
 
 
-def write(identity: ImuIdentity, to: str | Path, header: str) -> None:
-    import yaml
-
-    Path(to).write_text(f"# {header}\n" + yaml.safe_dump(config_lib.to_dict(identity), sort_keys=False))
