@@ -1,6 +1,6 @@
 """Evaluate a trained run (or the shipped weights) and the baselines on the test sequences (SPEC.md section 5).
 
-    python -m experiments.evaluate (--run RUN_DIR | --weights euroc|tumvi) [--dataset euroc|tumvi]
+    python -m experiments.evaluate (--run RUN_DIR | --weights euroc|tumvi) [--dataset euroc|tumvi|DIR]
         [--data-dir D] --out DIR [--extra-run NAME=RUN_DIR ...] [--sequences S ...] [--export NAME]
         [--baselines fusion_offset,mahony_bias] [--estimator YAML]
 
@@ -21,7 +21,8 @@ def parser(prog: str = "python -m experiments.evaluate") -> argparse.ArgumentPar
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--run", type=Path, help="a training run directory: its best weights are `lgc_net`")
     src.add_argument("--weights", help="the weights shipped in lgc_jax/weights: euroc, tumvi, euroc-faithful, tumvi-faithful")
-    p.add_argument("--dataset", choices=("euroc", "tumvi"), default=None, help="default: the model's training set")
+    p.add_argument("--dataset", default=None, metavar="euroc|tumvi|DIR",
+                   help="a shipped dataset or a dataset folder (its test sequences; default: the model's training set)")
     p.add_argument("--data-dir", type=Path, default=None, help="folder holding <dataset>/<sequence>.npz")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.add_argument(
@@ -87,6 +88,9 @@ def _evaluate(args) -> None:
     if args.run:
         cfg, weights = runs.load_best_weights(args.run)
         sources = {"lgc_net": f"best weights of the run {args.run}"}
+        if (args.run / pretrained.BIAS).is_file():  # tuned to its output: python -m experiments.tune_bias --run RUN
+            priors["lgc_net"] = tuning.estimator_fields(bias.load_estimator(args.run / pretrained.BIAS))
+            sources["lgc_net"] += f"; its estimator {args.run / pretrained.BIAS}"
     else:
         cfg, weights, _ = pretrained.load(args.weights)
         sources = {"lgc_net": f"shipped weights {args.weights!r} (lgc_jax/weights/{args.weights})"}
@@ -116,7 +120,7 @@ def _evaluate(args) -> None:
         aoe = {m: {seq: v["aoe_deg"] for seq, v in table[m].items() if seq != "average"} for m in table if m != "paper"}
         estimator, with_bias = None, None
         if args.bias:
-            estimator = dataclasses.replace(bias.load_estimator(dataset), **priors["lgc_net"])
+            estimator = dataclasses.replace(bias.dataset_estimator(dataset), **priors["lgc_net"])
             with_bias = {form: aoe[f"lgc_net+{form}"] for form in estimator.forms}
         if args.run:
             folder = pretrained.export(args.run, args.export, aoe["lgc_net"], estimator=estimator,

@@ -1,9 +1,14 @@
 """Train K seeds with the paper's settings (reusing finished runs), score them, and write the AOE table as mean
 and spread over seeds beside the paper's numbers.
 
-    python -m experiments.reproduce --dataset euroc|tumvi --seeds K [--recipe faithful|beyond] [--runs runs]
+    python -m experiments.reproduce --dataset euroc|tumvi|DIR --seeds K [--recipe faithful|beyond] [--runs runs]
         [--out reports/<dataset>[-<recipe>]] [--data-dir D] [--epochs E] [--bias | --no-bias] [--jobs J]
-        [--change NAME --set SECTION.KEY=VALUE ...]
+        [--change NAME --set SECTION.KEY=VALUE ...] [--protocol paper|loso] [--networks | --no-networks] [--only SEQ ...]
+
+--protocol loso (any dataset, a folder too): leave-one-sequence-out (lgc_jax.research.loso), every sequence held
+out in turn; the rows that fit nothing, the dataset's estimator with its prior refit on the other sequences, and
+with --networks a network per fold and seed (runs/loso-<dataset>/<sequence>-seed<k>, resumed where interrupted;
+--only trains these folds) scored alone and with the estimator. Writes reports/loso/<dataset>.md and .json.
 
 --recipe beyond trains experiments/configs/<dataset>_beyond.yaml into runs/<dataset>-beyond-seed<k> and, by
 default, scores every seed and the seed ensemble followed by the bias estimator (online and offline rows).
@@ -22,7 +27,12 @@ CONFIGS = Path(__file__).resolve().parent / "configs"
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m experiments.reproduce", description=__doc__.splitlines()[0])
-    p.add_argument("--dataset", choices=("euroc", "tumvi"), required=True)
+    p.add_argument("--dataset", required=True, metavar="euroc|tumvi|DIR")
+    p.add_argument("--protocol", choices=("paper", "loso"), default="paper",
+                   help="paper: the paper's split; loso: leave-one-sequence-out (default: %(default)s)")
+    p.add_argument("--networks", action=argparse.BooleanOptionalAction, default=False,
+                   help="with --protocol loso: train and score a network per fold and seed too")
+    p.add_argument("--only", nargs="+", default=(), metavar="SEQUENCE", help="with --networks: train only these folds")
     p.add_argument("--seeds", type=int, default=3, help="seeds 0 .. K-1 (default: %(default)s)")
     p.add_argument("--runs", type=Path, default=Path("runs"), help="where the runs <dataset>-seed<k> live")
     p.add_argument("--out", type=Path, default=None, help="report folder (default: reports/<dataset>)")
@@ -42,19 +52,49 @@ def main(argv: list[str] | None = None) -> int:
 
     runtime.configure(devices=1, x64=True, compilation_cache=True)
     from lgc_jax import config as config_lib
+    from lgc_jax import data
     from lgc_jax.research import reproduce
 
     overrides = {"train": {"epochs": args.epochs}} if args.epochs else {}
     for setting in args.settings:
         overrides = config_lib.merge(overrides, config_lib.parse_setting(setting))
-    name = args.dataset if args.recipe == "faithful" else f"{args.dataset}_{args.recipe}"
+    if data.is_folder(args.dataset):
+        overrides = config_lib.merge(overrides, {"data": {"dataset": args.dataset}})
+        name = "dataset"
+    else:
+        name = args.dataset if args.recipe == "faithful" else f"{args.dataset}_{args.recipe}"
     cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / f"{name}.yaml", overrides)
+    if args.protocol == "loso":
+        return _loso(args, cfg, argv)
     recipe = f"{args.recipe}-{args.change}" if args.change else args.recipe
     out = args.out or Path("reports") / (f"{args.dataset}-{recipe}" if recipe != "faithful" else args.dataset)
     with_bias = args.recipe != "faithful" if args.bias is None else args.bias
     reproduce.reproduce(cfg, list(range(args.seeds)), args.runs, out, args.data_dir, recipe=recipe, with_bias=with_bias,
                         jobs=args.jobs, settings=args.settings)
     print((out / "reproduce.md").read_text())
+    return 0
+
+
+def _loso(args, cfg, argv) -> int:
+    import json
+
+    from lgc_jax import data
+    from lgc_jax.research import loso
+
+    label = data.spec_of(args.dataset).name
+    out = args.out or Path("reports") / "loso"
+    out.mkdir(parents=True, exist_ok=True)
+    result = loso.estimator_scores(args.dataset, args.data_dir)
+    if args.networks:
+        root = args.runs / f"loso-{label}"
+        seeds = list(range(args.seeds))
+        loso.train_folds(cfg, root, seeds, cfg.train.epochs, args.data_dir, args.only)
+        result |= loso.network_scores(args.dataset, root, seeds, args.data_dir)
+        result["rows"] |= loso.network_rows(cfg)
+    how = "python -m experiments.reproduce " + " ".join(argv if argv is not None else sys.argv[1:])
+    (out / f"{label}.json").write_text(json.dumps(result, indent=1))
+    (out / f"{label}.md").write_text(loso.markdown(result, how))
+    print((out / f"{label}.md").read_text())
     return 0
 
 

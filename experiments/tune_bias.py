@@ -1,12 +1,14 @@
 """Choose the bias estimator's prior and settings on the training sequences of a dataset, and write them.
 
-    python -m experiments.tune_bias --dataset euroc|tumvi [--weights NAME | --run RUN] [--out YAML]
+    python -m experiments.tune_bias --dataset euroc|tumvi|DIR [--weights NAME | --run RUN] [--out YAML]
         [--report MD] [--data-dir D] [--sweeps 2] [--no-prior-cov] [--start YAML] [--with-tails]
         [--forms online offline smoother attitude] [--rest-offset] [--acc-bias] [--nested] [--cross-fitted RUN ...]
         [--settings NAME ...] [--bag]
 
-Without --weights / --run the input is the raw gyro and the result is lgc_jax/configs/bias_<dataset>.yaml,
-what the ``raw+online`` / ``raw+offline`` rows and the networks' estimators start from. With --nested it writes
+Without --weights / --run the input is the raw gyro and the result is lgc_jax/configs/bias_<dataset>.yaml (for a
+dataset folder DIR/bias.yaml), what the ``raw+online`` / ``raw+offline`` rows and the networks' estimators start
+from. With --run the dataset is the run's and the result is RUN/bias.yaml, which ``lgc-jax correct --weights RUN``
+and ``experiments.evaluate --run RUN`` use. With --nested it writes
 nothing but reports/bias/<dataset>-nested.md: each training sequence scored with the settings a search on the
 others chose (what a sequence that shaped no choice can expect of the search). With --rest-offset every setting
 tried has its forms' rest offset (the gyro at rest less the bias in motion) measured on the other training
@@ -24,15 +26,18 @@ from pathlib import Path
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m experiments.tune_bias", description=__doc__.splitlines()[0])
-    p.add_argument("--dataset", choices=("euroc", "tumvi"), required=True)
+    p.add_argument("--dataset", default=None, metavar="euroc|tumvi|DIR",
+                   help="a shipped dataset or a dataset folder (default with --run: the run's)")
     source = p.add_mutually_exclusive_group()
     source.add_argument("--weights", default=None, help="a shipped model (its output is the input)")
     source.add_argument("--run", type=Path, default=None, help="a training run directory (its best weights)")
     source.add_argument("--cross-fitted", type=Path, nargs="+", default=(), metavar="RUN",
                         help="fold runs (crossfit.train_folds): each training sequence's input is the output of the "
                              "run(s) not trained on it")
-    p.add_argument("--out", type=Path, default=None, help="YAML to write (default: lgc_jax/configs/bias_<dataset>.yaml)")
-    p.add_argument("--report", type=Path, default=None, help="search trace (default: reports/bias/<dataset>.md)")
+    p.add_argument("--out", type=Path, default=None,
+                   help="YAML to write (default: RUN/bias.yaml with --run, else lgc_jax/configs/bias_<dataset>.yaml or DIR/bias.yaml)")
+    p.add_argument("--report", type=Path, default=None,
+                   help="search trace (default: reports/bias/<dataset>.md; beside --out, bias_search.md, for a run or a folder)")
     p.add_argument("--data-dir", type=Path, default=None)
     p.add_argument("--sweeps", type=int, default=2)
     p.add_argument("--prior-cov", action=argparse.BooleanOptionalAction, default=True,
@@ -61,8 +66,14 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import runtime
 
     runtime.configure(devices=1, x64=True)
-    from lgc_jax import bias
+    from lgc_jax import bias, data, runs
     from lgc_jax.research import crossfit, tuning
+
+    if args.dataset is None:
+        if args.run is None:
+            p.error("--dataset is required (or --run, whose dataset is used)")
+        args.dataset = runs.read_config(args.run).data.dataset
+    own_folder = args.run is not None or data.is_folder(args.dataset)
 
     try:
         tuning.spaces(args.settings)
@@ -80,8 +91,8 @@ def main(argv: list[str] | None = None) -> int:
         tuning.nested_and_write(args.dataset, report, search, args.start, args.data_dir)
         print(report.read_text())
         return 0
-    out = args.out or bias.default_config_path(args.dataset)
-    report = args.report or Path("reports") / "bias" / f"{args.dataset}.md"
+    out = args.out or (args.run / "bias.yaml" if args.run else bias.default_config_path(args.dataset))
+    report = args.report or (out.with_name("bias_search.md") if own_folder else Path("reports") / "bias" / f"{args.dataset}.md")
     if args.cross_fitted:
         rates_of = crossfit.out_of_fold(args.cross_fitted)
         what = f"the out-of-fold outputs of {', '.join(map(str, args.cross_fitted))}"

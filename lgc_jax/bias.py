@@ -53,7 +53,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from lgc_jax import config as config_lib
-from lgc_jax import integrate, so3
+from lgc_jax import data, integrate, so3
 
 GRAVITY = 9.80665  # m/s^2, only the scale of the acceleration gates
 CONFIGS = Path(__file__).resolve().parent / "configs"  # the shipped estimators, IMU identities, generic settings
@@ -788,8 +788,18 @@ _offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile
 
 
 def default_config_path(dataset: str) -> Path:
-    """``lgc_jax/configs/bias_<dataset>.yaml``: the estimator of the raw gyro, shipped with the package."""
-    return CONFIGS / f"bias_{dataset}.yaml"
+    """The raw gyro's estimator of a dataset: ``lgc_jax/configs/bias_<dataset>.yaml`` for a shipped one (in the
+    package), ``DIR/bias.yaml`` for a dataset folder (``python -m experiments.tune_bias --dataset DIR`` writes it)."""
+    return Path(dataset) / "bias.yaml" if data.is_folder(dataset) else CONFIGS / f"bias_{dataset}.yaml"
+
+
+def dataset_estimator(dataset: str) -> BiasEstimator:
+    """The raw gyro's estimator of a dataset (``default_config_path``); for a folder with none tuned yet, the
+    generic estimator at its rate."""
+    path = default_config_path(dataset)
+    if data.is_folder(dataset) and not path.is_file():
+        return generic_estimator(data.rate_hz(dataset), None, generic_settings())
+    return load_estimator(path)
 
 
 def load_estimator(path_or_dataset: str | Path) -> BiasEstimator:

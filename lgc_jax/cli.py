@@ -3,7 +3,8 @@
     lgc-jax correct INPUT --weights euroc|tumvi|RUN_DIR --out OUT.csv [--integrate TRAJ.txt] [--q0 W,X,Y,Z]
         [--resample | --no-resample] [--topic /imu0] [--as /imu0_corrected]   (INPUT a ROS bag: OUT a bag)
     lgc-jax evaluate ARGS          = python -m experiments.evaluate ARGS
-    lgc-jax train euroc|tumvi ARGS = python -m experiments.train_euroc|tumvi ARGS (one process, or several: --local-processes)
+    lgc-jax train euroc|tumvi|DIR ARGS = python -m experiments.train_euroc|tumvi ARGS (one process, or several: --local-processes)
+    lgc-jax dataset check DIR      what a dataset folder holds (rates, durations, rest, ground truth), or its problems
     lgc-jax download ARGS          = python -m experiments.download ARGS
 
 JAX settings that must precede JAX's start (the number of CPU devices, float64) are applied right after
@@ -25,12 +26,19 @@ from lgc_jax import distributed
 REPO = Path(__file__).resolve().parents[1]
 GENERIC = "generic"  # --weights generic: the generic estimator (lgc_jax.bias.generic_estimator), no network
 CONFIGS = REPO / "experiments" / "configs"
-DATASETS = ("euroc", "tumvi")
 RECIPES = ("faithful", "beyond")
+FOLDER_RECIPE = CONFIGS / "dataset.yaml"  # a dataset folder's: the EuRoC recipe with windows fitted to its data
 
 
 def recipe_config(dataset: str, recipe: str) -> Path:
-    """``experiments/configs/<dataset>.yaml`` (faithful) or ``<dataset>_<recipe>.yaml``."""
+    """``experiments/configs/<dataset>.yaml`` (faithful) or ``<dataset>_<recipe>.yaml`` of a shipped dataset;
+    ``dataset.yaml`` for a dataset folder (which has the faithful recipe only)."""
+    from lgc_jax import data
+
+    if data.is_folder(dataset):
+        if recipe != "faithful":
+            raise ValueError(f"--recipe {recipe} is for euroc and tumvi; a dataset folder trains with {FOLDER_RECIPE.name} (or --config)")
+        return FOLDER_RECIPE
     return CONFIGS / (f"{dataset}.yaml" if recipe == "faithful" else f"{dataset}_{recipe}.yaml")
 
 
@@ -49,10 +57,17 @@ def train_parser(dataset: str | None) -> argparse.ArgumentParser:
     """The options of a training run; with ``dataset=None`` (``lgc-jax train``) the dataset is the first argument."""
     p = argparse.ArgumentParser(
         prog=f"python -m experiments.train_{dataset}" if dataset else "lgc-jax train",
-        description=f"Train LGC-Net on {dataset or 'EuRoC or TUM-VI'} with the paper's settings (SPEC.md section 4).",
+        description=f"Train LGC-Net on {dataset or 'EuRoC, TUM-VI or a dataset folder'} with the paper's settings (SPEC.md section 4).",
     )
     if dataset is None:
-        p.add_argument("dataset", choices=DATASETS, help="the dataset to train on")
+        p.add_argument("dataset", nargs="?", default=None, metavar="euroc|tumvi|DIR",
+                       help="the dataset to train on: a shipped one, or a folder holding a dataset.yaml (as --dataset)")
+    p.add_argument(
+        "--dataset", dest="folder", default=None, metavar="DIR",
+        help="train on this dataset instead: a folder holding a dataset.yaml (lgc_jax/data/spec.py; check it first "
+        "with lgc-jax dataset check DIR) or a shipped name; without --config, a folder trains with "
+        "experiments/configs/dataset.yaml (the EuRoC recipe, windows fitted to its sequences)",
+    )  # fmt: skip
     p.add_argument(
         "--config", type=Path, default=None,
         help="experiment YAML (default: the --recipe's, experiments/configs/<dataset>[_<recipe>].yaml)",
@@ -109,10 +124,15 @@ def train_main(dataset: str | None, argv: list[str] | None = None) -> int:
     except distributed.DistributedError as e:
         return _error(e)
     from lgc_jax import config as config_lib
-    from lgc_jax import train
+    from lgc_jax import data, train
     from lgc_jax.data import DataError, DataNotFoundError
 
     overrides: dict = {"train": {}, "model": {}}
+    chosen = args.folder or getattr(args, "dataset", None)
+    if dataset is None and chosen is None:
+        return _error(ValueError("lgc-jax train: name the dataset: euroc, tumvi or a folder holding a dataset.yaml (--dataset DIR)"))
+    if args.folder is not None:
+        overrides["data"] = {"dataset": args.folder}
     if args.variant is not None:
         overrides["model"]["variant"] = args.variant
     if args.epochs is not None:
@@ -122,11 +142,14 @@ def train_main(dataset: str | None, argv: list[str] | None = None) -> int:
     try:
         for setting in args.settings:
             overrides = config_lib.merge(overrides, config_lib.parse_setting(setting))
-        config_path = args.config or recipe_config(dataset or args.dataset, args.recipe)
+        if dataset is None and args.folder is None:
+            overrides["data"] = {"dataset": chosen}
+        config_path = args.config or recipe_config(dataset or chosen, args.recipe)
         cfg = config_lib.load(config_lib.ExperimentConfig, config_path, overrides)
         variant = "" if cfg.model.variant == "faithful" else f"-{cfg.model.variant}"
         recipe = "" if args.config or args.recipe == "faithful" else f"-{args.recipe}"
-        out = args.out or Path("runs") / f"{cfg.data.dataset}{recipe}{variant}-seed{cfg.train.seed}"
+        name = data.spec_of(cfg.data.dataset).name
+        out = args.out or Path("runs") / f"{name}{recipe}{variant}-seed{cfg.train.seed}"
         result = train.train(cfg, out, data_dir=args.data_dir, resume=args.resume)
     except (config_lib.ConfigError, DataError, DataNotFoundError, FileExistsError, FileNotFoundError, ValueError) as e:
         print(f"error: {e}", file=sys.stderr)  # may be several lines: a missing data folder says how to get it
@@ -259,6 +282,9 @@ def _estimator(spec: str, mode: str | None, dataset: str, network: bool = True, 
         path = Path(given)
     elif not network:
         path = bias.default_config_path(dataset)
+        if not path.is_file():
+            raise ValueError(f"--no-network: no raw-gyro estimator ships for {dataset}; tune one on its training sequences "
+                             f"(python -m experiments.tune_bias --dataset {dataset} --out EST.yaml) and pass --estimator EST.yaml")
     elif mode == "none":
         return None
     else:
@@ -329,20 +355,29 @@ def check_flags(args) -> None:
         raise ValueError("--no-network --bias none would leave the log as it is: choose --bias online, offline, smoother or attitude")
 
 
-def check_identity(log, dataset: str, source, force: bool) -> None:
-    """Compares the log with the IMU ``dataset``'s pipelines were fitted to (``lgc_jax.identity``): a rate off
-    is a warning; a noise or a bias at rest of another sensor a ValueError, unless ``force`` (then a warning)."""
+def identity_path(weights: str, dataset: str) -> Path:
+    """The identity of the IMU the weights were fitted to: a run's ``imu.yaml``, else the dataset's."""
+    from lgc_jax import identity, runs
+
+    own = Path(weights) / runs.IDENTITY
+    return own if Path(weights).is_dir() and own.is_file() else identity.path(Path(dataset).name)
+
+
+def check_identity(log, ident_path: Path, source, force: bool) -> None:
+    """Compares the log with the IMU identity at ``ident_path`` (``lgc_jax.identity``; none there: nothing to
+    compare): a rate off is a warning; a noise or a bias at rest of another sensor a ValueError, unless ``force``
+    (then a warning)."""
     from lgc_jax import identity
 
-    if not identity.path(dataset).is_file():
+    if not ident_path.is_file():
         return
-    recorded, measured = identity.load(dataset), identity.measure(log.t_s, log.imu_Nx6[:, :3], log.imu_Nx6[:, 3:])
+    recorded, measured = identity.load(ident_path), identity.measure(log.t_s, log.imu_Nx6[:, :3], log.imu_Nx6[:, 3:])
     warning = identity.rate_warning(recorded, measured)
     if warning:
         print(f"warning: {source}: {warning}", file=sys.stderr)
     problems = identity.check(recorded, measured)
     if problems:
-        text = f"{source}: this is not the IMU the {dataset} weights and estimator were fitted to: {'; '.join(problems)}"
+        text = f"{source}: this is not the IMU the {recorded.name} weights and estimator were fitted to: {'; '.join(problems)}"
         if not force:
             raise ValueError(text + ". Correcting it with them would corrupt its gyro: use --weights generic (the "
                              "default, for any IMU), train and tune on your own IMU, or pass --force to correct it anyway")
@@ -364,7 +399,7 @@ def correct_main(argv: list[str] | None = None) -> int:
 
     from lgc_jax import bias, identity, resample, stream, trajectory
     from lgc_jax.config import ConfigError
-    from lgc_jax.data import DataError, bags, imu_log, registry
+    from lgc_jax.data import DataError, bags, imu_log, spec_of
 
     try:
         is_bag = bags.is_bag(args.input)
@@ -388,11 +423,13 @@ def correct_main(argv: list[str] | None = None) -> int:
             print(f"loading the weights {args.weights}")
             cfg, weights, what = _load_weights(args.weights)
             dataset = cfg.data.dataset
-            trained_hz = float(registry()[dataset]["rate_hz"])
-            print(f"  {what}: variant {cfg.model.variant}, trained on {dataset} at {trained_hz:g} Hz")
-            resampled, warning = imu_log.check_rate(log, dataset, args.resample)  # a rate far off: an error first
-            check_identity(log, dataset, args.input, args.force)
-            if warning and not identity.path(dataset).is_file():  # else check_identity warned
+            spec = spec_of(dataset)
+            trained_hz = spec.rate_hz
+            print(f"  {what}: variant {cfg.model.variant}, trained on {spec.name} at {trained_hz:g} Hz")
+            resampled, warning = imu_log.check_rate(log, spec, args.resample)  # a rate far off: an error first
+            ident_path = identity_path(args.weights, dataset)
+            check_identity(log, ident_path, args.input, args.force)
+            if warning and not ident_path.is_file():  # else check_identity warned
                 print(f"warning: {args.input}: {warning}", file=sys.stderr)
             print(f"correcting {n} samples" + (f", resampled to {trained_hz:g} Hz and back" if resampled and args.network else "")
                   + ("" if args.network else f", no network: the raw gyro and the {args.estimator or dataset} estimator"))
@@ -431,6 +468,52 @@ def correct_main(argv: list[str] | None = None) -> int:
     return 0
 
 
+# --- dataset check ---------------------------------------------------------------------------------------------
+
+
+def dataset_main(argv: list[str]) -> int:
+    p = argparse.ArgumentParser(
+        prog="lgc-jax dataset",
+        description="Check a dataset folder (its dataset.yaml and every sequence) and print what it holds.",
+    )
+    sub = p.add_subparsers(dest="action", required=True, metavar="check")
+    c = sub.add_parser("check", help="read every sequence; print rates, durations, rest and ground-truth coverage, or each problem")
+    c.add_argument("dataset", metavar="DIR", help="a folder holding a dataset.yaml, or a shipped name (euroc, tumvi)")
+    c.add_argument("--data-dir", type=Path, default=None, help="for a shipped name: the folder holding <dataset>/<sequence>.npz")
+    args = p.parse_args(argv)
+    import numpy as np
+
+    from lgc_jax import identity
+    from lgc_jax.config import ConfigError
+    from lgc_jax.data import DataNotFoundError, check
+
+    try:
+        spec, root, found = check(args.dataset, args.data_dir)
+    except (ConfigError, DataNotFoundError, FileNotFoundError) as e:
+        return _error(e)
+    print(f"{root}: dataset {spec.name!r}, IMU {spec.imu or '(not named)'}, {spec.rate_hz:g} Hz nominal, {len(found)} sequences")
+    print(f"  {'sequence':<18} {'role':<10} {'format':<6} {'samples':>8} {'rate Hz':>8} {'seconds':>8} {'rest s':>7} {'gt valid':>8} {'longest gap s':>13}")
+    for f in found:
+        if f.sequence is None:
+            print(f"  {f.name:<18} {f.role:<10} {f.fmt:<6} unreadable (below)")
+            continue
+        s = f.sequence
+        rest = identity.measure(s.t, s.gyro, s.acc).rest_s
+        invalid = np.diff(np.flatnonzero(np.diff(np.r_[False, ~s.gt_valid, False])).reshape(-1, 2), axis=1)
+        gap = float(invalid.max()) / s.rate_hz if invalid.size else 0.0
+        print(f"  {s.name:<18} {f.role:<10} {f.fmt:<6} {s.n:>8} {s.rate_hz:>8.2f} {s.t[-1] - s.t[0]:>8.1f} {rest:>7.1f} "
+              f"{s.gt_valid.mean():>8.1%} {gap:>13.2f}")
+    problems = [f.problem for f in found if f.problem]
+    for problem in problems:
+        print(f"error: {problem}", file=sys.stderr)
+    roles = {r: sum(f.role == r for f in found) for r in ("train", "validation", "test", "all")}
+    print("roles: " + ", ".join(f"{n} {r}" for r, n in roles.items() if n))
+    if problems:
+        print(f"{len(problems)} problem(s) in {root}", file=sys.stderr)
+        return 2
+    return 0
+
+
 # --- the console script --------------------------------------------------------------------------------------
 
 
@@ -462,6 +545,7 @@ COMMANDS = {  # name -> (main(argv) -> exit code, summary)
         lambda argv: train_main(None, argv),
         "train on euroc or tumvi with the paper's settings (python -m experiments.train_<dataset>)",
     ),
+    "dataset": (dataset_main, "check a dataset folder: lgc-jax dataset check DIR (its dataset.yaml and every sequence)"),
     "download": (_download_main, "download EuRoC / TUM-VI and convert them to npz (python -m experiments.download)"),
 }
 

@@ -26,7 +26,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from lgc_jax import bias, data, integrate, metrics, model, plots, so3, trajectory
+from lgc_jax import bias, data, identity, integrate, metrics, model, plots, so3, trajectory
 from lgc_jax.data import Sequence
 from lgc_jax.data.windows import MULTIPLE
 from lgc_jax.runs import Weights
@@ -93,6 +93,14 @@ def static_bias(seq: Sequence) -> np.ndarray:
     still = seq.t - seq.t[0] < STATIC_SECONDS
     gyro = seq.gyro.astype(np.float64)
     return gyro[:-1] - gyro[still].mean(axis=0)
+
+
+def first_rest(seq: Sequence) -> np.ndarray:
+    """``[N, 3]`` the gyro minus its mean over its first rest (``identity.measure(first=True)``: a second or more,
+    relative to its own noise floor); the raw gyro when it never rests. Needs no training data: the sanity row."""
+    measured = identity.measure(seq.t, seq.gyro, seq.acc, first=True)
+    gyro = seq.gyro[:-1].astype(np.float64)
+    return gyro if measured.bias_at_rest is None else gyro - np.asarray(measured.bias_at_rest)
 
 
 def ground_truth_rates(seq: Sequence) -> np.ndarray:
@@ -183,9 +191,10 @@ def bias_rows(inputs: Mapping[str, tuple[Method, bias.BiasEstimator]]) -> tuple[
     return methods, sources
 
 
-BASELINES: dict[str, Method] = {"raw": raw_gyro, "static_bias": static_bias}
+BASELINES: dict[str, Method] = {"raw": raw_gyro, "first_rest": first_rest, "static_bias": static_bias}
 BASELINE_SOURCES = {
     "raw": "the raw gyro",
+    "first_rest": "the gyro minus its mean over its first rest (the raw gyro where it never rests; no training data)",
     "static_bias": f"the gyro minus its mean over the first {STATIC_SECONDS:g} s (assumes a start at rest)",
 }
 
@@ -542,7 +551,7 @@ def evaluate_to_dir(
     methods = dict(BASELINES) | {name: m for name, (m, _) in extra.items()} | inputs
     sources = BASELINE_SOURCES | {n: s for n, (_, s) in extra.items()} | dict(sources)
     if with_bias:
-        base = bias.load_estimator(dataset)
+        base = bias.dataset_estimator(dataset)
         inputs_with = {"raw": (raw_gyro, base)}
         inputs_with |= {name: (inputs[name], dataclasses.replace(base, **prior)) for name, prior in priors.items()}
         rows, row_sources = bias_rows(inputs_with)
@@ -556,6 +565,6 @@ def mode(method: str) -> str:
     "offline" (the whole log) or "bound" (uses the test ground truth)."""
     if method == "oracle_bias":
         return "bound"
-    if method.endswith(tuple(f"+{form}" for form in bias.OFFLINE_FORMS)) or method == "static_bias":
+    if method.endswith(tuple(f"+{form}" for form in bias.OFFLINE_FORMS)) or method in ("static_bias", "first_rest"):
         return "offline"
     return "online"

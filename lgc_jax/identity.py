@@ -59,9 +59,10 @@ class ImuIdentity:
     how: str = ""  # what it was measured on
 
 
-def measure(t_s_N, gyro_Nx3, acc_Nx3) -> Measured:
+def measure(t_s_N, gyro_Nx3, acc_Nx3, first: bool = False) -> Measured:
     """The identity one log shows (``Measured``): its rate from the median step, and at rest (when it rests)
-    its noise densities and its gyro's mean."""
+    its noise densities and its gyro's mean, over its longest rest (``first``: its first rest of at least
+    ``MIN_REST_SECONDS``)."""
     t = np.asarray(t_s_N, np.float64)
     rate = 1.0 / float(np.median(np.diff(t)))
     m = max(int(round(REST_SECONDS * rate)), 2)
@@ -76,9 +77,10 @@ def measure(t_s_N, gyro_Nx3, acc_Nx3) -> Measured:
     if not calm.any():
         return Measured(rate, 0.0, None, None, None)
     floor = np.percentile(gyro_spread.max(axis=1)[calm], 10)
-    rest = _longest_run(calm & (gyro_spread.max(axis=1) <= FLOOR_FACTOR * floor))
+    least = int(round(MIN_REST_SECONDS / REST_SECONDS))  # blocks: a count, so that 199.99 Hz is not short of a second
+    rest = _run(calm & (gyro_spread.max(axis=1) <= FLOOR_FACTOR * floor), least if first else None)
     rest_s = float(rest.sum() * m / rate)
-    if rest_s < MIN_REST_SECONDS:
+    if rest.sum() < least:
         return Measured(rate, rest_s, None, None, None)
     wander = gyro[rest].mean(axis=1).std(axis=0)  # of the blocks' means, per axis
     if (wander > STILL_FACTOR * np.median(gyro_spread[rest], axis=0) / np.sqrt(m)).any():
@@ -88,13 +90,15 @@ def measure(t_s_N, gyro_Nx3, acc_Nx3) -> Measured:
                     tuple(float(b) for b in gyro[rest].mean(axis=(0, 1))))  # fmt: skip
 
 
-def _longest_run(mask_K: np.ndarray) -> np.ndarray:
-    """``mask_K`` with only its longest run of consecutive True kept."""
+def _run(mask_K: np.ndarray, first_of: int | None = None) -> np.ndarray:
+    """``mask_K`` with only its longest run of consecutive True kept (``first_of``: its first run of at least
+    that many, else its longest)."""
     edges = np.flatnonzero(np.diff(np.concatenate([[0], mask_K.astype(int), [0]])))
     if not len(edges):
         return mask_K
     starts, ends = edges[::2], edges[1::2]
-    i = int(np.argmax(ends - starts))
+    long_enough = np.flatnonzero(ends - starts >= first_of) if first_of else []
+    i = int(long_enough[0]) if len(long_enough) else int(np.argmax(ends - starts))
     out = np.zeros_like(mask_K)
     out[starts[i] : ends[i]] = True
     return out

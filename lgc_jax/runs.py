@@ -15,6 +15,7 @@ from lgc_jax.checkpoint import Checkpoints
 from lgc_jax.config import ExperimentConfig
 
 CONFIG, RUN_INFO, NORMALISATION, METRICS = "config.yaml", "run.json", "normalisation.json", "metrics.jsonl"
+IDENTITY = "imu.yaml"
 CHECKPOINTS, BEST = "checkpoints", "best"
 
 

@@ -10,6 +10,7 @@ Run directory::
     RUN/config.yaml          the resolved ExperimentConfig
     RUN/run.json             seed, devices (of all processes), processes, git commit, versions, start time
     RUN/normalisation.json   input mean / std over the training sequences (also inside the model state)
+    RUN/imu.yaml             the identity of the IMU trained on (lgc_jax.identity): lgc-jax correct checks a log with it
     RUN/metrics.jsonl        one JSON line per epoch (loss, lr, step time) and per validation (val_loss)
     RUN/checkpoints/<epoch>  orbax: the whole TrainState, the newest two
     RUN/best/<epoch>         orbax: params + model_state with the lowest validation loss so far
@@ -35,7 +36,7 @@ from jax.sharding import NamedSharding
 from jax.sharding import PartitionSpec as P
 
 from lgc_jax import config as config_lib
-from lgc_jax import data, distributed, integrate, losses, metrics, model, runs, so3
+from lgc_jax import data, distributed, evaluate, identity, integrate, losses, metrics, model, runs, so3
 from lgc_jax.checkpoint import Checkpoints
 from lgc_jax.config import ExperimentConfig
 from lgc_jax.runs import Weights
@@ -242,9 +243,32 @@ def _git_commit() -> str:
         return "unknown"
 
 
-def _write_run_files(cfg: ExperimentConfig, run_dir: Path, mean: np.ndarray, std: np.ndarray) -> None:
+def fit_to_data(dc: config_lib.DataConfig, train_seqs) -> config_lib.DataConfig:
+    """``dc`` with its automatic sizes resolved (a dataset folder's recipe, ``experiments/configs/dataset.yaml``):
+    ``window: 0`` is the shortest training sequence less ``max_offset + 1``, at most the paper's 16,000 samples;
+    ``val_start: 0`` is ``window + max_offset`` (the paper's 16,032)."""
+    window = dc.window or min(data.windows.TRAIN_WINDOW, min(s.n for s in train_seqs) - dc.max_offset - 1)
+    if window < data.windows.MULTIPLE:
+        raise ValueError(f"{dc.dataset}: its shortest training sequence ({min(s.n for s in train_seqs)} samples) is too short for a window")
+    return dataclasses.replace(dc, window=window, val_start=dc.val_start or window + dc.max_offset)
+
+
+def imu_identity(dataset: str, train_seqs) -> identity.ImuIdentity:
+    """The identity of the IMU of ``train_seqs`` (``lgc_jax.identity``); the bias where fewer than two rest is
+    their best constant bias fitted to the ground truth (mean and spread over the sequences)."""
+    measured = [identity.measure(s.t, s.gyro, s.acc) for s in train_seqs]
+    fallback = (None, None)
+    if sum(m.bias_at_rest is not None for m in measured) < 2:
+        fitted = np.array([np.asarray(evaluate.fitted_bias(s, evaluate.raw_gyro(s))) for s in train_seqs])
+        fallback = (fitted.mean(axis=0), fitted.std(axis=0, ddof=1) if len(fitted) > 1 else np.zeros(3))
+    names = ", ".join(s.name for s in train_seqs)
+    return identity.of_logs(train_seqs[0].dataset, measured, *fallback, how=f"the training sequences of {dataset} ({names})")
+
+
+def _write_run_files(cfg: ExperimentConfig, run_dir: Path, mean: np.ndarray, std: np.ndarray, imu: identity.ImuIdentity) -> None:
     config_lib.dump(cfg, run_dir / runs.CONFIG)
     runs.write_normalisation(run_dir, mean, std)
+    config_lib.dump(imu, run_dir / runs.IDENTITY, "the IMU this run was trained on (lgc_jax.identity)")
     info = {
         "seed": cfg.train.seed,
         "devices": jax.device_count(),
@@ -315,12 +339,15 @@ def train(
     primary = distributed.is_primary()  # the one process that writes the run files and the progress line
     run_dir.mkdir(parents=True, exist_ok=True)
 
+    train_seqs = data.load_sequences(cfg.data.dataset, list(cfg.data.train) or "train", data_dir)
+    cfg = dataclasses.replace(cfg, data=fit_to_data(cfg.data, train_seqs))
     dc = cfg.data
-    train_seqs = data.load_sequences(dc.dataset, list(dc.train) or "train", data_dir)
     mean, std = data.normalisation(train_seqs)
     place = Placement.over_devices(len(train_seqs) * dc.windows_per_sequence)
     source = place.put_batch(data.train_source(train_seqs, dc.window, dc.max_offset))
-    val_batch = place.put_batch(data.validation_batch(train_seqs, dc.val_start))
+    # Validation: a dataset's validation sequences whole, else the tail of each training sequence (the paper's).
+    val_seqs = data.load_sequences(dc.dataset, "validation", data_dir) if not dc.train else []
+    val_batch = place.put_batch(data.validation_batch(val_seqs, 0) if val_seqs else data.validation_batch(train_seqs, dc.val_start))
 
     checkpoints = Checkpoints(run_dir / runs.CHECKPOINTS, keep=2)
     best = Checkpoints(run_dir / runs.BEST, keep=1)
@@ -335,7 +362,7 @@ def train(
             _truncate_metrics(metrics_path, int(state.epoch))
     elif primary:
         metrics_path.write_text("")
-        _write_run_files(cfg, run_dir, mean, std)
+        _write_run_files(cfg, run_dir, mean, std, imu_identity(dc.dataset, train_seqs))
 
     progress = Progress(cfg.train.epochs, cfg.train.log_every, quiet or not primary)
     log = metrics_path.open("a") if primary else open(os.devnull, "w")

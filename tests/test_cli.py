@@ -257,11 +257,15 @@ def test_help_explains_each_command(capsys, argv, says):
 
 
 def test_usage_errors(capsys):
-    for argv in ([], ["bogus"], ["correct", "log.csv"], ["train", "kitti"]):
+    for argv in ([], ["bogus"], ["correct", "log.csv"], ["dataset"]):
         with pytest.raises(SystemExit) as exit_:
             cli.main(argv)
         assert exit_.value.code == 2, argv
     capsys.readouterr()
+    assert cli.main(["train", "kitti"]) == 2  # neither shipped nor a dataset folder
+    assert "kitti: neither a shipped dataset (euroc, tumvi) nor a folder holding a dataset.yaml" in capsys.readouterr().err
+    assert cli.main(["train"]) == 2
+    assert "name the dataset" in capsys.readouterr().err
 
 
 def test_subcommands_reach_the_experiments(capsys, tmp_path):

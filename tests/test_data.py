@@ -91,7 +91,7 @@ def test_locate_and_load_splits(data_dir, tmp_path, monkeypatch):
     seqs = data.load_sequences("tumvi", "test")
     assert [s.name for s in seqs] == README_SPLITS["tumvi"][1]
     assert [s.n for s in data.load_sequences("euroc", ["V1_02_medium"])] == [16701]
-    with pytest.raises(data.DataNotFoundError, match="missing nope.npz"):
+    with pytest.raises(ValueError, match="no sequence nope; it has MH_01_easy"):
         data.load_sequences("euroc", ["nope"])
 
 

@@ -24,9 +24,13 @@ def window(data_dir):
     return dt, q, rates
 
 
+# One compiled program per config and shape: run op by op, each call of the loss took ~1 s.
+increment_loss = jax.jit(losses.increment_loss, static_argnums=4)
+
+
 def loss64(rates, dt, q, valid=None):
     valid = np.ones((1, T + 1), bool) if valid is None else valid
-    return losses.increment_loss(jnp.array(rates)[None], jnp.array(dt)[None], jnp.array(q)[None], jnp.array(valid))
+    return increment_loss(jnp.array(rates)[None], jnp.array(dt)[None], jnp.array(q)[None], jnp.array(valid))
 
 
 def test_logcosh_is_accurate_and_smooth(x64):
@@ -88,9 +92,9 @@ def test_long_horizons_add_the_residuals_of_long_blocks(x64, window):
     err = np.array([2e-3, -1e-3, 5e-4])
     n = 500  # not a multiple of 128: the samples after the last whole block are left out
     cfg = losses.LossConfig(long_horizons=(128,), long_weight=1.0, second_scale_weight=0.0)
-    got = losses.increment_loss(jnp.array(rates[:n] + err)[None], jnp.array(dt[:n])[None], jnp.array(q[: n + 1])[None],
+    got = increment_loss(jnp.array(rates[:n] + err)[None], jnp.array(dt[:n])[None], jnp.array(q[: n + 1])[None],
                                 jnp.ones((1, n + 1), bool), cfg)  # fmt: skip
-    short = losses.increment_loss(jnp.array(rates[:n - n % 16] + err)[None], jnp.array(dt[:n - n % 16])[None],
+    short = increment_loss(jnp.array(rates[:n - n % 16] + err)[None], jnp.array(dt[:n - n % 16])[None],
                                   jnp.array(q[: n - n % 16 + 1])[None], jnp.ones((1, n - n % 16 + 1), bool),
                                   losses.LossConfig(second_scale_weight=0.0))  # fmt: skip
     gt = Rotation.from_quat(q[:, [1, 2, 3, 0]])  # scipy is (x, y, z, w)
@@ -110,7 +114,7 @@ def test_debiased_loss_ignores_a_constant_bias_only(x64, window):
     noisy = rates + np.random.default_rng(0).normal(0, 1e-3, rates.shape)
 
     def loss(r):
-        return float(losses.increment_loss(jnp.array(r)[None], jnp.array(dt)[None], jnp.array(q)[None], jnp.ones((1, T + 1), bool), cfg))
+        return float(increment_loss(jnp.array(r)[None], jnp.array(dt)[None], jnp.array(q)[None], jnp.ones((1, T + 1), bool), cfg))
 
     base = loss(noisy)
     assert loss(noisy + [3e-3, -2e-3, 1e-2]) == pytest.approx(base, rel=1e-9)

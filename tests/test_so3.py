@@ -126,7 +126,7 @@ def central_difference_jacobian(f, x: np.ndarray, h: float = 1e-6) -> np.ndarray
 
 @pytest.mark.parametrize("name", sorted(FUNCTIONS))
 def test_jacobians_match_finite_differences(x64, name):
-    f = FUNCTIONS[name]
+    f = jax.jit(FUNCTIONS[name])  # compiled once: op by op, the 6 differences per angle took seconds
     rng = np.random.default_rng(5)
     # A generic angle, one above the float64 Taylor threshold (1.2e-4 rad) and one below it.
     for angle in (2.0, 1e-3, 1e-5):
@@ -147,14 +147,13 @@ def test_no_nan_values_or_gradients_at_zero_and_pi(x64, dtype):
     points = jnp.array([axis * 0.0, axis * 1e-8, axis * (np.pi - 1e-6), axis * np.pi], dtype)
     for name, f in FUNCTIONS.items():
         scalar = lambda v, f=f: jnp.sum(f(v) * jnp.arange(1, f(v).size + 1, dtype=dtype).reshape(f(v).shape))
-        for p in points:
-            assert np.isfinite(np.asarray(f(p))).all(), (name, p)
-            assert np.isfinite(np.asarray(jax.grad(scalar)(p))).all(), (name, p)
+        values, grads = jax.jit(jax.vmap(lambda p, f=f, scalar=scalar: (f(p), jax.grad(scalar)(p))))(points)
+        assert np.isfinite(np.asarray(values)).all() and np.isfinite(np.asarray(grads)).all(), name
     # log directly on matrices at pi (all of its Shepperd branches) and at the identity.
-    for p in points:
-        rot = so3.exp(p)
-        assert np.isfinite(np.asarray(jax.grad(lambda r: jnp.sum(so3.log(r)))(rot))).all()
-        assert np.isfinite(np.asarray(jax.grad(lambda r, rot=rot: so3.geodesic_angle(r, rot))(rot))).all()
+    rots = so3.exp(points)
+    grad_log = jax.vmap(jax.grad(lambda r: jnp.sum(so3.log(r))))(rots)
+    grad_angle = jax.vmap(jax.grad(lambda r, rot: so3.geodesic_angle(r, rot)))(rots, rots)
+    assert np.isfinite(np.asarray(grad_log)).all() and np.isfinite(np.asarray(grad_angle)).all()
     # Gradient of exp at 0 is hat(.) exactly: d exp(v) / dv_i = hat(e_i).
     jac0 = np.asarray(jax.jacfwd(so3.exp)(jnp.zeros(3, dtype)))
     np.testing.assert_allclose(np.moveaxis(jac0, -1, 0), so3.hat(jnp.eye(3, dtype=dtype)), atol=1e-7)

@@ -5,6 +5,7 @@ import dataclasses
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 import textwrap
@@ -16,7 +17,7 @@ import numpy as np
 import optax
 import pytest
 
-from lgc_jax import data, runs, runtime, train
+from lgc_jax import data, identity, runs, runtime, train
 from lgc_jax.checkpoint import Checkpoints
 from lgc_jax.config import DataConfig, ExperimentConfig, OptimConfig, TrainConfig
 
@@ -103,6 +104,26 @@ def test_tiny_training_run_end_to_end(tiny_run):
     with jax.enable_x64(True):
         val = train.validation_metrics(cfg, weights.params, weights.model_state, data.validation_batch(seqs, TINY.data.val_start))["loss"]
     assert float(val) == pytest.approx(result.best_val_loss, rel=1e-5)
+
+
+def test_euroc_as_a_users_folder_trains_to_the_same_digits(tiny_run, tmp_path, data_dir):
+    """EuRoC's shipped dataset.yaml copied beside links to its npz files, trained as a user's folder: the same
+    losses to the last digit as the registered path (its first 4 epochs), and the same IMU identity."""
+    reference_dir, _ = tiny_run
+    root = tmp_path / "euroc"
+    root.mkdir()
+    shutil.copy(data.spec.SHIPPED / "euroc" / data.spec.FILENAME, root)
+    for name in TINY.data.train:
+        (root / f"{name}.npz").symlink_to(data_dir / "euroc" / f"{name}.npz")
+    cfg = dataclasses.replace(TINY, data=dataclasses.replace(TINY.data, dataset=str(root)),
+                              train=dataclasses.replace(TINY.train, epochs=4))  # fmt: skip
+    with jax.enable_x64(True):
+        train.train(cfg, tmp_path / "run", quiet=True)
+    ours, registered = runs.read_metrics(tmp_path / "run"), runs.read_metrics(reference_dir)
+    assert [m["loss"] for m in ours if "loss" in m] == [m["loss"] for m in registered if "loss" in m][:4]
+    assert ours[0]["val_loss"] == registered[0]["val_loss"]  # the untrained model's validation, epoch 0
+    load = lambda run: dataclasses.replace(identity.load(run / runs.IDENTITY), how="")
+    assert load(tmp_path / "run") == load(reference_dir) and load(reference_dir).bias != (0.0, 0.0, 0.0)
 
 
 def test_existing_run_directory_is_not_overwritten(tiny_run, data_dir):

@@ -1,7 +1,7 @@
 # LGC-Net on EuRoC with the settings that produced the paper's table (SPEC.md sections 2-4).
 data:
   dataset: euroc
-  train: []          # empty: the paper's split from lgc_jax/data/datasets.yaml
+  train: []          # empty: the paper's split (lgc_jax/datasets/<dataset>/dataset.yaml)
   test: []
   window: 16000      # samples (80 s)
   max_offset: 32

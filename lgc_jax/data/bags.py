@@ -200,33 +200,35 @@ POSE_TYPES = {
 }
 
 
-def read_sequence(path, dataset: str, name: str, imu_topic: str | None = None):
-    """The :class:`~lgc_jax.data.Sequence` of a bag: its IMU topic, and as ground truth its only pose topic
-    (``POSE_TYPES``; e.g. EuRoC's Vicon ``/vicon/firefly_sbx/firefly_sbx``) interpolated at the IMU stamps as
-    the ASL reader does, velocity from the positions. The pose is taken as the IMU's: no extrinsic is applied."""
-    from lgc_jax.data.readers import synchronised
+def read_sequence(path, dataset: str, name: str, imu_topic: str | None = None, pose_topic: str | None = None, **sync):
+    """The :class:`~lgc_jax.data.Sequence` of a bag: its IMU topic, and as ground truth the pose topic
+    ``pose_topic`` or its only one (``POSE_TYPES``; e.g. EuRoC's Vicon ``/vicon/firefly_sbx/firefly_sbx``)
+    interpolated at the IMU stamps as the ASL reader does (``sync``: its ``rate``, ``max_gap_ns``), velocity from
+    the positions. The pose is taken as the IMU's: no extrinsic is applied."""
+    from lgc_jax.data.readers import synchronised, unit_quaternions
 
     log, imu_topic = read_imu(path, imu_topic)
     with _reader(path) as reader:
         poses = sorted({c.topic for c in reader.connections if c.msgtype in POSE_TYPES})
-        if len(poses) != 1:
+        if pose_topic is not None and pose_topic not in poses:
+            raise DataError(f"{path}: no pose topic {pose_topic!r} (one of {', '.join(POSE_TYPES)}); its pose topics: {', '.join(poses) or 'none'}")
+        if pose_topic is None and len(poses) != 1:
             found = ", ".join(f"{c.topic} ({c.msgtype})" for c in reader.connections if c.topic != imu_topic)
             raise DataError(
                 f"{path}: {len(poses)} ground-truth pose topics (one of {', '.join(POSE_TYPES)}) where one is "
                 f"needed; its other topics: {found or 'none'}. EuRoC's Machine Hall bags hold only the Leica "
                 "position (no attitude): convert their ASL zip instead"
             )
+        pose_topic = pose_topic or poses[0]
         rows = []
-        for conn, _, raw in reader.messages(connections=[c for c in reader.connections if c.topic == poses[0]]):
+        for conn, _, raw in reader.messages(connections=[c for c in reader.connections if c.topic == pose_topic]):
             msg = reader.deserialize(raw, conn.msgtype)
             p, q = POSE_TYPES[conn.msgtype](msg)
             rows.append((_ns(msg.header.stamp), p.x, p.y, p.z, q.w, q.x, q.y, q.z))
-    label = f"{path} topic {poses[0]}"
+    label = f"{path} topic {pose_topic}"
     gt_ns = np.array([r[0] for r in rows], np.int64)
     _increasing(gt_ns, label, "header.stamp")
-    gt = np.array([r[1:] for r in rows], np.float64)
-    norms = np.linalg.norm(gt[:, 3:], axis=1, keepdims=True)
-    if (norms < 1e-6).any():
-        raise DataError(f"{label}: message {int(np.argmax(norms < 1e-6))}: zero-norm quaternion")
+    gt = np.array([r[1:] for r in rows], np.float64).reshape(-1, 7)
+    q = unit_quaternions(gt[:, 3:], lambda r: f"{label}: message {r}")
     imu_ns = log.time_text.astype(np.int64)
-    return synchronised(name, dataset, (log.source, label), imu_ns, log.imu_Nx6, gt_ns, gt[:, :3], gt[:, 3:] / norms)
+    return synchronised(name, dataset, (log.source, label), imu_ns, log.imu_Nx6, gt_ns, gt[:, :3], q, **sync)

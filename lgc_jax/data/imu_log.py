@@ -185,16 +185,16 @@ def _read_plain(path: pathlib.Path, lines: list[str]) -> ImuLog:
     return ImuLog(label, t / TIME_UNITS[unit], values[:, 1:].astype(np.float32), time_text, header[cols["time"]], how)
 
 
-def check_rate(log: ImuLog, dataset: str, resample: bool | None = None) -> tuple[bool, str | None]:
-    """(whether to resample, a warning or None) for a log meant for ``dataset``'s weights.
+def check_rate(log: ImuLog, spec, resample: bool | None = None) -> tuple[bool, str | None]:
+    """(whether to resample, a warning or None) for a log meant for weights trained on the dataset ``spec``
+    (a ``DatasetSpec``: its name, rate and tolerance).
 
-    ``resample=None`` resamples when the log's rate is off the weights' by more than the registry's tolerance
+    ``resample=None`` resamples when the log's rate is off the weights' by more than the dataset's tolerance
     (2 %); without resampling a rate that far off is warned about. A rate beyond ``RATE_FACTOR`` (without
     resampling) or ``RESAMPLE_FACTOR`` (with it) is a DataError: most likely a misread time unit.
     """
-    reg = registry()[dataset]
-    rate, trained = log.rate_hz, float(reg["rate_hz"])
-    off = abs(rate / trained - 1.0) > reg["rate_tolerance"]
+    rate, trained, dataset = log.rate_hz, float(spec.rate_hz), spec.name
+    off = abs(rate / trained - 1.0) > spec.rate_tolerance
     resample = off if resample is None else resample
     factor = RESAMPLE_FACTOR if resample else RATE_FACTOR
     if not 1.0 / factor <= rate / trained <= factor:

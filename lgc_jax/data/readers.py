@@ -75,9 +75,10 @@ GT_GAP_NS = 10_000_000
 # ----------------------------------------------------------------------------------------- npz
 
 
-def load_npz(path, dataset: str | None = None, name: str | None = None) -> Sequence:
+def load_npz(path, dataset: str | None = None, name: str | None = None, rate=None) -> Sequence:
     """Read one file of the npz schema. ``dataset`` defaults to the parent folder's name when
-    that is "euroc" or "tumvi" (else "custom"); ``name`` to the file's stem."""
+    that is "euroc" or "tumvi" (else "custom"); ``name`` to the file's stem; ``rate`` is the expected
+    ``(rate_hz, tolerance)`` (default: the registered dataset's)."""
     path = pathlib.Path(path)
     if dataset is None:
         dataset = path.parent.name if path.parent.name in registry() else "custom"
@@ -93,7 +94,7 @@ def load_npz(path, dataset: str | None = None, name: str | None = None) -> Seque
         raise
     except (OSError, ValueError) as e:  # not a zip, truncated, pickled objects...
         raise DataError(f"{path}: not a readable npz file ({e})") from e
-    return make_sequence(name or path.stem, dataset, str(path), keys=NPZ_KEYS, **arrays)
+    return make_sequence(name or path.stem, dataset, str(path), keys=NPZ_KEYS, rate=rate, **arrays)
 
 
 def save_npz(seq: Sequence, path) -> None:
@@ -253,32 +254,59 @@ def slerp(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:
     return q / np.linalg.norm(q, axis=1, keepdims=True)
 
 
-def asl_to_sequence(imu_csv, gt_csv, dataset: str, name: str, labels=(None, None)) -> Sequence:
-    """Read an ASL IMU csv and ground-truth csv of ``dataset`` into a :class:`Sequence`.
+def gt_layout(gt_csv, label: str | None = None) -> str:
+    """"euroc" (17 columns: pose, velocity, biases) or "tumvi" (8: pose): the layout of an ASL ground-truth csv."""
+    label = label or str(gt_csv)
+    path = pathlib.Path(gt_csv)
+    if not path.is_file():
+        raise DataNotFoundError(f"{label}: no such file")
+    with path.open(encoding="utf-8-sig") as f:
+        width = len(f.readline().split(","))
+    for layout, header in GT_HEADER.items():
+        if width == len(header):
+            return layout
+    raise DataError(f"{label}: line 1: {width} columns; an ASL ground truth has 17 (EuRoC's) or 8 (TUM-VI's)")
+
+
+def asl_to_sequence(
+    imu_csv, gt_csv, dataset: str, name: str, labels=(None, None), layout: str | None = None, rate=None,
+    max_gap_ns: int = GT_GAP_NS,
+) -> Sequence:  # fmt: skip
+    """Read an ASL IMU csv and ground-truth csv into a :class:`Sequence` of ``dataset``.
 
     IMU samples outside the ground truth's time span are dropped; ground truth is interpolated at
     every IMU timestamp (linear for position/velocity, slerp for attitude); ``gt_valid`` is False
-    where no ground-truth sample lies within 10 ms; TUM-VI velocity is the finite-difference
-    derivative of the position; positions are relative to the first sample (data README).
+    where no ground-truth sample lies within ``max_gap_ns`` (10 ms); without a velocity (TUM-VI's layout)
+    it is the finite-difference derivative of the position; positions are relative to the first sample
+    (data README). ``layout`` is the ground truth's columns, "euroc" or "tumvi" (default: ``dataset``);
+    ``rate`` the expected ``(rate_hz, tolerance)`` (default: the registered dataset's).
     ``labels`` name the two files in errors (e.g. a path inside an archive).
     """
-    if dataset not in GT_HEADER:
-        raise ValueError(f"dataset must be one of {sorted(GT_HEADER)}, got {dataset!r}")
+    layout = layout or dataset
+    if layout not in GT_HEADER:
+        raise ValueError(f"layout must be one of {sorted(GT_HEADER)}, got {layout!r}")
     imu_label = labels[0] or str(imu_csv)
     gt_label = labels[1] or str(gt_csv)
     imu_ns, imu, _ = read_csv(pathlib.Path(imu_csv), IMU_HEADER, imu_label)
-    gt_ns, gt, gt_rows = read_csv(pathlib.Path(gt_csv), GT_HEADER[dataset], gt_label)
+    gt_ns, gt, gt_rows = read_csv(pathlib.Path(gt_csv), GT_HEADER[layout], gt_label)
+    q = unit_quaternions(gt[:, 3:7], lambda r: f"{gt_label}: line {gt_rows[r]}, columns 5-8 (q_RS_w..q_RS_z)")
+    v = gt[:, 7:10] if layout == "euroc" else None
+    return synchronised(
+        name, dataset, (imu_label, gt_label), imu_ns, imu, gt_ns, gt[:, 0:3], q, v, rate=rate, max_gap_ns=max_gap_ns
+    )
 
-    q = gt[:, 3:7]
-    norms = np.linalg.norm(q, axis=1)
+
+def unit_quaternions(q_Mx4: np.ndarray, where) -> np.ndarray:
+    """``q_Mx4`` normalised; a DataError naming ``where(row)`` for the first zero-norm one."""
+    norms = np.linalg.norm(q_Mx4, axis=1)
     if (norms < 1e-6).any():
-        r = int(np.argmax(norms < 1e-6))
-        raise DataError(f"{gt_label}: line {gt_rows[r]}, columns 5-8 (q_RS_w..q_RS_z): zero-norm quaternion")
-    v = gt[:, 7:10] if dataset == "euroc" else None
-    return synchronised(name, dataset, (imu_label, gt_label), imu_ns, imu, gt_ns, gt[:, 0:3], q / norms[:, None], v)
+        raise DataError(f"{where(int(np.argmax(norms < 1e-6)))}: zero-norm quaternion")
+    return q_Mx4 / norms[:, None]
 
 
-def synchronised(name: str, dataset: str, labels, imu_ns, imu_Nx6, gt_ns, p_Mx3, q_Mx4, v_Mx3=None) -> Sequence:
+def synchronised(
+    name: str, dataset: str, labels, imu_ns, imu_Nx6, gt_ns, p_Mx3, q_Mx4, v_Mx3=None, rate=None, max_gap_ns: int = GT_GAP_NS
+) -> Sequence:  # fmt: skip
     """The :class:`Sequence` of IMU samples at ``imu_ns`` with the ground truth (``gt_ns``, positions, unit
     quaternions (w, x, y, z), velocities or None: the derivative of the position) interpolated at them, as
     ``asl_to_sequence`` describes; ``labels`` name the IMU and ground-truth sources in errors."""
@@ -314,11 +342,12 @@ def synchronised(name: str, dataset: str, labels, imu_ns, imu_Nx6, gt_ns, p_Mx3,
         q_gt_wxyz=att,
         p_gt=p - p[0],
         v_gt=v,
-        gt_valid=nearest <= GT_GAP_NS,
+        gt_valid=nearest <= max_gap_ns,
+        rate=rate,
     )
 
 
-def _asl_root(folder: pathlib.Path) -> pathlib.Path:
+def asl_root(folder: pathlib.Path) -> pathlib.Path:
     """The folder holding mav0/ (``folder`` itself, or its parent when given mav0/)."""
     folder = pathlib.Path(folder)
     if not folder.is_dir():
@@ -337,7 +366,7 @@ def read_asl(folder, dataset: str, name: str | None = None) -> Sequence:
     """
     if dataset not in GT_HEADER:
         raise ValueError(f"dataset must be one of {sorted(GT_HEADER)}, got {dataset!r}")
-    root = _asl_root(folder)
+    root = asl_root(folder)
     reg = registry()[dataset]
     return asl_to_sequence(
         root / reg["imu_csv"], root / reg["gt_csv"], dataset, name or sequence_name(root.name, dataset)

@@ -8,12 +8,10 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import pathlib
 
 import numpy as np
-import yaml
 
-DATASETS = ("euroc", "tumvi", "custom")
+from lgc_jax.data import spec
 
 # A stored unit quaternion in float32 is unit to ~1e-7; anything further off is not one.
 QUAT_NORM_TOL = 1e-3
@@ -39,7 +37,7 @@ class Sequence:
         p_gt: [N, 3] float32 position, m, world frame.
         v_gt: [N, 3] float32 velocity, m/s, world frame.
         gt_valid: [N] bool, True where ground truth was really measured within 10 ms.
-        dataset: "euroc" | "tumvi" | "custom".
+        dataset: the dataset's name ("euroc", "tumvi", a dataset folder's ``name``, or "custom").
     """
 
     name: str
@@ -99,15 +97,16 @@ _FIELDS = (  # attribute, trailing shape, dtype
 )
 
 
-def make_sequence(name: str, dataset: str, where: str, keys: dict[str, str] | None = None, **arrays):
+def make_sequence(name: str, dataset: str, where: str, keys: dict[str, str] | None = None, rate=None, **arrays):
     """Check raw arrays and build a :class:`Sequence` with the schema's dtypes.
 
     ``where`` names the source in error messages (a file); ``keys`` maps attribute names to the
-    names the source uses (e.g. ``q_gt_wxyz`` -> ``q_gt`` in npz files).
+    names the source uses (e.g. ``q_gt_wxyz`` -> ``q_gt`` in npz files); ``rate`` is the expected
+    ``(rate_hz, relative tolerance)`` (default: the registered dataset's, else not checked).
     """
     keys = keys or {}
-    if dataset not in DATASETS:
-        raise ValueError(f"dataset must be one of {DATASETS}, got {dataset!r}")
+    if not dataset:
+        raise ValueError("dataset must be a non-empty name")
     out = {}
     n = None
     for attr, tail, dtype in _FIELDS:
@@ -135,12 +134,14 @@ def make_sequence(name: str, dataset: str, where: str, keys: dict[str, str] | No
         i = int(np.argmax(steps <= 0)) + 1
         raise DataError(f"{where}: {keys.get('t', 't')!r} does not increase at sample {i}")
     reg = registry().get(dataset)
-    if reg is not None:
-        rate = 1.0 / float(np.median(steps))
-        if abs(rate / reg["rate_hz"] - 1.0) > reg["rate_tolerance"]:
+    if rate is None and reg is not None:
+        rate = (reg["rate_hz"], reg["rate_tolerance"])
+    if rate is not None:
+        measured = 1.0 / float(np.median(steps))
+        if abs(measured / rate[0] - 1.0) > rate[1]:
             raise DataError(
-                f"{where}: sample rate {rate:.2f} Hz is far from the {reg['rate_hz']} Hz expected for "
-                f"{dataset} (tolerance {reg['rate_tolerance']:.0%})"
+                f"{where}: sample rate {measured:.2f} Hz is far from the {rate[0]} Hz expected for "
+                f"{dataset} (tolerance {rate[1]:.0%})"
             )
     norms = np.linalg.norm(out["q_gt_wxyz"].astype(np.float64), axis=1)
     if (np.abs(norms - 1.0) > QUAT_NORM_TOL).any():
@@ -154,18 +155,17 @@ def make_sequence(name: str, dataset: str, where: str, keys: dict[str, str] | No
 
 @functools.cache
 def registry() -> dict:
-    """The dataset registry ``datasets.yaml``: rates, ASL file names and the paper's splits."""
-    with open(pathlib.Path(__file__).with_name("datasets.yaml"), encoding="utf-8") as f:
-        return yaml.safe_load(f)
-
-
-def split_names(dataset: str, split: str | list[str] | tuple[str, ...]) -> list[str]:
-    """Sequence names of ``split`` ("train" | "test" | explicit list) of a registered dataset."""
-    reg = registry()
-    if dataset not in reg:
-        raise ValueError(f"unknown dataset {dataset!r}; registered: {sorted(reg)}")
-    if isinstance(split, str):
-        if split not in ("train", "test"):
-            raise ValueError(f"split must be 'train', 'test' or a list of names, got {split!r}")
-        return list(reg[dataset][split])
-    return list(split)
+    """The shipped datasets (``lgc_jax/datasets/*/dataset.yaml``) by name: rates, ASL file names, the paper's
+    splits and each sequence's number of samples, as plain data."""
+    return {
+        name: {
+            "rate_hz": s.rate_hz,
+            "rate_tolerance": s.rate_tolerance,
+            "imu_csv": s.asl.imu_csv,
+            "gt_csv": s.asl.gt_csv,
+            "train": s.names("train"),
+            "test": s.names("test"),
+            "samples": {n: q.samples for n, q in s.sequences.items()},
+        }
+        for name, s in spec.shipped().items()
+    }

@@ -452,7 +452,7 @@ def model_priors(models: Mapping[str, tuple[model.ModelConfig, Weights]], datase
     """name -> the estimator fields of each model's output (``estimator_fields``): ``given[name]``, else measured
     on the training sequences of ``dataset`` (``refit_prior`` of the dataset's estimator)."""
     given, out, windows = dict(given or {}), {}, None
-    base = bias.load_estimator(dataset)
+    base = bias.dataset_estimator(dataset)
     for name, (cfg, weights) in models.items():
         if name in given:
             out[name] = dict(given[name])

@@ -1,0 +1,169 @@
+"""Leave-one-sequence-out (issue #28), on any dataset: every sequence is held out in turn; whatever is fitted
+(an estimator's prior, a network) is fitted on the other sequences only, and the held-out one is scored once.
+
+    for fold in folds("euroc"): ...                       # Fold(held_out, others)
+    result = estimator_scores("euroc", data_dir)         # {"aoe": {row: {sequence: deg}}, "rows": {row: what}}
+    result |= network_scores("euroc", runs_by_fold, ...)  # the networks trained per fold (train_folds)
+    text = markdown(result)
+
+The rows that fit nothing (the raw gyro, its first-rest mean, VQF, the generic estimator) score every sequence
+as it is; their LOSO mean is their mean over the dataset's sequences.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import typing
+from pathlib import Path
+
+import numpy as np
+
+from lgc_jax import baselines, bias, config, data, evaluate, runs, train
+from lgc_jax.research import generic, tuning
+
+
+class Fold(typing.NamedTuple):
+    held_out: str
+    others: tuple[str, ...]
+
+
+def folds(dataset: str) -> list[Fold]:
+    """One fold per sequence of the dataset (its validation sequences, if any, are never held out)."""
+    names = [n for n in data.split_names(dataset, "all") if data.spec_of(dataset).sequences[n].role != "validation"]
+    return [Fold(n, tuple(o for o in names if o != n)) for n in names]
+
+
+def fixed_rows() -> dict[str, tuple[evaluate.Method, str]]:
+    """The rows that fit nothing on the dataset: row -> (method, what it is)."""
+    settings = bias.generic_settings()
+    rows = {
+        "raw": (evaluate.raw_gyro, "the raw gyro"),
+        "first_rest": (evaluate.first_rest, evaluate.BASELINE_SOURCES["first_rest"]),
+        "generic+attitude": (generic.generic_method(settings, "attitude"),
+                             "the generic estimator, online (lgc_jax/configs/generic.yaml; settings chosen on the EuRoC "
+                             "and TUM-VI training splits)"),
+        "generic+offline": (generic.generic_method(settings, "offline"), "the generic estimator, offline fit"),
+    }  # fmt: skip
+    try:
+        rows |= {name: (m, what) for name, (m, what) in baselines.methods(generic.PEERS).items()}
+    except ValueError:  # the baselines extra (vqf) is not installed: no VQF rows
+        pass
+    return rows
+
+
+def estimator_scores(dataset: str, data_dir=None, log=print) -> dict:
+    """AOE of every held-out sequence: the rows that fit nothing, the dataset's estimator with its prior refit on
+    the other sequences (``tuning.refit_prior``: its settings as shipped), and the oracle bound."""
+    fold_list = folds(dataset)
+    windows = {s.name: evaluate.evaluation_window(s) for s in data.load_sequences(dataset, [f.held_out for f in fold_list], data_dir)}
+    base = bias.dataset_estimator(dataset)
+    fixed = fixed_rows()
+    aoe: dict[str, dict[str, float]] = {}
+    for fold in fold_list:
+        tuned = tuning.refit_prior(base, evaluate.raw_gyro, [windows[n] for n in fold.others])
+        methods = {name: m for name, (m, _) in fixed.items()}
+        rows, _ = evaluate.bias_rows({"tuned": (evaluate.raw_gyro, tuned)})
+        scored = _scores(methods | rows, windows[fold.held_out])
+        for row, value in scored.items():
+            aoe.setdefault(row, {})[fold.held_out] = value
+        log(f"{dataset} {fold.held_out}: " + ", ".join(f"{r} {v:.2f}" for r, v in scored.items()))
+    what = {name: w for name, (_, w) in fixed.items()}
+    what |= {f"tuned+{form}": f"the {dataset} estimator's {form} form: settings as shipped, prior from the other sequences"
+             for form in base.forms}  # fmt: skip
+    what["oracle_bias"] = "not a method: the raw gyro less the best constant fitted to the held-out ground truth"
+    return {"dataset": dataset, "aoe": aoe, "rows": what}
+
+
+def _scores(methods: typing.Mapping[str, evaluate.Method], window) -> dict[str, float]:
+    result = evaluate.evaluate_sequence(methods, window)
+    return {name: float(e.metrics["aoe_deg"]) for name, e in result.estimates.items()}
+
+
+# --- networks -------------------------------------------------------------------------------------------------
+
+
+def fold_config(cfg: config.ExperimentConfig, fold: Fold, seed: int, epochs: int) -> config.ExperimentConfig:
+    """``cfg`` trained on the fold's other sequences only (validated on their tails), for ``epochs``."""
+    return dataclasses.replace(cfg, data=dataclasses.replace(cfg.data, train=fold.others, test=(fold.held_out,)),
+                               train=dataclasses.replace(cfg.train, seed=seed, epochs=epochs))  # fmt: skip
+
+
+def run_dir(root: Path, fold: Fold, seed: int) -> Path:
+    return Path(root) / f"{fold.held_out}-seed{seed}"
+
+
+def train_folds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence[int], epochs: int, data_dir=None,
+                only: typing.Collection[str] = ()) -> list[Path]:
+    """A network per fold and seed under ``root`` (resumed where a run was interrupted; a finished run is kept);
+    ``only``: these held-out sequences."""
+    out = []
+    for fold in folds(cfg.data.dataset):
+        if only and fold.held_out not in only:
+            continue
+        for seed in seeds:
+            folder = run_dir(root, fold, seed)
+            fold_cfg = fold_config(cfg, fold, seed, epochs)
+            done = (folder / runs.METRICS).is_file() and any(m.get("epoch") == epochs and "val_loss" in m for m in runs.read_metrics(folder))
+            if not done:
+                train.train(fold_cfg, folder, data_dir=data_dir, resume=folder.exists())
+            out.append(folder)
+    return out
+
+
+def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None, log=print) -> dict:
+    """AOE of each held-out sequence by the networks trained without it (``train_folds``), alone and followed by
+    the dataset's estimator with its prior refit on the network's output on the other sequences; seeds apart
+    (``row -> sequence -> [deg per seed]``). Folds with no finished run are left out."""
+    fold_list = folds(dataset)
+    windows = {s.name: evaluate.evaluation_window(s) for s in data.load_sequences(dataset, [f.held_out for f in fold_list], data_dir)}
+    base = bias.dataset_estimator(dataset)
+    aoe: dict[str, dict[str, list[float]]] = {}
+    for fold in fold_list:
+        for seed in seeds:
+            folder = run_dir(root, fold, seed)
+            if not (folder / runs.BEST).is_dir():
+                continue
+            cfg, weights = runs.load_best_weights(folder)
+            net = evaluate.network(cfg.model, weights)
+            tuned = tuning.refit_prior(base, net, [windows[n] for n in fold.others])
+            rows, _ = evaluate.bias_rows({"lgc_net": (net, tuned)})
+            rows.pop("oracle_bias")
+            scored = _scores({"lgc_net": net} | rows, windows[fold.held_out])
+            for row, value in scored.items():
+                aoe.setdefault(row, {}).setdefault(fold.held_out, []).append(value)
+            log(f"{dataset} {fold.held_out} seed {seed}: " + ", ".join(f"{r} {v:.2f}" for r, v in scored.items()))
+    return {"networks": aoe}
+
+
+def network_rows(cfg: config.ExperimentConfig) -> dict[str, str]:
+    what = f"the {cfg.model.variant} network, {cfg.train.epochs} epochs, trained on the other sequences"
+    return {"lgc_net": what} | {f"lgc_net+{form}": f"{what}, followed by the estimator ({form}; prior refit on its output)"
+                                for form in bias.FORMS}  # fmt: skip
+
+
+# --- report ---------------------------------------------------------------------------------------------------
+
+
+def markdown(result: dict, how: str) -> str:
+    """Per-sequence AOE and the mean +- std over sequences of every row (networks: mean over seeds per sequence;
+    the spread is then over sequences, and the seeds' own spread of the LOSO mean beside it)."""
+    dataset, aoe = result["dataset"], result["aoe"]
+    names = list(next(iter(aoe.values())))
+    lines = [f"# Leave-one-sequence-out: {dataset}", "",
+             f"AOE (deg) of each sequence held out in turn: everything fitted (an estimator's prior, a network) was fitted "
+             f"on the other {len(names) - 1} sequences. Made by `{how}`.", "",
+             "| row | " + " | ".join(names) + " | mean +- std over sequences |", "|" + " --- |" * (len(names) + 2)]  # fmt: skip
+    for row, by in aoe.items():
+        values = np.array([by[n] for n in names])
+        lines.append(f"| {row} | " + " | ".join(f"{v:.2f}" for v in values) + f" | {values.mean():.2f} +- {values.std(ddof=1):.2f} |")
+    for row, by in result.get("networks", {}).items():
+        seeds = min(len(v) for v in by.values())
+        have = [n for n in names if n in by]
+        per_seed = np.array([[by[n][s] for n in have] for s in range(seeds)])  # [seed, sequence]
+        cells = [f"{np.mean(by[n]):.2f}" if n in by else "-" for n in names]
+        spread = f", seed std of the mean {per_seed.mean(axis=1).std(ddof=1):.2f}" if seeds > 1 else ", one seed"
+        mean = per_seed.mean(axis=0)
+        lines.append(f"| {row} ({seeds} seed{'s' * (seeds > 1)}, {len(have)} folds) | " + " | ".join(cells)
+                     + f" | {mean.mean():.2f} +- {mean.std(ddof=1) if len(have) > 1 else 0:.2f}{spread} |")
+    lines += ["", "Rows:", ""] + [f"- `{row}`: {what}" for row, what in result["rows"].items()]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,72 @@
+"""Leave-one-sequence-out: each sequence held out once, and no fold's choice (the estimator's prior, the network's
+training and validation) ever sees its held-out sequence; the report's means and spreads against numpy."""
+
+import numpy as np
+
+from lgc_jax import config, data, evaluate
+from lgc_jax.research import loso, tuning
+
+
+def test_every_sequence_is_held_out_once():
+    names = data.split_names("euroc", "all")
+    fold_list = loso.folds("euroc")
+    assert [f.held_out for f in fold_list] == names and len(names) == 11
+    for f in fold_list:
+        assert f.held_out not in f.others and sorted(f.others + (f.held_out,)) == sorted(names)
+
+
+def test_no_fold_fits_anything_on_its_held_out_sequence(monkeypatch, data_dir, tmp_path):
+    fitted_on, scored = {}, []
+
+    def spy_refit(base, rates_of, windows, fits=None):
+        fitted_on.setdefault(len(scored), []).append({w.name for w in windows})
+        return base
+
+    def spy_scores(methods, window):
+        scored.append(window.name)
+        return dict.fromkeys(methods, 1.0 + len(scored))
+
+    monkeypatch.setattr(tuning, "refit_prior", spy_refit)
+    monkeypatch.setattr(loso, "_scores", spy_scores)
+    result = loso.estimator_scores("tumvi", data_dir, log=lambda _: None)
+    assert scored == data.split_names("tumvi", "all")
+    for i, held_out in enumerate(scored):
+        assert fitted_on[i] == [set(scored) - {held_out}]
+    assert result["aoe"]["tuned+attitude"]["room3"] == 4.0  # the third fold's score, filed under its sequence
+
+    trained = []
+    monkeypatch.setattr(loso.train, "train", lambda cfg, folder, data_dir=None, resume=False: trained.append((cfg, folder)))
+    cfg = config.load(config.ExperimentConfig, "experiments/configs/tumvi.yaml")
+    loso.train_folds(cfg, tmp_path, seeds=[0, 1], epochs=7, data_dir=data_dir, only=["room2", "room5"])
+    assert [(c.data.test, c.train.seed, c.train.epochs, f.name) for c, f in trained] == [
+        (("room2",), 0, 7, "room2-seed0"), (("room2",), 1, 7, "room2-seed1"),
+        (("room5",), 0, 7, "room5-seed0"), (("room5",), 1, 7, "room5-seed1")]  # fmt: skip
+    for c, _ in trained:  # trained and validated (the tails of its training sequences) on the others only
+        assert c.data.train == tuple(n for n in data.split_names("tumvi", "all") if n != c.data.test[0])
+
+
+def test_the_report_gives_mean_and_spread_over_sequences_and_seeds():
+    result = {"dataset": "x", "rows": {"raw": "the raw gyro"},
+              "aoe": {"raw": {"a": 1.0, "b": 2.0, "c": 6.0}},
+              "networks": {"lgc_net": {"a": [1.0, 3.0], "b": [2.0, 2.0], "c": [4.0, 8.0]}}}  # fmt: skip
+    text = loso.markdown(result, "cmd")
+    raw = next(line for line in text.splitlines() if line.startswith("| raw |"))
+    assert raw.endswith(f"| 3.00 +- {np.std([1, 2, 6], ddof=1):.2f} |")
+    net = next(line for line in text.splitlines() if line.startswith("| lgc_net"))
+    per_seq = np.array([2.0, 2.0, 6.0])  # the seeds' mean per sequence
+    seed_means = np.array([np.mean([1, 2, 4]), np.mean([3, 2, 8])])
+    assert "(2 seeds, 3 folds)" in net and "| 2.00 | 2.00 | 6.00 |" in net
+    assert net.endswith(f"{per_seq.mean():.2f} +- {per_seq.std(ddof=1):.2f}, seed std of the mean {seed_means.std(ddof=1):.2f} |")
+
+
+def test_first_rest_subtracts_the_mean_of_a_rest_at_the_start(data_dir):
+    """V1_01 rests at its start: the bias removed is the mean of a run of whole 0.5-s blocks in its first 3 s."""
+    seq = evaluate.evaluation_window(data.load_sequences("euroc", ["V1_01_easy"], data_dir)[0])
+    removed = seq.gyro[:-1] - evaluate.first_rest(seq)
+    np.testing.assert_allclose(removed, np.broadcast_to(removed[0], removed.shape), atol=1e-12)
+    gyro = seq.gyro.astype(np.float64)
+    runs = [(b, n) for b in range(6) for n in range(2, 7 - b) if np.allclose(gyro[100 * b : 100 * (b + n)].mean(0), removed[0], atol=1e-12)]
+    assert runs, removed[0]
+    assert np.abs(removed[0] - gyro[seq.t - seq.t[0] < 2.0].mean(0)).max() < 2e-3  # near the 2-s static mean
+    moving = data.load_sequences("tumvi", ["room2"], data_dir)[0]  # never rests: the raw gyro
+    np.testing.assert_array_equal(evaluate.first_rest(moving), evaluate.raw_gyro(moving))
