@@ -52,8 +52,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from lgc_jax import config as config_lib
-from lgc_jax import data, integrate, so3
+from lgc_jax import data, integrate, schema, so3
 
 GRAVITY = 9.80665  # m/s^2, only the scale of the acceleration gates
 CONFIGS = Path(__file__).resolve().parent / "configs"  # the shipped estimators, IMU identities, generic settings
@@ -142,21 +141,20 @@ def blocks(x_Nx_, m: int):
     return x_Nx_[:n].reshape(-1, m, *x_Nx_.shape[1:])
 
 
-def bucket(n: int) -> int:
-    """The padded length of ``n``: the smallest of 1, 2, 3, 4, 6, 8, 12, ... (``2^i`` and ``3 * 2^i``) that
-    holds it. Logs of any lengths then compile a few programs each (a jit compiles once per shape, ~5 s on
-    CPU), at most a third of them padding."""
-    size = 1
-    while size < n:
-        size = size * 3 // 2 if size & (size - 1) == 0 and size > 1 else size * 4 // 3 if size > 2 else size + 1
-    return size
+def window_forces(rates_Nx3, dt_N, acc_Np1x3, rot0_3x3, m: int) -> jax.Array:
+    """``[K, 3]`` the mean world-frame specific force ``R_n a_n`` over each whole window of ``m`` samples, ``R_n``
+    integrated from ``rot0_3x3`` (the samples after the last whole window left out).
 
-
-def padded(x_Kx_, size: int):
-    """``x`` grown to ``size`` rows along its first axis by repeating its last row (finite values: a masked
-    step's arithmetic stays finite, and so do gradients through the ``where`` that drops it)."""
-    x = jnp.asarray(x_Kx_)
-    return jnp.concatenate([x, jnp.repeat(x[-1:], size - x.shape[0], axis=0)]) if size > x.shape[0] else x
+    The same as integrating the whole log and averaging, but the windows are integrated side by side from the
+    identity and then chained (``R_n = S_w P_{w,n}``, ``S_{w+1} = S_w P_{w,m}``): the sequential depth is a
+    window, not the log, which makes the offline fit's forward-mode Jacobian 10 times faster on a long log."""
+    k = acc_Np1x3.shape[0] // m
+    rates, dt = integrate.padded(rates_Nx3, k * m)[: k * m], jnp.where(jnp.arange(k * m) < dt_N.shape[0], integrate.padded(dt_N, k * m)[: k * m], 0.0)
+    local = integrate.integrate(rates.reshape(k, m, 3), dt.reshape(k, m), jnp.eye(3, dtype=rates.dtype))  # [K, m + 1, 3, 3]
+    force_local = jnp.einsum("kmij,kmj->ki", local[:, :m], acc_Np1x3[: k * m].reshape(k, m, 3)) / m
+    step = lambda start, end: (start @ end, start)
+    _, starts = jax.lax.scan(step, rot0_3x3, local[:, m])  # S_w, the attitude at each window's first sample
+    return jnp.einsum("kij,kj->ki", starts, force_local)
 
 
 def _offline_residuals(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prior_chol_3x3, rot_init, rest_mean_3, rest_seconds,
@@ -167,8 +165,7 @@ def _offline_residuals(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3
     def residuals(p):
         bias, tilt = p[:3], p[3:]
         rot0 = so3.exp(jnp.concatenate([tilt, jnp.zeros(1, p.dtype)])) @ rot_init
-        rots = integrate.integrate(gyro_Nx3 - bias, dt_N, rot0)  # [N + 1, 3, 3]
-        force = blocks(jnp.einsum("nij,nj->ni", rots, acc_Np1x3), config.window).mean(axis=1)
+        force = window_forces(gyro_Nx3 - bias, dt_N, acc_Np1x3, rot0, config.window)
         direction = force / jnp.linalg.norm(force, axis=-1, keepdims=True)
         return jnp.concatenate(
             [
@@ -402,12 +399,13 @@ def _in_pieces(scan, carry, inputs_K: list, reverse: bool = False):
     pieces = []
     for start in reversed(starts) if reverse else starts:
         n = min(PIECE_BLOCKS, k - start)
-        size = PIECE_BLOCKS if k >= PIECE_BLOCKS else bucket(n)
-        piece = jax.tree.map(lambda x, start=start, n=n, size=size: padded(x[start : start + n], size), inputs_K)
-        carry, out = scan(carry, *piece, jnp.arange(size) < n)
-        pieces.append(jax.tree.map(lambda o, n=n: o[:n], out))
+        size = PIECE_BLOCKS if k >= PIECE_BLOCKS else integrate.bucket(n)
+        # Cut and padded in numpy, so that only the piece's shapes reach JAX (one program, not one per length).
+        piece = jax.tree.map(lambda x, start=start, n=n, size=size: integrate.padded(np.asarray(x[start : start + n]), size), inputs_K)
+        carry, out = scan(carry, *piece, np.arange(size) < n)
+        pieces.append(jax.tree.map(lambda o, n=n: np.asarray(o)[:n], out))
     pieces = pieces[::-1] if reverse else pieces
-    return carry, jax.tree.map(lambda *o: jnp.concatenate(o), *pieces)
+    return carry, jax.tree.map(lambda *o: np.concatenate(o), *pieces)
 
 
 def _kept(valid, new, old):
@@ -679,10 +677,10 @@ class BiasEstimator:
         with jax.enable_x64(True):
             n = len(dt_N)
             size = 1 << (n - 1).bit_length()  # a power of two: one program for logs from half its length (~10 s a compile)
-            rates, acc, dt = (padded(jnp.asarray(x, jnp.float64), size + extra) for x, extra in ((rates_Nx3, 0), (acc_Np1x3, 1), (dt_N, 0)))
-            dt = jnp.where(jnp.arange(size) < n, dt, 0.0)  # padded periods turn nothing
+            rates, acc, dt = (integrate.padded(np.asarray(x, np.float64), size + extra) for x, extra in ((rates_Nx3, 0), (acc_Np1x3, 1), (dt_N, 0)))
+            dt = np.where(np.arange(size) < n, dt, 0.0)  # padded periods turn nothing; numpy: no program per length
             bias_3 = _offline_jit(self.offline, rates, acc, dt, *self._prior(self.offline.prior_weight), n_valid=n)[0]
-            return np.asarray(jnp.asarray(rates_Nx3, jnp.float64) - bias_3)
+            return np.asarray(rates_Nx3, np.float64) - np.asarray(bias_3)
 
     def smoother_rates(self, rates_Nx3, acc_Nx3, dt_N) -> np.ndarray:
         """``[N, 3]`` float64: ``rates - b_n``, the bias of the ``smoother`` filter smoothed over the whole log."""
@@ -762,7 +760,7 @@ GENERIC_CONFIG = CONFIGS / "generic.yaml"  # the chosen GenericSettings
 
 def generic_settings(path: str | Path = GENERIC_CONFIG) -> GenericSettings:
     """The shipped ``GenericSettings`` (chosen on EuRoC and TUM-VI together: ``python -m experiments.generic``)."""
-    return config_lib.load(GenericSettings, path)
+    return schema.load(GenericSettings, path)
 
 
 def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings: GenericSettings = GenericSettings()) -> BiasEstimator:
@@ -807,9 +805,9 @@ def load_estimator(path_or_dataset: str | Path) -> BiasEstimator:
     path = Path(path_or_dataset)
     if not path.suffix:
         path = default_config_path(str(path_or_dataset))
-    return config_lib.load(BiasEstimator, path)
+    return schema.load(BiasEstimator, path)
 
 
 def write_estimator(estimator: BiasEstimator, path: str | Path, header: str) -> None:
     """``estimator`` as YAML at ``path``, ``header`` (its provenance) as comment lines above it."""
-    config_lib.dump(estimator, path, header)
+    schema.dump(estimator, path, header)

@@ -324,18 +324,6 @@ def _tilt_wxyz(acc_3) -> tuple[float, ...]:
     return tuple(float(v) for v in so3.quat_wxyz_from_matrix(bias.tilt_from_acc(jnp.asarray(acc_3, jnp.float64))))
 
 
-def _attitude_wxyz(t_s_N, rates_Nx3, q0_wxyz):
-    """``[N, 4]`` attitudes ``R_0 = q0``, ``R_{n+1} = R_n exp(w_n dt_n)``, in float64."""
-    import jax.numpy as jnp
-    import numpy as np
-
-    from lgc_jax import integrate, so3
-
-    rates = jnp.asarray(rates_Nx3[:-1], jnp.float64)
-    rots = integrate.integrate(rates, jnp.asarray(np.diff(t_s_N), jnp.float64), jnp.asarray(q0_wxyz, jnp.float64))
-    return np.asarray(so3.quat_wxyz_from_matrix(rots))
-
-
 def check_flags(args) -> None:
     """The flag combinations ``correct`` refuses, before it reads anything (a ValueError naming them)."""
     if args.weights == GENERIC:
@@ -394,12 +382,12 @@ def correct_main(argv: list[str] | None = None) -> int:
     from lgc_jax import runtime
 
     runtime.tune_malloc()  # before JAX allocates: see its docstring
-    runtime.configure(devices=1, x64=True, compilation_cache=True)  # float64 for the integration; compiled programs kept
+    runtime.configure(devices=1, x64=True, compilation_cache=True, cache_min_s=0.0)  # float64 for the integration; every program kept
     import numpy as np
 
-    from lgc_jax import bias, identity, resample, stream, trajectory
-    from lgc_jax.config import ConfigError
+    from lgc_jax import bias, identity, integrate, resample, trajectory
     from lgc_jax.data import DataError, bags, imu_log, spec_of
+    from lgc_jax.schema import ConfigError
 
     try:
         is_bag = bags.is_bag(args.input)
@@ -437,6 +425,8 @@ def correct_main(argv: list[str] | None = None) -> int:
         start = time.perf_counter()
 
         def rates_of(imu_Mx6):
+            from lgc_jax import stream  # the network's: flax is not imported for the generic estimator
+
             return np.asarray(stream.batch_rates(cfg.model, weights.params, weights.model_state, imu_Mx6), np.float64)
 
         if not args.network:
@@ -459,7 +449,7 @@ def correct_main(argv: list[str] | None = None) -> int:
             imu_log.write_rates(args.out, log, rates)
             print(f"wrote {args.out}: {log.time_header!r} and the corrected gyro (rad/s)")
         if args.integrate:
-            q = _attitude_wxyz(log.t_s, rates, q0)
+            q = integrate.attitudes_wxyz(log.t_s, rates, q0)
             trajectory.write_tum(args.integrate, log.t_s, q)
             print(f"wrote {args.integrate}: {n} attitudes (TUM: t tx ty tz qx qy qz qw) from q0 = "
                   + ",".join(f"{v:.6g}" for v in q0))

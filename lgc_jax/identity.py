@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lgc_jax import config as config_lib
+from lgc_jax import schema
 
 GRAVITY = 9.80665  # m/s^2
 REST_SECONDS = 0.5  # one rest decision per block of this length
@@ -161,6 +161,6 @@ def path(dataset: str) -> Path:
 def load(dataset_or_path: str | Path) -> ImuIdentity:
     """The identity recorded for a dataset (by name) or in a YAML file (unknown keys rejected)."""
     p = Path(dataset_or_path)
-    return config_lib.load(ImuIdentity, p if p.suffix else path(str(dataset_or_path)))
+    return schema.load(ImuIdentity, p if p.suffix else path(str(dataset_or_path)))
 
 

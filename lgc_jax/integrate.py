@@ -17,6 +17,7 @@ from functools import partial
 
 import jax
 import jax.numpy as jnp
+import numpy as np
 
 from lgc_jax import so3
 
@@ -108,3 +109,41 @@ def relative_increments(rots_NxTp1x3x3: jax.Array, k: int) -> jax.Array:
         raise ValueError(f"{t} rates are not a multiple of the block size {k}")
     ends = rots_NxTp1x3x3[..., ::k, :, :]
     return so3.relative(ends[..., :-1, :, :], ends[..., 1:, :, :])
+
+
+# --- logs of any length: a few compiled programs -------------------------------------------------------------
+
+
+def bucket(n: int) -> int:
+    """The padded length of ``n``: the smallest of 1, 2, 3, 4, 6, 8, 12, ... (``2^i`` and ``3 * 2^i``) that
+    holds it. Logs of any lengths then compile a few programs each (a jit compiles once per shape, ~5 s on
+    CPU), at most a third of them padding."""
+    size = 1
+    while size < n:
+        size = size * 3 // 2 if size & (size - 1) == 0 and size > 1 else size * 4 // 3 if size > 2 else size + 1
+    return size
+
+
+def padded(x_Kx_, size: int):
+    """``x`` grown to ``size`` rows along its first axis by repeating its last row (finite values: a masked
+    step's arithmetic stays finite, and so do gradients through the ``where`` that drops it)."""
+    xp = np if isinstance(x_Kx_, np.ndarray) else jnp  # numpy stays numpy: no program compiled per length
+    x = xp.asarray(x_Kx_)
+    return xp.concatenate([x, xp.repeat(x[-1:], size - x.shape[0], axis=0)]) if size > x.shape[0] else x
+
+
+@jax.jit
+def _attitudes_wxyz(rates_Nx3, dt_N, q0_wxyz):
+    return so3.quat_wxyz_from_matrix(integrate(rates_Nx3, dt_N, q0_wxyz))
+
+
+def attitudes_wxyz(t_s_N, rates_Nx3, q0_wxyz) -> np.ndarray:
+    """``[N, 4]`` float64 attitudes (w, x, y, z) of a log: ``R_0 = q0``, ``R_{n+1} = R_n exp(w_n dt_n)`` with
+    ``w_n = rates_Nx3[n]`` and ``dt_n = t_{n+1} - t_n``, computed on the log padded to its ``bucket`` (periods
+    of 0 s), so that logs of any length compile a few programs."""
+    n = len(t_s_N) - 1
+    size = bucket(n)
+    rates = padded(np.asarray(rates_Nx3, np.float64)[:n], size)  # in numpy: only the bucket's shapes reach JAX
+    dt = np.where(np.arange(size) < n, padded(np.diff(np.asarray(t_s_N, np.float64)), size), 0.0)
+    with jax.enable_x64(True):
+        return np.asarray(_attitudes_wxyz(rates, dt, np.asarray(q0_wxyz, np.float64)))[: n + 1]

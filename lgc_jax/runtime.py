@@ -32,8 +32,10 @@ def compilation_cache_dir() -> Path | None:
     return Path(value).expanduser() if value else None
 
 
-def configure(devices: int | None = None, x64: bool = True, compilation_cache: bool = False) -> None:
-    """Sets the number of CPU devices, float64 support and the on-disk compilation cache.
+def configure(devices: int | None = None, x64: bool = True, compilation_cache: bool = False, cache_min_s: float = 1.0) -> None:
+    """Sets the number of CPU devices, float64 support and the on-disk compilation cache, which keeps the
+    programs that took ``cache_min_s`` or more to compile (0: all of them, as ``lgc-jax correct`` does: its
+    hundred small programs cost more to compile than to load).
 
     Call before any JAX computation.
     """
@@ -52,7 +54,7 @@ def configure(devices: int | None = None, x64: bool = True, compilation_cache: b
     cache = compilation_cache_dir() if compilation_cache else None
     if cache is not None:
         jax.config.update("jax_compilation_cache_dir", str(cache))
-        jax.config.update("jax_persistent_cache_min_compile_time_secs", 1.0)  # only the big programs
+        jax.config.update("jax_persistent_cache_min_compile_time_secs", cache_min_s)
 
 
 def tune_malloc(mmap_threshold: int = 1 << 30) -> bool:

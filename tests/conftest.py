@@ -31,6 +31,10 @@ def pytest_configure(config):
     if "PYTEST_XDIST_WORKER" not in os.environ:  # the controller, before it starts any worker
         config.lgc_jax_cache = tempfile.mkdtemp(prefix="lgc_jax-test-xla-")
         os.environ[CACHE_ENV] = config.lgc_jax_cache
+    # Every process of the run (each worker too) shares its compiled programs, the small ones included: two
+    # workers compile many of the same functions.
+    jax.config.update("jax_compilation_cache_dir", os.environ[CACHE_ENV])
+    jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.0)
 
 
 def pytest_unconfigure(config):

@@ -59,3 +59,37 @@ def test_correct_without_weights_is_the_generic_estimator(tmp_path, capsys):
     np.testing.assert_allclose(np.median(gyro - corrected, axis=0), LARGE_BIAS, atol=3e-3)  # the causal filter
     assert cli.correct_main([str(csv), "--out", str(tmp_path / "x.csv"), "--bias", "none"]) == 2
     assert "--weights generic --bias none" in capsys.readouterr().err
+
+
+def test_a_thousand_logs_of_other_lengths_compile_a_few_programs_in_flat_memory(x64):
+    """What ``lgc-jax correct`` does with the generic estimator (its attitude form, every tenth log its offline
+    fit, and the integration), for 1,000 logs of 1,000 lengths in one process: the programs of the first logs'
+    buckets serve all the others, and the memory does not grow (each length compiled anew, XLA ran out of code
+    memory after ~200 logs)."""
+    import resource
+
+    import jax
+
+    from lgc_jax import integrate
+
+    t_all, gyro_all, acc_all = log_at(200.0)
+    compiles = []
+    jax.monitoring.register_event_duration_secs_listener(
+        lambda event, seconds, **_: compiles.append(event) if event == "/jax/core/compile/backend_compile_duration" else None
+    )
+    lengths = np.random.default_rng(0).permutation(np.arange(1000, 2000))  # 5 to 10 s: 3 buckets of blocks, 2 of the fit
+    counts, peak_mib = [], []
+    for i, n in enumerate(lengths):
+        t, gyro, acc = t_all[:n], gyro_all[:n], acc_all[:n]
+        measured = identity.measure(t, gyro, acc)
+        estimator = bias.generic_estimator(measured.rate_hz, measured.gyro_noise, bias.generic_settings())
+        dt_N = np.append(np.diff(t), t[1] - t[0])
+        form = "offline" if i % 10 == 0 else "attitude"  # the offline fit costs ~0.1 s a log: a tenth of them
+        rates = estimator.rates(form, gyro.astype(np.float64), np.concatenate([acc, acc[-1:]]).astype(np.float64), dt_N, np.eye(3))
+        q = integrate.attitudes_wxyz(t, rates, (1.0, 0.0, 0.0, 0.0))
+        assert q.shape == (n, 4) and np.isfinite(q).all()
+        counts.append(len(compiles))
+        peak_mib.append(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
+    assert counts[-1] - counts[199] == 0, counts[-1] - counts[199]  # no compilation after the first 200 logs
+    assert counts[-1] < 150
+    assert peak_mib[-1] - peak_mib[199] < 50  # MiB
