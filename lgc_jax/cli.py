@@ -377,6 +377,8 @@ def correct_main(argv: list[str] | None = None) -> int:
     try:
         q0 = parse_quaternion(args.q0) if args.q0 else None
         check_flags(args)
+        if not args.input.exists():  # before JAX starts: a typo costs no second
+            raise ValueError(f"{args.input}: no such file or folder")
     except ValueError as e:
         return _error(e)
     from lgc_jax import runtime

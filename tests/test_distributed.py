@@ -91,7 +91,7 @@ def test_process_0_alone_writes_the_run_files(layouts):
     assert proc.stderr.count("epoch     1/3") == 1 and proc.stdout.count("done: 3 epochs") == 1
     assert "process 1 of 2" not in proc.stderr
     assert sorted(p.name for p in run_dir.iterdir()) == sorted(
-        [runs.CONFIG, runs.RUN_INFO, runs.NORMALISATION, runs.METRICS, runs.CHECKPOINTS, runs.BEST]
+        [runs.CONFIG, runs.RUN_INFO, runs.NORMALISATION, runs.IDENTITY, runs.METRICS, runs.CHECKPOINTS, runs.BEST]
     )
 
 

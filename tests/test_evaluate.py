@@ -209,8 +209,8 @@ def test_bias_rows_on_a_real_sequence(fake_run, tmp_path, data_dir):
                                          [CLI_SEQUENCE], data_dir, priors={"lgc_net": {"prior": (0.0, 0.0, 0.0)}})  # fmt: skip
     rows = [m for m in table if m != "paper"]
     forms = ("online", "offline", "smoother", "attitude")
-    assert rows == ["raw", "static_bias", "lgc_net", *(f"{x}+{f}" for x in ("raw", "lgc_net") for f in forms), "oracle_bias"]
-    assert [evaluate.mode(m) for m in rows] == ["online", "offline", "online", *(("online", "offline", "offline", "online") * 2), "bound"]
+    assert rows == ["raw", "first_rest", "static_bias", "lgc_net", *(f"{x}+{f}" for x in ("raw", "lgc_net") for f in forms), "oracle_bias"]
+    assert [evaluate.mode(m) for m in rows] == ["online", "offline", "offline", "online", *(("online", "offline", "offline", "online") * 2), "bound"]
     aoe = {m: table[m][CLI_SEQUENCE]["aoe_deg"] for m in rows}
     assert aoe["raw"] > 100 and max(aoe[f"raw+{f}"] for f in forms) < 10
     assert aoe["oracle_bias"] < min(aoe[f"raw+{f}"] for f in forms)
@@ -264,7 +264,7 @@ def test_cli_end_to_end_on_a_random_model(fake_run, tmp_path, data_dir):
     proc = subprocess.run(cmd, cwd=REPO_ROOT, capture_output=True, text=True, timeout=300, env=os.environ)
     assert proc.returncode == 0, proc.stderr
     table = json.loads((out / "results.json").read_text())
-    methods = ["raw", "static_bias", "lgc_net", "no_lka"]
+    methods = ["raw", "first_rest", "static_bias", "lgc_net", "no_lka"]
     assert list(table) == methods + ["paper"]
     for m in methods:
         assert list(table[m]) == [CLI_SEQUENCE, "average"]

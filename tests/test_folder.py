@@ -238,3 +238,17 @@ def test_a_shipped_dataset_yaml_works_as_a_users_folder(tmp_path, data_dir, name
         for field in ("t", "gyro", "acc", "q_gt_wxyz", "p_gt", "v_gt", "gt_valid"):
             np.testing.assert_array_equal(getattr(a, field), getattr(b, field))
     assert data.split_names(str(root), "train") == data.split_names(name, "train")
+
+
+def test_training_on_a_synthetic_folder_recovers_its_calibration(tmp_path, x64):
+    """A folder of CSV pairs from an IMU with known scale, misalignment, bias and noise, 120 Hz mocap with a gap:
+    the calibration variant trained through ``train.train`` on it learns ``M^-1`` and ``-M^-1 b`` (the full
+    run, 300 epochs of 90-s sequences: 2.5e-4 and 1.3e-4, reports/synthetic/calibration.md)."""
+    from lgc_jax.research import synthetic
+
+    truth = synthetic.Calibration.example()
+    result = synthetic.recover(truth, tmp_path, epochs=250, sequences=4, seconds=40.0)
+    a_true, c_true = synthetic.Calibration.example().inverse()
+    assert np.abs(np.asarray(result["A"]) - np.eye(3)).max() > 0.02  # it moved from the identity ...
+    assert result["a_error"] < 1e-3 and result["c_error"] < 5e-4  # ... to the truth (measured 4.0e-4, 1.6e-4)
+    assert np.abs(np.array(result["fitted_bias"]) - truth.bias_3).max() < 3e-3  # the constant bias of each

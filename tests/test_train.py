@@ -83,7 +83,7 @@ def tiny_run(tmp_path_factory, data_dir):
 def test_tiny_training_run_end_to_end(tiny_run):
     run_dir, result = tiny_run
     assert result.epochs == 30
-    for name in [runs.CONFIG, runs.RUN_INFO, runs.NORMALISATION, runs.METRICS, runs.CHECKPOINTS, runs.BEST]:
+    for name in [runs.CONFIG, runs.RUN_INFO, runs.NORMALISATION, runs.IDENTITY, runs.METRICS, runs.CHECKPOINTS, runs.BEST]:
         assert (run_dir / name).exists(), name
     metrics = runs.read_metrics(run_dir)
     steps = [m for m in metrics if "loss" in m]
