@@ -26,6 +26,7 @@ from lgc_jax import distributed
 REPO = Path(__file__).resolve().parents[1]
 GENERIC = "generic"  # --weights generic: the generic estimator (lgc_jax.bias.generic_estimator), no network
 CONFIGS = REPO / "experiments" / "configs"
+WEIGHTS = Path(__file__).resolve().parent / "weights"  # pretrained.WEIGHTS_ROOT (importing it starts JAX)
 RECIPES = ("faithful", "beyond")
 FOLDER_RECIPE = CONFIGS / "dataset.yaml"  # a dataset folder's: the EuRoC recipe with windows fitted to its data
 
@@ -325,7 +326,10 @@ def _tilt_wxyz(acc_3) -> tuple[float, ...]:
 
 
 def check_flags(args) -> None:
-    """The flag combinations ``correct`` refuses, before it reads anything (a ValueError naming them)."""
+    """The flag combinations ``correct`` refuses, before it reads anything or JAX starts (a ValueError naming them)."""
+    shipped = sorted(p.name for p in WEIGHTS.iterdir() if (p / "weights.npz").is_file())  # pretrained.available()
+    if args.weights not in (GENERIC, *shipped) and not Path(args.weights).is_dir():
+        raise ValueError(f"--weights {args.weights}: neither {GENERIC}, shipped weights ({', '.join(shipped)}) nor a run directory")
     if args.weights == GENERIC:
         if args.estimator is not None:
             raise ValueError(f"--estimator {args.estimator} with --weights generic: the generic estimator is built for the log")

@@ -210,7 +210,7 @@ BAD_INPUTS = {
     "npz lacking a key": (npz(drop="q_gt"), [], "missing key(s) ['q_gt']"),
     "zero-norm quaternion": (plain(), ["--q0", "0,0,0,0"], "--q0 '0,0,0,0': zero-norm quaternion"),
     "three-number quaternion": (plain(), ["--q0", "1,0,0"], "--q0 '1,0,0': expected 4 finite numbers"),
-    "no such run": (plain(), ["--weights", "nowhere"], "nowhere: no such run directory"),
+    "no such run": (plain(), ["--weights", "nowhere"], "--weights nowhere: neither generic, shipped weights"),
     "not a run": (plain(), ["--weights", "."], "is not a training run directory (no config.yaml)"),
 }
 
