@@ -95,3 +95,27 @@ def test_correct_refuses_another_sensor_unless_forced(euroc_log, tmp_path, capsy
     assert not (tmp_path / "out.csv").exists()
     assert cli.correct_main([*args, "--force"]) == 0
     assert "(--force: corrected anyway)" in capsys.readouterr().err
+
+
+def test_a_run_is_checked_against_the_imu_it_was_trained_on(euroc_log, tmp_path, capsys):
+    """``--weights RUN``: the run's own ``imu.yaml`` (what training records), not its dataset's, says which IMU
+    its weights fit; a EuRoC log is refused by a run of a bias-free IMU."""
+    import jax
+    from fixtures_runs import write_run
+
+    from lgc_jax import config, model, runs
+    from lgc_jax.config import ExperimentConfig
+
+    t, gyro, acc = euroc_log
+    cfg = ExperimentConfig()
+    imu = np.column_stack([gyro, acc]).astype(np.float32)[:2000]
+    weights = runs.Weights(*model.init(cfg.model, jax.random.PRNGKey(0), imu.mean(0), imu.std(0)))  # refused before it runs
+    run = write_run(tmp_path / "run", cfg, weights, imu)
+    mine = dataclasses.replace(identity.load("euroc"), name="my_imu", bias=(0.0, 0.0, 0.0))
+    config.dump(mine, run / runs.IDENTITY)
+    assert cli.identity_path(str(run), cfg.data.dataset) == run / runs.IDENTITY
+    csv = tmp_path / "euroc.csv"
+    np.savetxt(csv, np.column_stack([t - t[0], gyro, acc]), delimiter=",", fmt="%.9f", header="time [s],gx,gy,gz,ax,ay,az", comments="")
+    assert cli.correct_main([str(csv), "--weights", str(run), "--out", str(tmp_path / "out.csv")]) == 2
+    err = capsys.readouterr().err
+    assert "not the IMU the my_imu weights and estimator were fitted to" in err and "z = +0.07" in err
