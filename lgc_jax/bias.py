@@ -372,6 +372,18 @@ class OnlineFilter:
         return gyro - _per_sample(smoothed, core.bias, m, len(dt))
 
 
+def filtered_rates(c: OnlineConfig, gyro_Nx3, acc_Nx3, dt_N, prior_3, prior_cov_3x3=None, rot0_3x3=None) -> jax.Array:
+    """``[N, 3]`` ``gyro_n - b_n``, the causal filter's output (``OnlineFilter(c).rates``) as one pure function of
+    JAX arrays, differentiable with respect to the rates (and jit-able; a jit compiles per ``N``): the filter an
+    end-to-end loss is taken after (issue #29). The samples after the last whole block get the final bias."""
+    gyro_Nx3, acc_Nx3, dt_N = jnp.asarray(gyro_Nx3), jnp.asarray(acc_Nx3), jnp.asarray(dt_N)
+    core = OnlineFilter(c).init(prior_3, prior_cov_3x3, gyro_Nx3.dtype, rot0_3x3).core
+    m, k = c.block, gyro_Nx3.shape[0] // c.block
+    core, (biases_Kx3, _) = _scan_blocks(c, core, blocks(gyro_Nx3, m), blocks(acc_Nx3, m), blocks(dt_N, m), jnp.ones(k, bool))
+    tail = jnp.broadcast_to(core.bias, (gyro_Nx3.shape[0] - k * m, 3))
+    return gyro_Nx3 - jnp.concatenate([jnp.repeat(biases_Kx3, m, axis=0), tail])
+
+
 def _per_sample(block_bias_Kx3, last_3, m: int, n: int) -> np.ndarray:
     """``[n, 3]``: each of the ``K`` blocks' bias for its ``m`` samples, then ``last_3`` for the rest."""
     return np.concatenate([np.repeat(np.asarray(block_bias_Kx3), m, axis=0), np.tile(np.asarray(last_3), (n - len(block_bias_Kx3) * m, 1))])

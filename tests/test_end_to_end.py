@@ -1,0 +1,79 @@
+"""The first piece of training through the estimator (issue #29): the causal filter as a pure, differentiable
+function (``bias.filtered_rates``) gives the batch filter's output, its gradient matches central finite
+differences on a short synthetic log, and the increment loss after it on the raw gyro (a network that corrects
+nothing) is the two-stage pipeline's loss."""
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from lgc_jax import bias, losses
+from tests.test_identity import synthetic
+
+RATE_HZ = 100.0
+
+
+@pytest.fixture(scope="module")
+def log():
+    """12 s at 100 Hz (5 s at rest), the filter's config with 0.5-s blocks, its ground-truth attitudes."""
+    t, gyro, acc = synthetic(RATE_HZ, rest_s=5.0, seconds=12.0)
+    config = bias.generic_estimator(RATE_HZ, 1e-3).online
+    rate = gyro - np.array([0.004, -0.002, 0.006])  # the true rate (the synthetic bias removed; noise kept)
+    rots = [Rotation.identity()]
+    for step in Rotation.from_rotvec(rate[:-1] / RATE_HZ):
+        rots.append(rots[-1] * step)
+    q_gt = np.roll(Rotation.concatenate(rots).as_quat(), 1, axis=1)
+    return t, gyro, acc, config, q_gt
+
+
+def test_the_pure_filter_is_the_batch_filter(log, x64):
+    t, gyro, acc, config, _ = log
+    prior = np.zeros(3)
+    batch = bias.OnlineFilter(config).rates(gyro[:-1], acc[:-1], np.diff(t), prior)
+    pure = jax.jit(bias.filtered_rates, static_argnums=0)(config, gyro[:-1], acc[:-1], np.diff(t), prior)
+    np.testing.assert_allclose(np.asarray(pure), batch, rtol=0, atol=1e-12)
+    assert np.abs(gyro[:-1] - batch).max() > 1e-3  # it did remove a bias
+
+
+@pytest.fixture(scope="module")
+def loss_after_filter(log):
+    """The increment loss of the rates after the filter, jitted once for the module (float64)."""
+    t, _, acc, config, q_gt = log
+
+    def loss(rates_Nx3):
+        dt = jnp.asarray(np.diff(t))  # float64 where the loss is traced (the tests run with x64 on)
+        out = bias.filtered_rates(config, rates_Nx3, jnp.asarray(acc[:-1]), dt, jnp.zeros(3))
+        return losses.increment_loss(out[None], dt[None], jnp.asarray(q_gt)[None], jnp.ones((1, len(t)), bool))
+
+    return jax.jit(loss)
+
+
+def test_the_loss_after_the_filter_is_the_two_stage_loss_when_the_network_corrects_nothing(log, loss_after_filter, x64):
+    t, gyro, acc, config, q_gt = log
+    dt = jnp.asarray(np.diff(t))
+    end_to_end = loss_after_filter(jnp.asarray(gyro[:-1]))
+    two_stage = bias.OnlineFilter(config).rates(gyro[:-1], acc[:-1], np.diff(t), np.zeros(3))
+    valid = jnp.ones((1, len(dt) + 1), bool)
+    expected = losses.increment_loss(jnp.asarray(two_stage)[None], dt[None], jnp.asarray(q_gt)[None], valid)
+    assert float(end_to_end) == pytest.approx(float(expected), rel=1e-10)
+
+
+def test_gradients_through_the_filter_match_finite_differences(log, loss_after_filter, x64):
+    t, gyro, acc, config, q_gt = log
+    dt = jnp.asarray(np.diff(t))
+    loss = loss_after_filter
+    rates = jnp.asarray(gyro[:-1] + np.random.default_rng(0).normal(0, 0.01, gyro[:-1].shape))
+    grad = np.asarray(jax.jit(jax.grad(loss))(rates))
+    assert np.isfinite(grad).all()
+    h = 1e-6
+    for idx in [(120, 0), (555, 1), (801, 2), (1000, 0)]:  # at rest, in motion, in the last blocks
+        e = np.zeros(rates.shape)
+        e[idx] = h
+        fd = (float(loss(rates + e)) - float(loss(rates - e))) / (2 * h)
+        assert grad[idx] == pytest.approx(fd, rel=1e-4, abs=1e-10), idx
+    # Not the loss on the rates alone: the filter's bias, estimated from the samples, is in the gradient.
+    valid = jnp.ones((1, len(dt) + 1), bool)
+    plain = np.asarray(jax.grad(lambda r: losses.increment_loss(r[None], dt[None], jnp.asarray(q_gt)[None], valid))(rates))
+    assert np.abs(grad - plain).max() > 0.01 * np.abs(plain).max()
