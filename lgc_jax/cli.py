@@ -258,6 +258,18 @@ def parse_quaternion(text: str) -> tuple[float, float, float, float]:
     return tuple(v / norm for v in q)
 
 
+def _weights_config(spec: str):
+    """The ``ExperimentConfig`` of ``--weights`` (shipped or a run directory), read from its YAML alone."""
+    from lgc_jax import config as config_lib
+    from lgc_jax import runs
+
+    if not Path(spec).is_dir():
+        return config_lib.load(config_lib.ExperimentConfig, WEIGHTS / spec / "config.yaml")
+    if not (Path(spec) / runs.CONFIG).is_file():
+        raise FileNotFoundError(f"{Path(spec).absolute()} is not a training run directory (no {runs.CONFIG})")
+    return runs.read_config(spec)
+
+
 def _load_weights(spec: str):
     """(ExperimentConfig, Weights, description) of ``--weights``: a shipped name or a run directory."""
     from lgc_jax import pretrained, runs
@@ -414,20 +426,22 @@ def correct_main(argv: list[str] | None = None) -> int:
                   + (f"{noise:.2e} rad/s/sqrt(Hz), {'given' if args.gyro_noise else f'measured over {measured.rest_s:.1f} s of rest'})"
                      if noise else "not measured: the log never rests; --gyro-noise gives it)"))
         else:
-            print(f"loading the weights {args.weights}")
-            cfg, weights, what = _load_weights(args.weights)
+            cfg = _weights_config(args.weights)  # the checks before the weights are loaded (or compiled)
             dataset = cfg.data.dataset
             spec = spec_of(dataset)
             trained_hz = spec.rate_hz
-            print(f"  {what}: variant {cfg.model.variant}, trained on {spec.name} at {trained_hz:g} Hz")
             resampled, warning = imu_log.check_rate(log, spec, args.resample)  # a rate far off: an error first
             ident_path = identity_path(args.weights, dataset)
             check_identity(log, ident_path, args.input, args.force)
             if warning and not ident_path.is_file():  # else check_identity warned
                 print(f"warning: {args.input}: {warning}", file=sys.stderr)
+            estimator = _estimator(args.weights, args.bias, dataset, args.network, args.estimator)  # its errors before the work
+            if args.network:
+                print(f"loading the weights {args.weights}")
+                cfg, weights, what = _load_weights(args.weights)
+                print(f"  {what}: variant {cfg.model.variant}, trained on {spec.name} at {trained_hz:g} Hz")
             print(f"correcting {n} samples" + (f", resampled to {trained_hz:g} Hz and back" if resampled and args.network else "")
                   + ("" if args.network else f", no network: the raw gyro and the {args.estimator or dataset} estimator"))
-            estimator = _estimator(args.weights, args.bias, dataset, args.network, args.estimator)  # its errors before the work
         start = time.perf_counter()
 
         def rates_of(imu_Mx6):

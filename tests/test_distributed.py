@@ -65,17 +65,18 @@ def final_state(run_dir: Path) -> train.TrainState:
 
 @pytest.fixture(scope="module")
 def layouts(cli, tmp_path_factory):
-    """The three-epoch run as 2 processes x 1 device and 1 x 2: {layout: (run directory, process)}."""
+    """The 24-epoch run as 2 processes x 1 device and 1 x 2: {layout: (run directory, process)}; the 1 x 2 run is
+    also the uninterrupted reference of the killed run (a process start and a compile fewer)."""
     root = tmp_path_factory.mktemp("layouts")
     args = {"2x1": ["--local-processes", "2"], "1x2": ["--devices", "2"]}
-    return {name: (root / name, cli(THREE, root / name, *a)) for name, a in args.items()}
+    return {name: (root / name, cli(LONG, root / name, *a)) for name, a in args.items()}
 
 
 def test_two_processes_train_like_one_process_with_two_devices(layouts):
     """2 x 1 runs the same partitioned program as 1 x 2 (measured: bitwise equal). One process with one device
     reduces in another order: ``test_train.py::test_one_step_on_one_and_two_devices_agree`` bounds that."""
     states = {name: final_state(run_dir) for name, (run_dir, _) in layouts.items()}
-    assert int(states["2x1"].epoch) == 3
+    assert int(states["2x1"].epoch) == 24
     jax.tree.map(np.testing.assert_array_equal, states["2x1"], states["1x2"])
 
 
@@ -84,23 +85,22 @@ def test_process_0_alone_writes_the_run_files(layouts):
     info = json.loads((run_dir / runs.RUN_INFO).read_text())
     assert info["processes"] == 2 and info["devices"] == 2
     metrics = runs.read_metrics(run_dir)
-    assert [m["epoch"] for m in metrics if "loss" in m] == [1, 2, 3]  # one writer: each epoch once
-    assert [m["epoch"] for m in metrics if "val_loss" in m] == [0, 2, 3]
-    assert runs.read_config(run_dir) == THREE
-    # The launcher shows process 0's output alone: one progress line per epoch, one summary.
-    assert proc.stderr.count("epoch     1/3") == 1 and proc.stdout.count("done: 3 epochs") == 1
+    assert [m["epoch"] for m in metrics if "loss" in m] == list(range(1, 25))  # one writer: each epoch once
+    assert [m["epoch"] for m in metrics if "val_loss" in m] == [0, 12, 24]
+    assert runs.read_config(run_dir) == LONG
+    # The launcher shows process 0's output alone: one progress line every 5 epochs, one summary.
+    assert proc.stderr.count("epoch     5/24") == 1 and proc.stdout.count("done: 24 epochs") == 1
     assert "process 1 of 2" not in proc.stderr
     assert sorted(p.name for p in run_dir.iterdir()) == sorted(
         [runs.CONFIG, runs.RUN_INFO, runs.NORMALISATION, runs.IDENTITY, runs.METRICS, runs.CHECKPOINTS, runs.BEST]
     )
 
 
-def test_killed_two_process_run_resumes_with_one_process(cli, tmp_path):
+def test_killed_two_process_run_resumes_with_one_process(cli, layouts, tmp_path):
     """Killed (SIGTERM to the launcher) after a checkpoint, resumed by 1 process x 2 devices: the final state,
-    best weights and metrics of the uninterrupted run, exactly. That run is 1 x 2 (one process starts faster),
-    which trains bitwise like 2 x 1 (the test above)."""
-    reference = tmp_path / "reference"
-    cli(LONG, reference, "--devices", "2")
+    best weights and metrics of the uninterrupted run, exactly. That run is the 1 x 2 layout's, which trains
+    bitwise like 2 x 1 (the test above)."""
+    reference = layouts["1x2"][0]
     run_dir = tmp_path / "run"
     launcher = cli(LONG, run_dir, "--local-processes", "2", popen=True)
     deadline = time.monotonic() + TIMEOUT_S
