@@ -260,11 +260,10 @@ def parse_quaternion(text: str) -> tuple[float, float, float, float]:
 
 def _weights_config(spec: str):
     """The ``ExperimentConfig`` of ``--weights`` (shipped or a run directory), read from its YAML alone."""
-    from lgc_jax import config as config_lib
-    from lgc_jax import runs
+    from lgc_jax import pretrained, runs
 
     if not Path(spec).is_dir():
-        return config_lib.load(config_lib.ExperimentConfig, WEIGHTS / spec / "config.yaml")
+        return pretrained.load_config(spec)
     if not (Path(spec) / runs.CONFIG).is_file():
         raise FileNotFoundError(f"{Path(spec).absolute()} is not a training run directory (no {runs.CONFIG})")
     return runs.read_config(spec)

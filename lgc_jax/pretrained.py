@@ -82,13 +82,19 @@ def load_estimator(name: str, root: str | Path = WEIGHTS_ROOT):
     return bias.load_estimator(path) if path.is_file() else None
 
 
-def load(name: str, root: str | Path = WEIGHTS_ROOT) -> Pretrained:
-    """The shipped weights ``name`` (``available()``), checked against the structure ``model.init`` builds."""
+def load_config(name: str, root: str | Path = WEIGHTS_ROOT) -> ExperimentConfig:
+    """The config of the shipped weights ``name`` (``available()``), read without loading the weights."""
     folder = Path(root) / name
     if not (folder / WEIGHTS).is_file():
         names = ", ".join(available(root)) or "none"
         raise FileNotFoundError(f"no pretrained weights {name!r} in {Path(root)}; available: {names}")
-    cfg = config_lib.load(ExperimentConfig, folder / CONFIG)
+    return config_lib.load(ExperimentConfig, folder / CONFIG)
+
+
+def load(name: str, root: str | Path = WEIGHTS_ROOT) -> Pretrained:
+    """The shipped weights ``name`` (``available()``), checked against the structure ``model.init`` builds."""
+    folder = Path(root) / name
+    cfg = load_config(name, root)
     # The structure, shapes and dtypes come from the model itself; the normalisation given here is overwritten.
     like = _as_tree(Weights(*model.init(cfg.model, jax.random.PRNGKey(0), np.zeros(6), np.ones(6))))
     template = flatten(like)

@@ -218,7 +218,7 @@ def test_dataset_check_prints_each_sequence_and_each_problem(tmp_path, recording
     assert "train" in row and "600" in row and "200.00" in row
     errors = err.strip().splitlines()
     assert any("missing.csv: no such file" in e for e in errors)
-    assert any("nan.csv: line 6, column 'gy'" in e for e in errors)
+    assert any("nan.csv: line 6, column 3 (gy): 'nan' is not a finite number" in e for e in errors)
     assert any("count: 600 samples, dataset.yaml expects 7" in e for e in errors)
     assert errors[-1] == f"3 problem(s) in {root}"
 

@@ -131,16 +131,7 @@ def _columns(path: pathlib.Path, wanted: dict[str, tuple[str, ...]], time_col: s
 
     def numbers(cols):
         idx = [header.index(c) for c in cols]
-        try:
-            values = cells[:, idx].astype(np.float64)
-        except ValueError:
-            values = None
-        if values is None or not np.isfinite(values).all():
-            for r, row in enumerate(cells[:, idx]):
-                for c, cell in zip(cols, row):
-                    if not readers.is_number(cell) or not np.isfinite(float(cell)):
-                        raise DataError(f"{path}: line {rows[r]}, column {c!r}: {cell!r} is not a finite number")
-        return values
+        return readers.finite_floats(cells[:, idx], rows, idx, header, str(path))
 
     t_col = cells[:, header.index(time_col)]
     if unit == "ns" and all(c.lstrip("-").isdigit() for c in t_col):

@@ -22,7 +22,7 @@ import typing
 
 import numpy as np
 
-from lgc_jax.data.readers import IMU_HEADER, data_cells, is_number, load_npz, read_csv
+from lgc_jax.data.readers import IMU_HEADER, data_cells, finite_floats, is_number, load_npz, read_csv
 from lgc_jax.data.sequence import DataError, DataNotFoundError, registry
 
 TIME_NAMES = ("t", "time", "timestamp", "stamp")
@@ -133,25 +133,6 @@ def _columns(header: list[str], label: str) -> tuple[dict[str, int], str | None]
     return found, unit
 
 
-def _floats(cells: np.ndarray, rows: np.ndarray, cols: list[int], header: list[str], label: str) -> np.ndarray:
-    """[R, K] str -> float64, or the error naming the first cell that is not a finite number."""
-    try:
-        values = cells.astype(np.float64)
-        if np.isfinite(values).all():
-            return values
-    except ValueError:
-        pass
-    for (r, k), cell in np.ndenumerate(cells):
-        try:
-            ok = np.isfinite(float(cell))
-        except ValueError:
-            ok = False
-        if not ok:
-            where = f"line {rows[r]}, column {cols[k] + 1} ({header[cols[k]]})"
-            raise DataError(f"{label}: {where}: {cell.strip()!r} is not a finite number")
-    raise AssertionError("unreachable: some cell failed to parse")
-
-
 def _read_plain(path: pathlib.Path, lines: list[str]) -> ImuLog:
     label = str(path)
     if not lines:
@@ -162,7 +143,7 @@ def _read_plain(path: pathlib.Path, lines: list[str]) -> ImuLog:
     cols, unit = _columns(header, label)
     rows, cells = data_cells(lines, len(header), label, min_rows=2)
     order = [cols[r] for r in ("time",) + CHANNELS]
-    values = _floats(cells[:, order], rows, order, header, label)
+    values = finite_floats(cells[:, order], rows, order, header, label)
     time_text, t = cells[:, cols["time"]], values[:, 0]
     steps = np.diff(t)
     if (steps <= 0).any():

@@ -180,6 +180,25 @@ def data_cells(lines: list[str], width: int, label: str, min_rows: int) -> tuple
     return rows, np.char.strip(np.array(fields))
 
 
+def finite_floats(cells: np.ndarray, rows: np.ndarray, cols: list[int], header: list[str], label: str) -> np.ndarray:
+    """[R, K] str -> float64, or the error naming the first cell that is not a finite number."""
+    try:
+        values = cells.astype(np.float64)
+        if np.isfinite(values).all():
+            return values
+    except ValueError:
+        pass
+    for (r, k), cell in np.ndenumerate(cells):
+        try:
+            ok = np.isfinite(float(cell))
+        except ValueError:
+            ok = False
+        if not ok:
+            where = f"line {rows[r]}, column {cols[k] + 1} ({header[cols[k]]})"
+            raise DataError(f"{label}: {where}: {cell.strip()!r} is not a finite number")
+    raise AssertionError("unreachable: some cell failed to parse")
+
+
 def read_csv(path: pathlib.Path, header: tuple[str, ...], label: str | None = None):
     """Parse an ASL csv with the columns ``header``.
 
