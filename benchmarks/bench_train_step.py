@@ -1,7 +1,7 @@
 """Training speed: one full training step on 6 EuRoC windows of 16,000 samples.
 
 Run: ``python -m benchmarks.bench_train_step [--devices N] [--json PATH] [--allocator A] [--profile N]
-[--precision P]``.
+[--precision P] [--through ESTIMATOR [--through-form F]]``.
 
 The step is the library's own (``lgc_jax.train.train_step``, jit-compiled, state donated): augmentation,
 forward in train mode (batch statistics, dropout), the two-scale loss in float64, backward, Adam update.
@@ -10,7 +10,9 @@ fraction of the machine's limits reached (``common.limit_figures``: GFLOP/s, for
 ``model.forward_flops``, against a 2048^2 float32 matrix product's, and XLA's bytes accessed per second against
 an in-place XLA stream over 64 MiB, about its 50 MB tensors, both measured in the same run), and peak memory.
 ``--devices 2`` shards the 6 windows over 2 CPU devices (``jax_num_cpu_devices``); ``--precision bfloat16``
-times ``ModelConfig.precision``.
+times ``ModelConfig.precision``. ``--through euroc`` also times the step with the loss taken after that
+estimator's causal filter (``LossConfig.through_filter``, issue #29) in the same process, and prints the ratio
+(the goal: <= 2x the plain step).
 
 By default it runs as training does, with transparent huge pages (``lgc_jax.runtime.use_transparent_hugepages``,
 which restarts the process); ``--allocator default`` / ``tuned`` measure glibc's malloc as it is / with its heap
@@ -59,6 +61,7 @@ from __future__ import annotations
 
 import argparse
 import atexit
+import dataclasses
 import shutil
 import sys
 import tempfile
@@ -89,6 +92,8 @@ def main() -> None:
     p.add_argument("--devices", type=int, default=1, help="CPU devices to shard the 6 windows over")
     p.add_argument("--data-dir", default=None)
     p.add_argument("--precision", default="float32", choices=model.PRECISIONS, help="ModelConfig.precision")
+    p.add_argument("--through", default="", help="also time the step through this estimator's filter (LossConfig.through_filter)")
+    p.add_argument("--through-form", default="attitude", choices=("online", "attitude"))
     args = common.parse(p, allocator="hugepages")
 
     cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / "euroc.yaml", {"model": {"precision": args.precision}})
@@ -99,19 +104,29 @@ def main() -> None:
     step = jax.jit(train.train_step, static_argnums=0, donate_argnums=1)
     batch = data.sample_train_batch(source, jax.random.PRNGKey(0), cfg.data.window, cfg.data.max_offset)
     key = jax.random.PRNGKey(1)
-    carried = {"state": state}  # donated on every call: each step takes the state the last one returned
 
-    def run_step():
-        carried["state"], metrics = step(cfg, carried["state"], batch, key)
-        return metrics
+    def timed(step_cfg):
+        carried = {"state": jax.tree.map(jax.numpy.copy, state)}  # donated on every call: each step takes the last one's
 
-    compile_s = common.time_compile(run_step)
-    jax.clear_caches()  # as in a new process: the step comes back from the on-disk cache
-    compile_cached_s = common.time_compile(run_step)
-    stats = common.time_call(run_step, repeats=args.repeats)
+        def run_step():
+            carried["state"], metrics = step(step_cfg, carried["state"], batch, key)
+            return metrics
+
+        compile_s = common.time_compile(run_step)
+        jax.clear_caches()  # as in a new process: the step comes back from the on-disk cache
+        compile_cached_s = common.time_compile(run_step)
+        return compile_s, compile_cached_s, common.time_call(run_step, repeats=args.repeats), carried["state"]
+
+    compile_s, compile_cached_s, stats, last = timed(cfg)
+    through = {}
+    if args.through:
+        through_cfg = dataclasses.replace(cfg, loss=dataclasses.replace(cfg.loss, through_filter=args.through, through_form=args.through_form))
+        t_compile, _, t_stats, _ = timed(through_cfg)
+        through = {"through": f"{args.through} {args.through_form}", "through_step_s": t_stats["median_s"], "through_compile_s": t_compile,
+                   "through_over_plain": t_stats["median_s"] / stats["median_s"]}
     median = stats["median_s"]
     flops = 3 * model.forward_flops(cfg.model, len(seqs), cfg.data.window)
-    compiled = step.lower(cfg, carried["state"], batch, key).compile()
+    compiled = step.lower(cfg, last, batch, key).compile()
     common.report(
         {
             "devices": jax.device_count(),
@@ -128,12 +143,15 @@ def main() -> None:
             **common.limit_figures(flops, common.bytes_accessed(compiled), median, stream_mib=64),
             "peak_rss_mib": common.peak_rss_mib(),
             "allocator": args.allocator,
+            **through,
         },
         args.json,
     )
     if args.profile:
-        hlo_text = compiled.as_text()
-        common.print_profile(common.profile_ops(run_step, hlo_text, top=args.profile))
+        def run_step():
+            return step(cfg, jax.tree.map(jax.numpy.copy, last), batch, key)[1]
+
+        common.print_profile(common.profile_ops(run_step, compiled.as_text(), top=args.profile))
 
 
 if __name__ == "__main__":

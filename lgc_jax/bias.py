@@ -17,7 +17,8 @@ attitude (the others estimate the initial tilt from the accelerometer; the headi
   velocity]`` propagated and updated every ``block`` samples with the block's mean world-frame specific force
   (gravity), the bounded speed of the platform (its dead-reckoned velocity, ``OnlineConfig``) and, when the
   block is at rest, its mean gyro. ``step`` takes chunks of any size and gives the batch output; its memory is
-  one block of samples.
+  one block of samples. With ``anchor_std`` (the generic estimator) its first rest replaces the prior and turns
+  the heading by what the prior's guess cost until then.
 * ``OnlineFilter(config, steer="attitude" | "tilt")``: the same filter whose output also carries its attitude updates, so
   that the rates, integrated from the filter's start attitude, give the filter's own attitude (tilt held by
   gravity) rather than the gyro's less a bias. Still causal and streamable; it starts from a given attitude
@@ -285,6 +286,11 @@ class OnlineConfig:
     # m/s^2, body frame: the accelerometer's bias, taken from every sample before the filter sees it (measured on
     # the training sequences against their ground truth: tuning.accelerometer_biases; a tilt of about |b| / g)
     acc_bias: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    # rad/s; > 0: the prior is a guess until the first rest block, which replaces it: the bias's covariance is
+    # reset to anchor_std^2 before that block's rest update, and the attitude's heading is turned by what the
+    # guess cost since the start (the heading part of the tilt error the bias error built up, sum R dt times it).
+    # A prior tight enough for a gyro that never rests, and any bias for one that does (the generic estimator).
+    anchor_std: float = 0.0
     rest: RestConfig = RestConfig()
 
 
@@ -298,6 +304,8 @@ class FilterCore(typing.NamedTuple):
     started: jax.Array  # bool: the attitude has been initialised from the first sample
     out_rot: jax.Array  # [3, 3] steered output: the attitude its rates integrate to, at the next block's start
     steer: jax.Array  # [3] steered output: body-frame rotation from out_rot toward rot, spread over the next block
+    anchored: jax.Array  # bool: a rest block has replaced the prior (OnlineConfig.anchor_std)
+    drift: jax.Array  # [3, 3] until then, d(world attitude error) / d(bias error): the sum of R dt since the start
 
 
 class FilterState(typing.NamedTuple):
@@ -337,7 +345,8 @@ class OnlineFilter:
         cov = jax.scipy.linalg.block_diag(c.tilt_std**2 * jnp.eye(3, dtype=dtype), prior_covariance(c.prior_std, prior_cov_3x3, dtype),
                                           c.velocity_std**2 * jnp.eye(3, dtype=dtype))
         rot = jnp.eye(3, dtype=dtype) if rot0_3x3 is None else jnp.asarray(rot0_3x3, dtype)
-        core = FilterCore(rot, jnp.asarray(prior_3, dtype), jnp.zeros(3, dtype), cov, jnp.array(rot0_3x3 is not None), rot, jnp.zeros(3, dtype))
+        core = FilterCore(rot, jnp.asarray(prior_3, dtype), jnp.zeros(3, dtype), cov, jnp.array(rot0_3x3 is not None), rot, jnp.zeros(3, dtype),
+                          jnp.array(False), jnp.zeros((3, 3), dtype))
         empty = np.zeros((0, 3), dtype), np.zeros((0, 3), dtype), np.zeros(0, dtype)
         return FilterState(core, empty)
 
@@ -372,16 +381,22 @@ class OnlineFilter:
         return gyro - _per_sample(smoothed, core.bias, m, len(dt))
 
 
-def filtered_rates(c: OnlineConfig, gyro_Nx3, acc_Nx3, dt_N, prior_3, prior_cov_3x3=None, rot0_3x3=None) -> jax.Array:
-    """``[N, 3]`` ``gyro_n - b_n``, the causal filter's output (``OnlineFilter(c).rates``) as one pure function of
-    JAX arrays, differentiable with respect to the rates (and jit-able; a jit compiles per ``N``): the filter an
-    end-to-end loss is taken after (issue #29). The samples after the last whole block get the final bias."""
+def filtered_rates(c: OnlineConfig, gyro_Nx3, acc_Nx3, dt_N, prior_3, prior_cov_3x3=None, rot0_3x3=None, steer: str | None = None) -> jax.Array:
+    """``[N, 3]`` the causal filter's output (``OnlineFilter(c, steer).rates``: ``gyro_n - b_n``, plus the
+    steering with ``steer``) as one pure function of JAX arrays, differentiable with respect to the rates (and
+    jit-able; a jit compiles per ``N``): the filter an end-to-end loss is taken after (issue #29). The samples
+    after the last whole block get the final bias and steering."""
     gyro_Nx3, acc_Nx3, dt_N = jnp.asarray(gyro_Nx3), jnp.asarray(acc_Nx3), jnp.asarray(dt_N)
     core = OnlineFilter(c).init(prior_3, prior_cov_3x3, gyro_Nx3.dtype, rot0_3x3).core
     m, k = c.block, gyro_Nx3.shape[0] // c.block
-    core, (biases_Kx3, _) = _scan_blocks(c, core, blocks(gyro_Nx3, m), blocks(acc_Nx3, m), blocks(dt_N, m), jnp.ones(k, bool))
-    tail = jnp.broadcast_to(core.bias, (gyro_Nx3.shape[0] - k * m, 3))
-    return gyro_Nx3 - jnp.concatenate([jnp.repeat(biases_Kx3, m, axis=0), tail])
+    core, (biases_Kx3, steers_Kx3) = _scan_blocks(c, core, blocks(gyro_Nx3, m), blocks(acc_Nx3, m), blocks(dt_N, m), jnp.ones(k, bool),
+                                                  steer=steer)
+    tail = gyro_Nx3.shape[0] - k * m
+    rates = gyro_Nx3 - jnp.concatenate([jnp.repeat(biases_Kx3, m, axis=0), jnp.broadcast_to(core.bias, (tail, 3))])
+    if steer:
+        per_sample = jnp.concatenate([jnp.repeat(steers_Kx3, m, axis=0), jnp.broadcast_to(core.steer, (tail, 3))])
+        rates = rates + per_sample / (m * jnp.where(dt_N > 0, dt_N, 1.0)[:, None])
+    return rates
 
 
 def _per_sample(block_bias_Kx3, last_3, m: int, n: int) -> np.ndarray:
@@ -584,19 +599,29 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
     dx, cov = jnp.where(use_velocity, dx_v, dx), jnp.where(use_velocity, cov_v, cov)
     bias, vel = s.bias + dx[3:6], vel + dx[6:]
     rot = _matmul(so3.exp(dx[:3]), rot)
-    # Rest: the mean gyro less the rest offset measures the bias, one axis at a time.
+    # Rest: the mean gyro less the rest offset measures the bias, one axis at a time. The first rest of a filter
+    # with anchor_std replaces the prior: the bias's covariance is reset first (no correlations left).
     rest = rest_blocks(c.rest, gyro_Mx3[None], acc_Mx3[None], bias)[0]
-    dx_r, cov_r = jnp.zeros(9, dtype), cov
+    anchoring = rest & ~s.anchored & (c.anchor_std > 0)
+    is_bias = jnp.arange(9) // 3 == 1
+    reset = jnp.where(is_bias[:, None] | is_bias[None, :], jnp.diag(jnp.where(is_bias, c.anchor_std**2, 0.0)), cov)
+    dx_r, cov_r = jnp.zeros(9, dtype), jnp.where(anchoring, reset, cov)
     for axis, z in enumerate(gyro_Mx3.mean(axis=0) - jnp.asarray(c.rest.offset, dtype) - bias):
         dx_r, cov_r = _kalman_scalar(dx_r, cov_r, jnp.zeros(9, dtype).at[3 + axis].set(1.0), z, c.rest_std**2)
+    drift = s.drift + transition
+    # The heading error the replaced guess built up: -drift @ (bias change), its world-vertical part (gravity
+    # has been correcting the rest).
+    turn = jnp.where(anchoring, jnp.zeros(3, dtype).at[2].set(-_matmul(drift, dx_r[3:6, None])[2, 0]), 0.0)
     core = FilterCore(
-        rot=jnp.where(rest, _matmul(so3.exp(dx_r[:3]), rot), rot),
+        rot=jnp.where(rest, _matmul(so3.exp(dx_r[:3] + turn), rot), rot),
         bias=jnp.where(rest, bias + dx_r[3:6], bias),
         vel=jnp.where(rest, vel + dx_r[6:], vel),
         cov=jnp.where(rest, cov_r, cov),
         started=s.started,
         out_rot=s.out_rot,
         steer=s.steer,
+        anchored=s.anchored | anchoring,
+        drift=drift,
     )
     return core, BlockStep(f, predicted_cov, jnp.where(rest, dx + dx_r, dx))
 
@@ -757,7 +782,9 @@ class GenericSettings:
     gyro_noise: float = 2e-3  # rad/s/sqrt(Hz), when the log does not measure its own (no rest) nor the user gives it
     rest_factor: float = 4.0  # a rest block's per-sample gyro spread is at most this times the noise's
     rest_gyro_std: float = 0.01  # rad/s: that bound when the noise is not known
-    bias_range: float = 0.2  # rad/s: rest needs no prior: any mean gyro within this of zero may be a bias
+    # rad/s: rest needs no prior: any mean gyro within this of zero may be a bias (the filter's first rest replaces
+    # its prior with it: OnlineConfig.anchor_std)
+    bias_range: float = 0.2
     gravity_std: float = 0.3  # rad
     gravity_gate: float = 0.3  # m/s^2
     velocity_std: float = 1.0  # m/s
@@ -785,10 +812,13 @@ def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings:
     rest = RestConfig(block=samples(settings.block_s), gyro_std=float(spread), bias_range=settings.bias_range)
     online = OnlineConfig(block=samples(settings.block_s), gyro_noise=density, bias_walk=settings.bias_walk,
                           prior_std=settings.prior_std, gravity_std=settings.gravity_std, gravity_gate=settings.gravity_gate,
-                          velocity_std=settings.velocity_std, velocity_time=settings.velocity_time, rest=rest)  # fmt: skip
+                          velocity_std=settings.velocity_std, velocity_time=settings.velocity_time, anchor_std=settings.bias_range,
+                          rest=rest)  # fmt: skip
     offline = OfflineConfig(window=samples(settings.window_s), gravity_std=settings.offline_gravity_std,
                             prior_std=settings.offline_prior_std, tilt_samples=samples(settings.tilt_s), rest=rest)
-    return BiasEstimator(online=online, offline=offline, smoother=online, attitude=online, steer=settings.steer)
+    # The smoother's backward pass assumes no reset of the covariance: it keeps the prior (anchor_std 0).
+    return BiasEstimator(online=online, offline=offline, smoother=dataclasses.replace(online, anchor_std=0.0), attitude=online,
+                         steer=settings.steer)
 
 
 _offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile per padded length

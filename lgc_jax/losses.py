@@ -35,6 +35,15 @@ class LossConfig:
     long_horizons: tuple[int, ...] = ()  # extra block sizes (samples), each ``block`` times a power of two
     long_weight: float = 1.0  # weight of each long horizon's sum
     debias: bool = False  # remove each window's best constant offset first (the loss ignores a constant bias)
+    # Issue #29: the rates go through a bias estimator's causal filter before the loss (``lgc_jax.train`` applies
+    # it: this module knows no estimator): "" none, else a shipped dataset's name or a bias YAML's path; its
+    # steered ``attitude`` form or its ``online`` one, started at each window's first ground-truth attitude.
+    through_filter: str = ""
+    through_form: str = "attitude"
+
+    def __post_init__(self):
+        if self.through_form not in ("online", "attitude"):
+            raise ValueError(f"through_form: expected 'online' or 'attitude', got {self.through_form!r}")
 
 
 def logcosh(x: jax.Array) -> jax.Array:

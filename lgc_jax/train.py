@@ -35,8 +35,8 @@ import optax
 from jax.sharding import NamedSharding
 from jax.sharding import PartitionSpec as P
 
+from lgc_jax import bias, data, distributed, evaluate, identity, integrate, losses, metrics, model, runs, so3
 from lgc_jax import config as config_lib
-from lgc_jax import data, distributed, evaluate, identity, integrate, losses, metrics, model, runs, so3
 from lgc_jax.checkpoint import Checkpoints
 from lgc_jax.config import ExperimentConfig
 from lgc_jax.runs import Weights
@@ -139,6 +139,7 @@ def train_step(cfg: ExperimentConfig, state: TrainState, batch: data.Batch, key:
 
     def loss_fn(params):
         rates, model_state = model.apply(cfg.model, params, state.model_state, imu, train=True, rng=k_dropout)
+        rates = through_filter(cfg.loss, rates, imu, batch)
         return losses.increment_loss(rates, batch.dt, batch.q_gt_wxyz, batch.valid, cfg.loss), model_state
 
     (loss, model_state), grads = jax.value_and_grad(loss_fn, has_aux=True)(state.params)
@@ -157,11 +158,30 @@ def train_step(cfg: ExperimentConfig, state: TrainState, batch: data.Batch, key:
     return new_state, metrics
 
 
+def through_filter(lc: losses.LossConfig, rates_BxTx3, imu_BxTx6, batch: data.Batch) -> jax.Array:
+    """``[B, T, 3]`` float64: the network's rates after the causal filter of ``lc.through_filter`` (issue #29),
+    each window filtered on its own from a zero prior (the network's output carries no known bias) and its first
+    ground-truth attitude, gradients through the filter; the rates as they are when it is unset."""
+    if not lc.through_filter:
+        return rates_BxTx3
+    estimator = bias.load_estimator(lc.through_filter)
+    steer = estimator.steer if lc.through_form == "attitude" else None
+    config = estimator.attitude if steer else estimator.online
+    f64 = jnp.float64
+    rot0 = so3.quat_to_matrix_wxyz(batch.q_gt_wxyz[:, 0].astype(f64))
+
+    def one(rates_Tx3, acc_Tx3, dt_T, rot0_3x3):
+        return bias.filtered_rates(config, rates_Tx3, acc_Tx3, dt_T, jnp.zeros(3, f64), rot0_3x3=rot0_3x3, steer=steer)
+
+    return jax.vmap(one)(rates_BxTx3.astype(f64), imu_BxTx6[..., 3:].astype(f64), batch.dt.astype(f64), rot0)
+
+
 def validation_metrics(cfg: ExperimentConfig, params: dict, model_state: dict, batch: data.Batch) -> dict:
     """On ``batch`` in eval mode (running statistics, no dropout, no augmentation): the training loss, and the
     AOE (deg, mean over windows) of the attitude integrated from each window's first ground truth, as is and
     after removing each window's best constant bias (``losses.window_offsets``): ``TrainConfig.select_on``."""
     rates, _ = model.apply(cfg.model, params, model_state, batch.imu, train=False)
+    rates = through_filter(cfg.loss, rates, batch.imu, batch)
     offsets = losses.window_offsets(rates, batch.dt, batch.q_gt_wxyz, batch.valid)
     rots_gt = so3.quat_to_matrix_wxyz(batch.q_gt_wxyz)
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from lgc_jax import bias, losses
+from lgc_jax import bias, data, losses, train
 from tests.test_identity import synthetic
 
 RATE_HZ = 100.0
@@ -77,3 +77,23 @@ def test_gradients_through_the_filter_match_finite_differences(log, loss_after_f
     valid = jnp.ones((1, len(dt) + 1), bool)
     plain = np.asarray(jax.grad(lambda r: losses.increment_loss(r[None], dt[None], jnp.asarray(q_gt)[None], valid))(rates))
     assert np.abs(grad - plain).max() > 0.01 * np.abs(plain).max()
+
+
+def test_the_training_loss_sees_each_window_through_the_shipped_steered_filter(log, x64):
+    """``train.through_filter`` (``LossConfig.through_filter``): every window filtered on its own, from a zero
+    prior and its first ground-truth attitude, as the shipped attitude form streams it."""
+    t, gyro, acc, _, q_gt = log
+    estimator = bias.load_estimator("euroc")
+    lc = losses.LossConfig(through_filter="euroc", through_form="attitude")
+    starts, n = (0, 400), 650  # two windows, the second starting in motion; 50 samples after the last block
+    imu = np.stack([np.concatenate([gyro[s : s + n], acc[s : s + n]], axis=1) for s in starts])
+    batch = data.Batch(jnp.asarray(imu), jnp.asarray(np.stack([np.diff(t)[s : s + n] for s in starts])),
+                       jnp.asarray(np.stack([q_gt[s : s + n + 1] for s in starts])), jnp.ones((2, n + 1), bool))
+    rates = jnp.asarray(imu[..., :3])
+    out = np.asarray(jax.jit(train.through_filter, static_argnums=0)(lc, rates, batch.imu, batch))
+    for row, s in enumerate(starts):
+        rot0 = Rotation.from_quat(np.roll(q_gt[s], -1)).as_matrix()
+        expected = bias.OnlineFilter(estimator.attitude, steer=estimator.steer).rates(gyro[s : s + n], acc[s : s + n], np.diff(t)[s : s + n],
+                                                                                       np.zeros(3), rot0_3x3=rot0)
+        np.testing.assert_allclose(out[row], expected, rtol=0, atol=1e-9)
+    assert train.through_filter(losses.LossConfig(), rates, batch.imu, batch) is rates  # unset: the rates as they are

@@ -3,10 +3,13 @@ recovered at each rate with no prior (the online filter at each rate, the offlin
 online form streams its batch output; ``lgc-jax correct`` with no ``--weights`` uses it and changes a foreign
 gyro by its bias."""
 
+import dataclasses
+
 import numpy as np
 import pytest
+from scipy.spatial.transform import Rotation
 
-from lgc_jax import bias, cli, identity
+from lgc_jax import bias, cli, identity, integrate
 from tests.test_identity import BIAS, DENSITY, synthetic
 
 LARGE_BIAS = BIAS + np.array([0.0, 0.0, 0.07])  # rad/s: EuRoC-sized on z, far from any prior
@@ -93,3 +96,33 @@ def test_a_thousand_logs_of_other_lengths_compile_a_few_programs_in_flat_memory(
     assert counts[-1] - counts[199] == 0, counts[-1] - counts[199]  # no compilation after the first 200 logs
     assert counts[-1] < 150
     assert peak_mib[-1] - peak_mib[199] < 50  # MiB
+
+
+def test_the_first_rest_replaces_the_guess_and_turns_the_heading_it_cost(x64):
+    """A log that tilts and turns for 20 s before it first rests, with a gyro bias far outside the generic prior:
+    at the first rest block the filter takes the bias from it and turns its heading by what the guess cost
+    (``anchor_std``); without that, the prior holds the bias back and the heading error is undone more slowly.
+    (A steady turn about the vertical would look like rest to any detector: gyro and accelerometer constant.)"""
+    rate_hz, moving_s, rng = 200.0, 20.0, np.random.default_rng(1)
+    t = np.arange(int(30.0 * rate_hz)) / rate_hz
+    rate = np.where((t < moving_s)[:, None], 0.5 * np.stack([np.sin(t + 1), np.cos(2 * t), np.sin(3 * t)], 1), 0.0)
+    truth = [Rotation.identity()]
+    for step in Rotation.from_rotvec(rate[:-1] / rate_hz):
+        truth.append(truth[-1] * step)
+    truth = Rotation.concatenate(truth)
+    gyro = rate + LARGE_BIAS + rng.normal(0, DENSITY * np.sqrt(rate_hz), rate.shape)
+    acc = truth.inv().apply([0.0, 0.0, 9.80665]) + rng.normal(0, 0.02, rate.shape)
+    gyro, acc, dt = gyro[:-1], acc[:-1], np.diff(t)
+    estimator = bias.generic_estimator(rate_hz, DENSITY, bias.generic_settings())
+    first_block_after = (t[:-1] > moving_s + 0.5) & (t[:-1] < moving_s + 1.0)  # the bias the first rest block gave
+    bias_error, end_error = {}, {}
+    for anchor in (estimator.attitude.anchor_std, 0.0):
+        config = dataclasses.replace(estimator.attitude, anchor_std=anchor)
+        unsteered = bias.OnlineFilter(config).rates(gyro, acc, dt, np.zeros(3), rot0_3x3=np.eye(3))
+        bias_error[anchor] = np.abs((gyro - unsteered)[first_block_after].mean(axis=0) - LARGE_BIAS).max()
+        rates = bias.OnlineFilter(config, steer="attitude").rates(gyro, acc, dt, np.zeros(3), rot0_3x3=np.eye(3))
+        end = Rotation.from_matrix(np.asarray(integrate.integrate(rates, dt, np.eye(3))[-1]))
+        end_error[anchor] = (end * truth[-1].inv()).magnitude()
+    assert bias_error[estimator.attitude.anchor_std] < 2e-3 < 5e-3 < bias_error[0.0]  # measured 0.7e-3, 9.5e-3 rad/s
+    # rad; before the rest the guess (zero) cost 1.3 rad (0.076 rad/s x 20 s, where z stays near the vertical)
+    assert end_error[estimator.attitude.anchor_std] < 0.04 < end_error[0.0]  # measured 0.029, 0.062

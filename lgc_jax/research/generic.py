@@ -19,11 +19,13 @@ import numpy as np
 from lgc_jax import baselines, bias, data, evaluate, identity
 from lgc_jax.data import Sequence
 
-# The settings searched (all combinations) for each mode's form; the offline fit uses the prior alone.
-GRIDS = {"online": {"prior_std": (0.005, 0.01, 0.02, 0.05), "bias_walk": (3e-5, 1e-4, 3e-4), "steer": ("tilt", "attitude")},
+# The settings searched (all combinations) for each mode's form; the offline fit uses the prior alone. A key
+# naming several settings ("a,b") takes tuples of their values together.
+GRIDS = {"online": {"prior_std": (0.002, 0.003, 0.005), "bias_walk": (1e-5, 1e-4), "steer": ("tilt", "attitude"),
+                    "gravity_std": (0.1, 0.3), "velocity_std,velocity_time": ((1.0, 0.3), (1.0, 1.0), (2.0, 3.0))},
          "offline": {"offline_prior_std": (0.005, 0.01, 0.02, 0.05)}}  # fmt: skip
 FORMS = {"online": "attitude", "offline": "offline"}  # the row's mode -> the estimator form it uses
-PEERS = ("vqf", "vqf_offline")
+PEERS = ("vqf", "vqf_offline", "vqf_wide_bias", "fusion_offset")  # the classical filters a user would pick (baselines)
 
 
 def generic_for(seq: Sequence, settings: bias.GenericSettings) -> bias.BiasEstimator:
@@ -47,7 +49,9 @@ def grid_scores(windows: typing.Sequence[Sequence], mode: str, log=print) -> lis
     """Every point of ``GRIDS[mode]`` with its AOE on each of ``windows``."""
     grid, out = GRIDS[mode], []
     for values in itertools.product(*grid.values()):
-        point = dict(zip(grid, values))
+        point = {}
+        for key, value in zip(grid, values):
+            point |= dict(zip(key.split(","), value if "," in key else (value,)))
         aoe = _aoe(windows, generic_method(dataclasses.replace(bias.GenericSettings(), **point), FORMS[mode]))
         out.append((point, aoe))
         log(f"  {mode} {point}: {np.mean(list(aoe.values())):.3f}")

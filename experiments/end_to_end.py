@@ -1,0 +1,54 @@
+"""LGC-Net trained through the shipped steered filter (issue #29; ``lgc_jax.research.end_to_end``).
+
+    python -m experiments.end_to_end --dataset euroc [--seeds 0 1 2] [--epochs E] [--form attitude|online]
+        [--runs runs] [--out reports/end_to_end] [--no-train]
+
+Trains one run per seed under RUNS/e2e-<dataset>-<form> (resumable: run it again after an interruption), then
+scores the test split and writes OUT/<dataset>-<form>.md / .json. Two processes with different --seeds use
+both cores; --no-train scores what is there.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m experiments.end_to_end", description=__doc__.splitlines()[0])
+    p.add_argument("--dataset", choices=("euroc", "tumvi"), required=True)
+    p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    p.add_argument("--epochs", type=int, default=None, help="default: the beyond recipe's")
+    p.add_argument("--form", choices=("attitude", "online"), default="attitude")
+    p.add_argument("--runs", type=Path, default=Path("runs"))
+    p.add_argument("--out", type=Path, default=Path("reports/end_to_end"))
+    p.add_argument("--data-dir", type=Path, default=None)
+    p.add_argument("--train", action=argparse.BooleanOptionalAction, default=True)
+    args = p.parse_args(argv)
+    from lgc_jax import runtime
+
+    runtime.configure(devices=1, x64=True, compilation_cache=True)
+    from lgc_jax.research import end_to_end
+
+    root = args.runs / f"e2e-{args.dataset}-{args.form}"
+    if args.train:
+        end_to_end.train_seeds(end_to_end.recipe(args.dataset, args.form, args.epochs), root, args.seeds, args.data_dir)
+    result = end_to_end.scores(args.dataset, root, args.seeds, args.data_dir)
+    validation = end_to_end.validation_scores(args.dataset, root, args.seeds, args.data_dir)
+    args.out.mkdir(parents=True, exist_ok=True)
+    stem = args.out / f"{args.dataset}-{args.form}"
+    stem.with_suffix(".json").write_text(json.dumps({"test": result, "validation": validation}, indent=1))
+    how = "python -m experiments.end_to_end " + " ".join(argv if argv is not None else sys.argv[1:])
+    text = end_to_end.markdown(result, how) + "\n## Validation (the training sequences' tails: what chooses)\n\n"
+    stem.with_suffix(".md").write_text(text + end_to_end.markdown(validation, how).split("\n\n", 2)[2])
+    print(stem.with_suffix(".md").read_text())
+    return 0
+
+
+if __name__ == "__main__":
+    from lgc_jax import runtime
+
+    runtime.use_transparent_hugepages()  # 20 % faster training steps: see lgc_jax/runtime.py
+    sys.exit(main())

@@ -1,0 +1,123 @@
+"""The network trained through the estimator (issue #29): the loss taken after the shipped steered filter
+(``LossConfig.through_filter``), and its test table beside the same filter on the raw gyro.
+
+    cfg = recipe("euroc")                            # experiments/configs/<dataset>_beyond.yaml, through the filter
+    train_seeds(cfg, Path("runs/e2e-euroc"), [0, 1, 2])
+    result = scores("euroc", Path("runs/e2e-euroc"), [0, 1, 2])
+    text = markdown(result, how)
+
+Every choice (the recipe, the kept weights: ``select_on: aoe``, the validation tails' AOE after the filter) is
+made on the training sequences; the test split is scored once per seed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import typing
+from pathlib import Path
+
+import numpy as np
+
+from lgc_jax import bias, config, data, evaluate, runs, train
+
+RECIPES = Path(__file__).resolve().parents[2] / "experiments" / "configs"
+
+
+def recipe(dataset: str, form: str = "attitude", epochs: int | None = None) -> config.ExperimentConfig:
+    """The ``beyond`` recipe of ``dataset`` with the loss after its estimator's ``form`` filter: no ``debias``
+    (the filter removes the bias; a loss blind to it would not see the filter's errors), weights kept on the
+    validation AOE after the filter."""
+    cfg = config.load(config.ExperimentConfig, RECIPES / f"{dataset}_beyond.yaml")
+    loss = dataclasses.replace(cfg.loss, debias=False, through_filter=dataset, through_form=form)
+    train_cfg = dataclasses.replace(cfg.train, select_on="aoe", epochs=epochs or cfg.train.epochs)
+    optim = dataclasses.replace(cfg.optim, restart_period=train_cfg.epochs)  # one cosine over the run, as the recipe
+    return dataclasses.replace(cfg, loss=loss, train=train_cfg, optim=optim)
+
+
+def run_dir(root: Path, seed: int) -> Path:
+    return Path(root) / f"seed{seed}"
+
+
+def train_seeds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence[int], data_dir=None) -> None:
+    """One run per seed under ``root``, resumed where one was interrupted, a finished one kept."""
+    for seed in seeds:
+        folder = run_dir(root, seed)
+        done = (folder / runs.METRICS).is_file() and any(m.get("epoch") == cfg.train.epochs and "val_loss" in m
+                                                          for m in runs.read_metrics(folder))  # fmt: skip
+        if not done:
+            train.train(dataclasses.replace(cfg, train=dataclasses.replace(cfg.train, seed=seed)), folder, data_dir=data_dir,
+                        resume=folder.exists())  # fmt: skip
+
+
+def zero_prior(estimator: bias.BiasEstimator) -> bias.BiasEstimator:
+    """The estimator as the network was trained through it: a zero prior, one filter (no bag)."""
+    return dataclasses.replace(estimator, prior=(0.0, 0.0, 0.0), prior_cov=(), attitude_bag=())
+
+
+def scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None, log=print) -> dict:
+    """Test AOE per sequence: each seed's network alone and through the filter it was trained with (online and
+    steered, zero prior), beside the raw gyro through the same single filter with the shipped prior, the shipped
+    estimator (its bag) and the raw gyro."""
+    windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "test", data_dir)]
+    shipped = bias.dataset_estimator(dataset)
+    fixed = {"raw": evaluate.raw_gyro,
+             "raw+attitude (shipped estimator)": evaluate.with_bias(evaluate.raw_gyro, shipped, "attitude"),
+             "raw+attitude (its single filter)": evaluate.with_bias(evaluate.raw_gyro, dataclasses.replace(shipped, attitude_bag=()), "attitude"),
+             "raw+online (its single filter)": evaluate.with_bias(evaluate.raw_gyro, shipped, "online")}  # fmt: skip
+    aoe: dict[str, dict[str, list[float]]] = {}
+    for w in windows:
+        for row, value in _scores(fixed, w).items():
+            aoe.setdefault(row, {})[w.name] = [value]
+    for seed in seeds:
+        folder = run_dir(root, seed)
+        if not (folder / runs.BEST).is_dir():
+            continue
+        cfg, weights = runs.load_best_weights(folder)
+        net = evaluate.network(cfg.model, weights)
+        through = zero_prior(bias.load_estimator(cfg.loss.through_filter))
+        methods = {"e2e": net, "e2e+attitude": evaluate.with_bias(net, through, "attitude"), "e2e+online": evaluate.with_bias(net, through, "online")}
+        for w in windows:
+            for row, value in _scores(methods, w).items():
+                aoe.setdefault(row, {}).setdefault(w.name, []).append(value)
+        log(f"{dataset} seed {seed}: " + ", ".join(f"{r} {np.mean([v[-1] for v in aoe[r].values()]):.2f}" for r in methods))
+    return {"dataset": dataset, "aoe": aoe}
+
+
+def validation_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None) -> dict:
+    """AOE on the validation tails of the training sequences (from ``val_start``; what ``select_on: aoe`` kept
+    the weights by), the rule that chooses what ships: each seed's network through its filter against the raw
+    gyro through the shipped estimator (``sequence -> [deg per seed]`` per row)."""
+    start = recipe(dataset).data.val_start
+    tails = [evaluate.evaluation_window(s.slice(start, s.n)) for s in data.load_sequences(dataset, "train", data_dir)]
+    shipped = bias.dataset_estimator(dataset)
+    aoe: dict[str, dict[str, list[float]]] = {}
+    for w in tails:
+        aoe.setdefault("raw+attitude (shipped estimator)", {})[w.name] = [_scores({"x": evaluate.with_bias(evaluate.raw_gyro, shipped, "attitude")}, w)["x"]]
+    for seed in seeds:
+        folder = run_dir(root, seed)
+        if not (folder / runs.BEST).is_dir():
+            continue
+        cfg, weights = runs.load_best_weights(folder)
+        method = evaluate.with_bias(evaluate.network(cfg.model, weights), zero_prior(bias.load_estimator(cfg.loss.through_filter)), "attitude")
+        for w in tails:
+            aoe.setdefault("e2e+attitude", {}).setdefault(w.name, []).append(_scores({"x": method}, w)["x"])
+    return {"dataset": dataset, "aoe": aoe}
+
+
+def _scores(methods: typing.Mapping[str, evaluate.Method], window) -> dict[str, float]:
+    result = evaluate.evaluate_sequence(methods, window)
+    return {name: float(e.metrics["aoe_deg"]) for name, e in result.estimates.items()}
+
+
+def markdown(result: dict, how: str) -> str:
+    """Per test sequence AOE (mean over seeds) and the split mean, with the spread of the mean over seeds."""
+    aoe = result["aoe"]
+    names = list(next(iter(aoe.values())))
+    lines = [f"# Trained through the filter: {result['dataset']}", "", f"Test AOE (deg). Made by `{how}`.", "",
+             "| row | " + " | ".join(names) + " | mean | seeds |", "|" + " --- |" * (len(names) + 3)]  # fmt: skip
+    for row, by in aoe.items():
+        k = min(len(v) for v in by.values())
+        per_seed = np.array([[by[n][s] for n in names] for s in range(k)]).mean(axis=1)
+        spread = f"{per_seed.mean():.2f} +- {per_seed.std(ddof=1):.2f}" if k > 1 else f"{per_seed.mean():.2f}"
+        lines.append(f"| {row} | " + " | ".join(f"{np.mean(by[n]):.2f}" for n in names) + f" | {spread} | {k} |")
+    return "\n".join(lines) + "\n"
