@@ -1,10 +1,10 @@
 """LGC-Net trained through the shipped steered filter (issue #29; ``lgc_jax.research.end_to_end``).
 
     python -m experiments.end_to_end --dataset euroc [--seeds 0 1 2] [--epochs E] [--form attitude|online]
-        [--runs runs] [--out reports/end_to_end] [--no-train]
+        [--variant faithful|calibration] [--runs runs] [--out reports/end_to_end] [--no-train]
 
-Trains one run per seed under RUNS/e2e-<dataset>-<form> (resumable: run it again after an interruption), then
-scores the test split and writes OUT/<dataset>-<form>.md / .json. Two processes with different --seeds use
+Trains one run per seed under RUNS/e2e-<name> (<dataset>-<form>[-<variant>]; resumable: run it again after an
+interruption), then scores the test split and the validation tails and writes OUT/<name>.md / .json. Two processes with different --seeds use
 both cores; --no-train scores what is there.
 """
 
@@ -22,6 +22,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     p.add_argument("--epochs", type=int, default=None, help="default: the beyond recipe's")
     p.add_argument("--form", choices=("attitude", "online"), default="attitude")
+    p.add_argument("--variant", choices=("faithful", "calibration"), default="faithful", help="the model (ModelConfig.variant)")
     p.add_argument("--runs", type=Path, default=Path("runs"))
     p.add_argument("--out", type=Path, default=Path("reports/end_to_end"))
     p.add_argument("--data-dir", type=Path, default=None)
@@ -32,13 +33,14 @@ def main(argv: list[str] | None = None) -> int:
     runtime.configure(devices=1, x64=True, compilation_cache=True)
     from lgc_jax.research import end_to_end
 
-    root = args.runs / f"e2e-{args.dataset}-{args.form}"
+    name = f"{args.dataset}-{args.form}" + (f"-{args.variant}" if args.variant != "faithful" else "")
+    root = args.runs / f"e2e-{name}"
     if args.train:
-        end_to_end.train_seeds(end_to_end.recipe(args.dataset, args.form, args.epochs), root, args.seeds, args.data_dir)
+        end_to_end.train_seeds(end_to_end.recipe(args.dataset, args.form, args.epochs, args.variant), root, args.seeds, args.data_dir)
     result = end_to_end.scores(args.dataset, root, args.seeds, args.data_dir)
     validation = end_to_end.validation_scores(args.dataset, root, args.seeds, args.data_dir)
     args.out.mkdir(parents=True, exist_ok=True)
-    stem = args.out / f"{args.dataset}-{args.form}"
+    stem = args.out / name
     stem.with_suffix(".json").write_text(json.dumps({"test": result, "validation": validation}, indent=1))
     how = "python -m experiments.end_to_end " + " ".join(argv if argv is not None else sys.argv[1:])
     text = end_to_end.markdown(result, how) + "\n## Validation (the training sequences' tails: what chooses)\n\n"

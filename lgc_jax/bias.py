@@ -70,6 +70,13 @@ def _pytree(cls):
     return jax.tree_util.register_dataclass(cls, data_fields=[f.name for f in fields if f.name not in meta], meta_fields=meta)
 
 
+@jax.jit
+def tilt_wxyz(acc_3: jax.Array) -> jax.Array:
+    """``[4]`` (w, x, y, z) of ``tilt_from_acc``, one compiled program (op by op, its ~30 small ops cost a fresh
+    process a lowering each: ~1 s)."""
+    return so3.quat_wxyz_from_matrix(tilt_from_acc(acc_3))
+
+
 def tilt_from_acc(acc_3: jax.Array) -> jax.Array:
     """``[3, 3]`` the smallest rotation taking the body-frame specific force ``acc_3`` to world ``+z``.
 
@@ -341,12 +348,10 @@ class OnlineFilter:
     def init(self, prior_3, prior_cov_3x3=None, dtype=jnp.float64, rot0_3x3=None) -> FilterState:
         """The state before the first sample; ``rot0_3x3`` the attitude at sample 0 when it is known (default:
         the first sample's accelerometer tilt), the start of both the filter and its steered output."""
-        c = self.config
-        cov = jax.scipy.linalg.block_diag(c.tilt_std**2 * jnp.eye(3, dtype=dtype), prior_covariance(c.prior_std, prior_cov_3x3, dtype),
-                                          c.velocity_std**2 * jnp.eye(3, dtype=dtype))
-        rot = jnp.eye(3, dtype=dtype) if rot0_3x3 is None else jnp.asarray(rot0_3x3, dtype)
-        core = FilterCore(rot, jnp.asarray(prior_3, dtype), jnp.zeros(3, dtype), cov, jnp.array(rot0_3x3 is not None), rot, jnp.zeros(3, dtype),
-                          jnp.array(False), jnp.zeros((3, 3), dtype))
+        dtype = jnp.dtype(dtype)
+        prior_cov = np.zeros((3, 3)) if prior_cov_3x3 is None else prior_cov_3x3
+        rot0 = np.eye(3) if rot0_3x3 is None else rot0_3x3
+        core = _initial_core(self.config, prior_3, prior_cov, rot0, known_start=rot0_3x3 is not None, dtype=dtype)
         empty = np.zeros((0, 3), dtype), np.zeros((0, 3), dtype), np.zeros(0, dtype)
         return FilterState(core, empty)
 
@@ -379,6 +384,17 @@ class OnlineFilter:
         if len(dt) >= m:
             core, smoothed = _smooth_blocks(self.config, core, *(blocks(x, m) for x in (gyro, acc, dt)))
         return gyro - _per_sample(smoothed, core.bias, m, len(dt))
+
+
+@functools.partial(jax.jit, static_argnames=("known_start", "dtype"))
+def _initial_core(c: OnlineConfig, prior_3, prior_cov_3x3, rot0_3x3, known_start: bool, dtype) -> FilterCore:
+    """``OnlineFilter.init``'s state as one program (built op by op, its dozen small ops cost a fresh process a
+    lowering each: ~0.3 s)."""
+    cov = jax.scipy.linalg.block_diag(c.tilt_std**2 * jnp.eye(3, dtype=dtype), prior_covariance(c.prior_std, prior_cov_3x3, dtype),
+                                      c.velocity_std**2 * jnp.eye(3, dtype=dtype))
+    rot = jnp.asarray(rot0_3x3, dtype)
+    return FilterCore(rot, jnp.asarray(prior_3, dtype), jnp.zeros(3, dtype), cov, jnp.array(known_start), rot, jnp.zeros(3, dtype),
+                      jnp.array(False), jnp.zeros((3, 3), dtype))
 
 
 def filtered_rates(c: OnlineConfig, gyro_Nx3, acc_Nx3, dt_N, prior_3, prior_cov_3x3=None, rot0_3x3=None, steer: str | None = None) -> jax.Array:
@@ -701,8 +717,8 @@ class BiasEstimator:
         if self.prior_cov and np.linalg.eigvalsh(np.asarray(self.prior_cov)).min() < -1e-15:
             raise ValueError(f"prior_cov: not a covariance (negative eigenvalue): {self.prior_cov}")
 
-    def _prior(self, weight: float) -> tuple[jax.Array, jax.Array]:
-        return tuple(jnp.asarray(x) for x in shrunk_prior(self.prior, self.prior_cov, weight))
+    def _prior(self, weight: float) -> tuple[np.ndarray, np.ndarray]:
+        return shrunk_prior(self.prior, self.prior_cov, weight)
 
     def online_rates(self, rates_Nx3, acc_Nx3, dt_N) -> np.ndarray:
         """``[N, 3]`` float64: ``rates - b_n``, the bias filtered from the past alone."""

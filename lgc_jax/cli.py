@@ -315,7 +315,7 @@ def _estimator(spec: str, mode: str | None, dataset: str, network: bool = True, 
 def _remove_bias(estimator, mode: str, log, rates_Nx3, q0_wxyz):
     """``rates_Nx3`` (one per sample) less the estimated bias; the last period repeats the one before it.
     ``q0_wxyz``: where the ``attitude`` form starts (the attitude its rates integrate from)."""
-    import jax.numpy as jnp
+    import jax
     import numpy as np
 
     from lgc_jax import so3
@@ -323,17 +323,17 @@ def _remove_bias(estimator, mode: str, log, rates_Nx3, q0_wxyz):
     dt = np.diff(log.t_s)
     dt_N = np.append(dt, dt[-1])
     acc = log.imu_Nx6[:, 3:].astype(np.float64)
-    rot0 = np.asarray(so3.quat_to_matrix_wxyz(jnp.asarray(q0_wxyz, jnp.float64)))
+    rot0 = np.asarray(jax.jit(so3.quat_to_matrix_wxyz)(np.asarray(q0_wxyz, np.float64)))  # one program, not a dozen ops
     return estimator.rates(mode, rates_Nx3, np.concatenate([acc, acc[-1:]]), dt_N, rot0)
 
 
 def _tilt_wxyz(acc_3) -> tuple[float, ...]:
     """The attitude (w, x, y, z) of the accelerometer's tilt, heading 0 (``bias.tilt_from_acc``)."""
-    import jax.numpy as jnp
+    import numpy as np
 
-    from lgc_jax import bias, so3
+    from lgc_jax import bias
 
-    return tuple(float(v) for v in so3.quat_wxyz_from_matrix(bias.tilt_from_acc(jnp.asarray(acc_3, jnp.float64))))
+    return tuple(float(v) for v in np.asarray(bias.tilt_wxyz(np.asarray(acc_3, np.float64))))
 
 
 def check_flags(args) -> None:

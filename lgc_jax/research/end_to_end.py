@@ -23,11 +23,13 @@ from lgc_jax import bias, config, data, evaluate, runs, train
 RECIPES = Path(__file__).resolve().parents[2] / "experiments" / "configs"
 
 
-def recipe(dataset: str, form: str = "attitude", epochs: int | None = None) -> config.ExperimentConfig:
+def recipe(dataset: str, form: str = "attitude", epochs: int | None = None, variant: str = "faithful") -> config.ExperimentConfig:
     """The ``beyond`` recipe of ``dataset`` with the loss after its estimator's ``form`` filter: no ``debias``
     (the filter removes the bias; a loss blind to it would not see the filter's errors), weights kept on the
-    validation AOE after the filter."""
+    validation AOE after the filter; ``variant`` the model's (``calibration``: ``A w + b`` alone, 12 parameters,
+    what the filter cannot see of a constant calibration)."""
     cfg = config.load(config.ExperimentConfig, RECIPES / f"{dataset}_beyond.yaml")
+    cfg = dataclasses.replace(cfg, model=dataclasses.replace(cfg.model, variant=variant))
     loss = dataclasses.replace(cfg.loss, debias=False, through_filter=dataset, through_form=form)
     train_cfg = dataclasses.replace(cfg.train, select_on="aoe", epochs=epochs or cfg.train.epochs)
     optim = dataclasses.replace(cfg.optim, restart_period=train_cfg.epochs)  # one cosine over the run, as the recipe
