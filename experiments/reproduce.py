@@ -86,7 +86,8 @@ def _loso(args, cfg, argv) -> int:
     out.mkdir(parents=True, exist_ok=True)
     result = loso.estimator_scores(args.dataset, args.data_dir)
     if args.networks:
-        root = args.runs / f"loso-{label}"
+        variant = "" if args.recipe == "faithful" and not args.change else f"-{args.recipe}" + (f"-{args.change}" if args.change else "")
+        root = args.runs / f"loso-{label}{variant}"
         seeds = list(range(args.seeds))
         loso.train_folds(cfg, root, seeds, cfg.train.epochs, args.data_dir, args.only)
         result |= loso.network_scores(args.dataset, root, seeds, args.data_dir)

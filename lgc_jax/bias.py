@@ -813,6 +813,7 @@ class GenericSettings:
 GENERIC_CONFIG = CONFIGS / "generic.yaml"  # the chosen GenericSettings
 
 
+@functools.lru_cache(maxsize=8)  # frozen: a loop over 1,000 logs reads the file once
 def generic_settings(path: str | Path = GENERIC_CONFIG) -> GenericSettings:
     """The shipped ``GenericSettings`` (chosen on EuRoC and TUM-VI together: ``python -m experiments.generic``)."""
     return schema.load(GenericSettings, path)

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from lgc_jax import baselines, bias, config, data, evaluate, runs, train
-from lgc_jax.research import generic, tuning
+from lgc_jax.research import end_to_end, generic, tuning
 
 
 class Fold(typing.NamedTuple):
@@ -112,7 +112,8 @@ def train_folds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence
 
 def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None, log=print) -> dict:
     """AOE of each held-out sequence by the networks trained without it (``train_folds``), alone and followed by
-    the dataset's estimator with its prior refit on the network's output on the other sequences; seeds apart
+    the dataset's estimator with its prior refit on the network's output on the other sequences (a network
+    trained through a filter, ``LossConfig.through_filter``: that estimator with the zero prior); seeds apart
     (``row -> sequence -> [deg per seed]``). Folds with no finished run are left out."""
     fold_list = folds(dataset)
     windows = {s.name: evaluate.evaluation_window(s) for s in data.load_sequences(dataset, [f.held_out for f in fold_list], data_dir)}
@@ -125,7 +126,10 @@ def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_d
                 continue
             cfg, weights = runs.load_best_weights(folder)
             net = evaluate.network(cfg.model, weights)
-            tuned = tuning.refit_prior(base, net, [windows[n] for n in fold.others])
+            if cfg.loss.through_filter:  # trained through that filter: scored through it, from its zero prior
+                tuned = end_to_end.zero_prior(bias.load_estimator(cfg.loss.through_filter))
+            else:
+                tuned = tuning.refit_prior(base, net, [windows[n] for n in fold.others])
             rows, _ = evaluate.bias_rows({"lgc_net": (net, tuned)})
             rows.pop("oracle_bias")
             scored = _scores({"lgc_net": net} | rows, windows[fold.held_out])
@@ -137,8 +141,12 @@ def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_d
 
 def network_rows(cfg: config.ExperimentConfig) -> dict[str, str]:
     what = f"the {cfg.model.variant} network, {cfg.train.epochs} epochs, trained on the other sequences"
-    return {"lgc_net": what} | {f"lgc_net+{form}": f"{what}, followed by the estimator ({form}; prior refit on its output)"
-                                for form in bias.FORMS}  # fmt: skip
+    if cfg.loss.through_filter:
+        what += f", its loss after the {cfg.loss.through_filter} estimator's {cfg.loss.through_form} filter"
+        then = "that estimator, zero prior"
+    else:
+        then = "prior refit on its output"
+    return {"lgc_net": what} | {f"lgc_net+{form}": f"{what}, followed by the estimator ({form}; {then})" for form in bias.FORMS}
 
 
 # --- report ---------------------------------------------------------------------------------------------------
