@@ -4,11 +4,13 @@ and spread over seeds beside the paper's numbers.
     python -m experiments.reproduce --dataset euroc|tumvi|DIR --seeds K [--recipe faithful|beyond] [--runs runs]
         [--out reports/<dataset>[-<recipe>]] [--data-dir D] [--epochs E] [--bias | --no-bias] [--jobs J]
         [--change NAME --set SECTION.KEY=VALUE ...] [--protocol paper|loso] [--networks | --no-networks] [--only SEQ ...]
+        [--rows-from JSON]
 
 --protocol loso (any dataset, a folder too): leave-one-sequence-out (lgc_jax.research.loso), every sequence held
 out in turn; the rows that fit nothing, the dataset's estimator with its prior refit on the other sequences, and
-with --networks a network per fold and seed (runs/loso-<dataset>/<sequence>-seed<k>, resumed where interrupted;
---only trains these folds) scored alone and with the estimator. Writes reports/loso/<dataset>.md and .json.
+with --networks a network per fold and seed (runs/loso-<dataset>[-<recipe>-<change>]/<sequence>-seed<k>, resumed
+where interrupted; --only trains these folds) scored alone and with the estimator. Writes reports/loso/<dataset>.md
+and .json (--out elsewhere); --rows-from takes the estimator rows from an earlier report instead of recomputing.
 
 --recipe beyond trains experiments/configs/<dataset>_beyond.yaml into runs/<dataset>-beyond-seed<k> and, by
 default, scores every seed and the seed ensemble followed by the bias estimator (online and offline rows).
@@ -33,6 +35,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--networks", action=argparse.BooleanOptionalAction, default=False,
                    help="with --protocol loso: train and score a network per fold and seed too")
     p.add_argument("--only", nargs="+", default=(), metavar="SEQUENCE", help="with --networks: train only these folds")
+    p.add_argument("--rows-from", type=Path, default=None, metavar="JSON",
+                   help="with --protocol loso: the estimator rows from this earlier report (e.g. reports/loso/euroc.json), not recomputed")
     p.add_argument("--seeds", type=int, default=3, help="seeds 0 .. K-1 (default: %(default)s)")
     p.add_argument("--runs", type=Path, default=Path("runs"), help="where the runs <dataset>-seed<k> live")
     p.add_argument("--out", type=Path, default=None, help="report folder (default: reports/<dataset>)")
@@ -84,7 +88,9 @@ def _loso(args, cfg, argv) -> int:
     label = data.spec_of(args.dataset).name
     out = args.out or Path("reports") / "loso"
     out.mkdir(parents=True, exist_ok=True)
-    result = loso.estimator_scores(args.dataset, args.data_dir)
+    # The estimator rows do not depend on the networks: --rows-from takes them from an earlier report.
+    result = json.loads(args.rows_from.read_text()) if args.rows_from else loso.estimator_scores(args.dataset, args.data_dir)
+    result.pop("networks", None)
     if args.networks:
         variant = "" if args.recipe == "faithful" and not args.change else f"-{args.recipe}" + (f"-{args.change}" if args.change else "")
         root = args.runs / f"loso-{label}{variant}"
