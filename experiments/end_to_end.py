@@ -43,8 +43,7 @@ def main(argv: list[str] | None = None) -> int:
     stem = args.out / name
     stem.with_suffix(".json").write_text(json.dumps({"test": result, "validation": validation}, indent=1))
     how = "python -m experiments.end_to_end " + " ".join(argv if argv is not None else sys.argv[1:])
-    text = end_to_end.markdown(result, how) + "\n## Validation (the training sequences' tails: what chooses)\n\n"
-    stem.with_suffix(".md").write_text(text + end_to_end.markdown(validation, how).split("\n\n", 2)[2])
+    stem.with_suffix(".md").write_text(end_to_end.markdown(result, validation, how))
     print(stem.with_suffix(".md").read_text())
     return 0
 

@@ -68,9 +68,9 @@ def main(argv: list[str] | None = None) -> int:
     else:
         name = args.dataset if args.recipe == "faithful" else f"{args.dataset}_{args.recipe}"
     cfg = config_lib.load(config_lib.ExperimentConfig, CONFIGS / f"{name}.yaml", overrides)
-    if args.protocol == "loso":
-        return _loso(args, cfg, argv)
     recipe = f"{args.recipe}-{args.change}" if args.change else args.recipe
+    if args.protocol == "loso":
+        return _loso(args, cfg, argv, recipe)
     out = args.out or Path("reports") / (f"{args.dataset}-{recipe}" if recipe != "faithful" else args.dataset)
     with_bias = args.recipe != "faithful" if args.bias is None else args.bias
     reproduce.reproduce(cfg, list(range(args.seeds)), args.runs, out, args.data_dir, recipe=recipe, with_bias=with_bias,
@@ -79,7 +79,7 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def _loso(args, cfg, argv) -> int:
+def _loso(args, cfg, argv, recipe: str) -> int:
     import json
 
     from lgc_jax import data
@@ -92,8 +92,7 @@ def _loso(args, cfg, argv) -> int:
     result = json.loads(args.rows_from.read_text()) if args.rows_from else loso.estimator_scores(args.dataset, args.data_dir)
     result.pop("networks", None)
     if args.networks:
-        variant = "" if args.recipe == "faithful" and not args.change else f"-{args.recipe}" + (f"-{args.change}" if args.change else "")
-        root = args.runs / f"loso-{label}{variant}"
+        root = args.runs / (f"loso-{label}" if recipe == "faithful" else f"loso-{label}-{recipe}")
         seeds = list(range(args.seeds))
         loso.train_folds(cfg, root, seeds, cfg.train.epochs, args.data_dir, args.only)
         result |= loso.network_scores(args.dataset, root, seeds, args.data_dir)

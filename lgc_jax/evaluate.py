@@ -377,6 +377,11 @@ def evaluate_sequence(methods: Mapping[str, Method], seq: Sequence) -> SequenceR
     return SequenceResult(window, ref, estimates)
 
 
+def aoe_of(methods: Mapping[str, Method], seq: Sequence) -> dict[str, float]:
+    """Method name -> AOE (deg) of that method on ``seq`` (``evaluate_sequence``)."""
+    return {name: float(e.metrics["aoe_deg"]) for name, e in evaluate_sequence(methods, seq).estimates.items()}
+
+
 def evaluate(methods: Mapping[str, Method], seqs: typing.Sequence[Sequence]) -> list[SequenceResult]:
     """Every method on every sequence, in order."""
     bad = [name for name in methods if name in RESERVED]

@@ -27,7 +27,7 @@ def test_no_fold_fits_anything_on_its_held_out_sequence(monkeypatch, data_dir, t
         return dict.fromkeys(methods, 1.0 + len(scored))
 
     monkeypatch.setattr(tuning, "refit_prior", spy_refit)
-    monkeypatch.setattr(loso, "_scores", spy_scores)
+    monkeypatch.setattr(loso.evaluate, "aoe_of", spy_scores)
     result = loso.estimator_scores("tumvi", data_dir, log=lambda _: None)
     assert scored == data.split_names("tumvi", "all")
     for i, held_out in enumerate(scored):

@@ -4,7 +4,7 @@
     cfg = recipe("euroc")                            # experiments/configs/<dataset>_beyond.yaml, through the filter
     train_seeds(cfg, Path("runs/e2e-euroc"), [0, 1, 2])
     result = scores("euroc", Path("runs/e2e-euroc"), [0, 1, 2])
-    text = markdown(result, how)
+    text = markdown(result, validation_scores("euroc", Path("runs/e2e-euroc"), [0, 1, 2]), how)
 
 Every choice (the recipe, the kept weights: ``select_on: aoe``, the validation tails' AOE after the filter) is
 made on the training sequences; the test split is scored once per seed.
@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from lgc_jax import bias, config, data, evaluate, runs, train
+from lgc_jax.research import reproduce
 
 RECIPES = Path(__file__).resolve().parents[2] / "experiments" / "configs"
 
@@ -44,9 +45,7 @@ def train_seeds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence
     """One run per seed under ``root``, resumed where one was interrupted, a finished one kept."""
     for seed in seeds:
         folder = run_dir(root, seed)
-        done = (folder / runs.METRICS).is_file() and any(m.get("epoch") == cfg.train.epochs and "val_loss" in m
-                                                          for m in runs.read_metrics(folder))  # fmt: skip
-        if not done:
+        if not reproduce.is_finished(folder, cfg.train.epochs):
             train.train(dataclasses.replace(cfg, train=dataclasses.replace(cfg.train, seed=seed)), folder, data_dir=data_dir,
                         resume=folder.exists())  # fmt: skip
 
@@ -54,6 +53,21 @@ def train_seeds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence
 def zero_prior(estimator: bias.BiasEstimator) -> bias.BiasEstimator:
     """The estimator as the network was trained through it: a zero prior, one filter (no bag)."""
     return dataclasses.replace(estimator, prior=(0.0, 0.0, 0.0), prior_cov=(), attitude_bag=())
+
+
+def _trained(root: Path, seeds: typing.Sequence[int]):
+    """``(seed, network, the estimator it was trained through with its zero prior)`` of each finished seed."""
+    for seed in seeds:
+        folder = run_dir(root, seed)
+        if (folder / runs.BEST).is_dir():
+            cfg, weights = runs.load_best_weights(folder)
+            yield seed, evaluate.network(cfg.model, weights), zero_prior(bias.load_estimator(cfg.loss.through_filter))
+
+
+def _add(aoe: dict, scored: dict[str, float], name: str) -> None:
+    """Appends each row's AOE on the sequence ``name`` to ``aoe`` (``row -> sequence -> [deg per seed]``)."""
+    for row, value in scored.items():
+        aoe.setdefault(row, {}).setdefault(name, []).append(value)
 
 
 def scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None, log=print) -> dict:
@@ -68,19 +82,11 @@ def scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None,
              "raw+online (its single filter)": evaluate.with_bias(evaluate.raw_gyro, shipped, "online")}  # fmt: skip
     aoe: dict[str, dict[str, list[float]]] = {}
     for w in windows:
-        for row, value in _scores(fixed, w).items():
-            aoe.setdefault(row, {})[w.name] = [value]
-    for seed in seeds:
-        folder = run_dir(root, seed)
-        if not (folder / runs.BEST).is_dir():
-            continue
-        cfg, weights = runs.load_best_weights(folder)
-        net = evaluate.network(cfg.model, weights)
-        through = zero_prior(bias.load_estimator(cfg.loss.through_filter))
+        _add(aoe, evaluate.aoe_of(fixed, w), w.name)
+    for seed, net, through in _trained(root, seeds):
         methods = {"e2e": net, "e2e+attitude": evaluate.with_bias(net, through, "attitude"), "e2e+online": evaluate.with_bias(net, through, "online")}
         for w in windows:
-            for row, value in _scores(methods, w).items():
-                aoe.setdefault(row, {}).setdefault(w.name, []).append(value)
+            _add(aoe, evaluate.aoe_of(methods, w), w.name)
         log(f"{dataset} seed {seed}: " + ", ".join(f"{r} {np.mean([v[-1] for v in aoe[r].values()]):.2f}" for r in methods))
     return {"dataset": dataset, "aoe": aoe}
 
@@ -91,35 +97,30 @@ def validation_scores(dataset: str, root: Path, seeds: typing.Sequence[int], dat
     gyro through the shipped estimator (``sequence -> [deg per seed]`` per row)."""
     start = recipe(dataset).data.val_start
     tails = [evaluate.evaluation_window(s.slice(start, s.n)) for s in data.load_sequences(dataset, "train", data_dir)]
-    shipped = bias.dataset_estimator(dataset)
+    raw = {"raw+attitude (shipped estimator)": evaluate.with_bias(evaluate.raw_gyro, bias.dataset_estimator(dataset), "attitude")}
     aoe: dict[str, dict[str, list[float]]] = {}
     for w in tails:
-        aoe.setdefault("raw+attitude (shipped estimator)", {})[w.name] = [_scores({"x": evaluate.with_bias(evaluate.raw_gyro, shipped, "attitude")}, w)["x"]]
-    for seed in seeds:
-        folder = run_dir(root, seed)
-        if not (folder / runs.BEST).is_dir():
-            continue
-        cfg, weights = runs.load_best_weights(folder)
-        method = evaluate.with_bias(evaluate.network(cfg.model, weights), zero_prior(bias.load_estimator(cfg.loss.through_filter)), "attitude")
+        _add(aoe, evaluate.aoe_of(raw, w), w.name)
+    for _, net, through in _trained(root, seeds):
         for w in tails:
-            aoe.setdefault("e2e+attitude", {}).setdefault(w.name, []).append(_scores({"x": method}, w)["x"])
+            _add(aoe, evaluate.aoe_of({"e2e+attitude": evaluate.with_bias(net, through, "attitude")}, w), w.name)
     return {"dataset": dataset, "aoe": aoe}
 
 
-def _scores(methods: typing.Mapping[str, evaluate.Method], window) -> dict[str, float]:
-    result = evaluate.evaluate_sequence(methods, window)
-    return {name: float(e.metrics["aoe_deg"]) for name, e in result.estimates.items()}
-
-
-def markdown(result: dict, how: str) -> str:
-    """Per test sequence AOE (mean over seeds) and the split mean, with the spread of the mean over seeds."""
+def table(result: dict) -> str:
+    """Per sequence AOE (mean over seeds) and the mean over the sequences, with the spread of that mean over seeds."""
     aoe = result["aoe"]
     names = list(next(iter(aoe.values())))
-    lines = [f"# Trained through the filter: {result['dataset']}", "", f"Test AOE (deg). Made by `{how}`.", "",
-             "| row | " + " | ".join(names) + " | mean | seeds |", "|" + " --- |" * (len(names) + 3)]  # fmt: skip
+    lines = ["| row | " + " | ".join(names) + " | mean | seeds |", "|" + " --- |" * (len(names) + 3)]
     for row, by in aoe.items():
         k = min(len(v) for v in by.values())
         per_seed = np.array([[by[n][s] for n in names] for s in range(k)]).mean(axis=1)
         spread = f"{per_seed.mean():.2f} +- {per_seed.std(ddof=1):.2f}" if k > 1 else f"{per_seed.mean():.2f}"
         lines.append(f"| {row} | " + " | ".join(f"{np.mean(by[n]):.2f}" for n in names) + f" | {spread} | {k} |")
     return "\n".join(lines) + "\n"
+
+
+def markdown(test: dict, validation: dict, how: str) -> str:
+    """The report: the test table, then the validation tails' (what chooses)."""
+    return "\n".join([f"# Trained through the filter: {test['dataset']}", "", f"Test AOE (deg). Made by `{how}`.", "", table(test),
+                      "## Validation (the training sequences' tails: what chooses)", "", table(validation)])

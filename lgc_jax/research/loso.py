@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from lgc_jax import baselines, bias, config, data, evaluate, runs, train
-from lgc_jax.research import end_to_end, generic, tuning
+from lgc_jax.research import end_to_end, generic, reproduce, tuning
 
 
 class Fold(typing.NamedTuple):
@@ -63,7 +63,7 @@ def estimator_scores(dataset: str, data_dir=None, log=print) -> dict:
         tuned = tuning.refit_prior(base, evaluate.raw_gyro, [windows[n] for n in fold.others])
         methods = {name: m for name, (m, _) in fixed.items()}
         rows, _ = evaluate.bias_rows({"tuned": (evaluate.raw_gyro, tuned)})
-        scored = _scores(methods | rows, windows[fold.held_out])
+        scored = evaluate.aoe_of(methods | rows, windows[fold.held_out])
         for row, value in scored.items():
             aoe.setdefault(row, {})[fold.held_out] = value
         log(f"{dataset} {fold.held_out}: " + ", ".join(f"{r} {v:.2f}" for r, v in scored.items()))
@@ -72,11 +72,6 @@ def estimator_scores(dataset: str, data_dir=None, log=print) -> dict:
              for form in base.forms}  # fmt: skip
     what["oracle_bias"] = "not a method: the raw gyro less the best constant fitted to the held-out ground truth"
     return {"dataset": dataset, "aoe": aoe, "rows": what}
-
-
-def _scores(methods: typing.Mapping[str, evaluate.Method], window) -> dict[str, float]:
-    result = evaluate.evaluate_sequence(methods, window)
-    return {name: float(e.metrics["aoe_deg"]) for name, e in result.estimates.items()}
 
 
 # --- networks -------------------------------------------------------------------------------------------------
@@ -103,8 +98,7 @@ def train_folds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence
         for seed in seeds:
             folder = run_dir(root, fold, seed)
             fold_cfg = fold_config(cfg, fold, seed, epochs)
-            done = (folder / runs.METRICS).is_file() and any(m.get("epoch") == epochs and "val_loss" in m for m in runs.read_metrics(folder))
-            if not done:
+            if not reproduce.is_finished(folder, epochs):
                 train.train(fold_cfg, folder, data_dir=data_dir, resume=folder.exists())
             out.append(folder)
     return out
@@ -132,7 +126,7 @@ def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_d
                 tuned = tuning.refit_prior(base, net, [windows[n] for n in fold.others])
             rows, _ = evaluate.bias_rows({"lgc_net": (net, tuned)})
             rows.pop("oracle_bias")
-            scored = _scores({"lgc_net": net} | rows, windows[fold.held_out])
+            scored = evaluate.aoe_of({"lgc_net": net} | rows, windows[fold.held_out])
             for row, value in scored.items():
                 aoe.setdefault(row, {}).setdefault(fold.held_out, []).append(value)
             log(f"{dataset} {fold.held_out} seed {seed}: " + ", ".join(f"{r} {v:.2f}" for r, v in scored.items()))
