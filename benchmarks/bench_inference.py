@@ -132,9 +132,9 @@ def main() -> None:
         return lambda: remove_bias(np.asarray(correct(params, state, imu_1xTx6)[0], np.float64), acc, dt)
 
     timed = {}
-    # The shipped euroc's own estimator (its bias.yaml), the dataset's (lgc-jax correct --no-network's), and the
+    # The shipped euroc-faithful's own estimator (its bias.yaml), the dataset's (lgc-jax correct --weights euroc), and the
     # shipped smoother (offline: --bias smoother).
-    shipped = pretrained.load_estimator("euroc")
+    shipped = pretrained.load_estimator("euroc-faithful")
     dataset = bias.load_estimator("euroc")
     for name, estimator, form in (("with_online_bias", shipped, "online"), ("with_dataset_filter", dataset, "online"),
                                   ("with_smoother", shipped, "smoother"), ("with_attitude_filter", dataset, "attitude")):

@@ -1,6 +1,6 @@
 """Evaluate a trained run (or the shipped weights) and the baselines on the test sequences (SPEC.md section 5).
 
-    python -m experiments.evaluate (--run RUN_DIR | --weights euroc|tumvi) [--dataset euroc|tumvi|DIR]
+    python -m experiments.evaluate (--run RUN_DIR | --weights euroc-faithful|tumvi-faithful) [--dataset euroc|tumvi|DIR]
         [--data-dir D] --out DIR [--extra-run NAME=RUN_DIR ...] [--sequences S ...] [--export NAME]
         [--baselines fusion_offset,mahony_bias] [--estimator YAML]
 
@@ -20,7 +20,7 @@ def parser(prog: str = "python -m experiments.evaluate") -> argparse.ArgumentPar
     p = argparse.ArgumentParser(prog=prog, description=__doc__.splitlines()[0])
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--run", type=Path, help="a training run directory: its best weights are `lgc_net`")
-    src.add_argument("--weights", help="the weights shipped in lgc_jax/weights: euroc, tumvi, euroc-faithful, tumvi-faithful")
+    src.add_argument("--weights", help="a network shipped in lgc_jax/weights: euroc-faithful, tumvi-faithful (euroc and tumvi are the raw gyro's estimators alone: their rows are raw+<form>)")
     p.add_argument("--dataset", default=None, metavar="euroc|tumvi|DIR",
                    help="a shipped dataset or a dataset folder (its test sequences; default: the model's training set)")
     p.add_argument("--data-dir", type=Path, default=None, help="folder holding <dataset>/<sequence>.npz")

@@ -9,7 +9,7 @@ The research API: pure, differentiable functions with shapes in their names (see
     loss = lgc_jax.increment_loss(rates_BxTx3, dt_BxT, q_gt_BxTp1x4, valid_BxTp1)
     params, model_state = lgc_jax.init(lgc_jax.ModelConfig("causal"), key, mean_6, std_6)
     w_tilde_BxTx3, _ = lgc_jax.apply(config, params, model_state, imu_BxTx6, train=False)
-    cfg, weights, info = lgc_jax.load_pretrained("euroc")                  # or load_run(RUN_DIR)
+    cfg, weights, info = lgc_jax.load_pretrained("euroc-faithful")         # or load_run(RUN_DIR)
     streamer = lgc_jax.Streamer(cfg.model, *weights)                        # online, chunk by chunk
 
 Names are imported on first use, so ``import lgc_jax`` is cheap and does not import JAX: ``configure``

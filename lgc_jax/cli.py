@@ -1,6 +1,6 @@
 """Command-line faces of the library (the ``lgc-jax`` console script): argument parsing and printing only.
 
-    lgc-jax correct INPUT --weights euroc|tumvi|RUN_DIR --out OUT.csv [--integrate TRAJ.txt] [--q0 W,X,Y,Z]
+    lgc-jax correct INPUT [--weights generic|euroc|tumvi|euroc-faithful|tumvi-faithful|RUN_DIR] --out OUT.csv [--integrate TRAJ.txt] [--q0 W,X,Y,Z]
         [--resample | --no-resample] [--topic /imu0] [--as /imu0_corrected]   (INPUT a ROS bag: OUT a bag)
     lgc-jax evaluate ARGS          = python -m experiments.evaluate ARGS
     lgc-jax train euroc|tumvi|DIR ARGS = python -m experiments.train_euroc|tumvi ARGS (one process, or several: --local-processes)
@@ -182,9 +182,11 @@ def correct_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--weights", default=GENERIC, metavar="NAME|RUN_DIR",
         help="generic (the default: no network, the generic estimator for an IMU the project does not know, no "
-        "dataset prior, its noise measured from the log; --bias offline by default); shipped weights: euroc, tumvi (each with its bias "
-        "estimator), euroc-faithful, tumvi-faithful (the paper's recipe); or a training run directory (its best "
-        "weights). All but generic check first that the log is of the IMU they were fitted to",
+        "dataset prior, its noise measured from the log; --bias offline by default); shipped: euroc, tumvi (what won on "
+        "validation: no network, the raw gyro and the dataset's bias estimator, --bias attitude by default), "
+        "euroc-faithful, tumvi-faithful (the paper's networks, alone by default; --bias online|offline|smoother adds "
+        "the estimator refit on their output); or a training run directory (its best weights). All but generic "
+        "check first that the log is of the IMU they were fitted to",
     )  # fmt: skip
     p.add_argument(
         "--gyro-noise", type=float, default=None, metavar="RAD_S_SQRT_HZ",
@@ -218,13 +220,14 @@ def correct_parser() -> argparse.ArgumentParser:
         "steered to its own attitude: the rates integrated from --q0 give it, gravity holding the tilt (an "
         "estimator with an attitude: section, as the raw gyro's of euroc and tumvi); composite = offline, the "
         "smoother's heading with the attitude form's tilt, from --q0 too (an estimator with composite: true, as the "
-        "raw gyro's of tumvi) (default: online when the "
-        "weights carry an estimator, as euroc and tumvi do; none otherwise)",
+        "raw gyro's of tumvi) (default: a shipped name's own, attitude for euroc "
+        "and tumvi, none for the -faithful networks; with --no-network that of the dataset's estimator alone; "
+        "online for a run with a bias.yaml; none otherwise)",
     )  # fmt: skip
     p.add_argument(
         "--network", action=argparse.BooleanOptionalAction, default=True,
         help="--no-network: no network, the raw gyro followed by the bias estimator of the weights' dataset for the "
-        "raw gyro (lgc_jax/configs/bias_<dataset>.yaml; --bias online by default, or offline, smoother or attitude)",
+        "raw gyro (lgc_jax/configs/bias_<dataset>.yaml), as --weights euroc|tumvi are",
     )  # fmt: skip
     p.add_argument(
         "--estimator", type=Path, default=None, metavar="YAML",
@@ -258,15 +261,25 @@ def parse_quaternion(text: str) -> tuple[float, float, float, float]:
     return tuple(v / norm for v in q)
 
 
-def _weights_config(spec: str):
-    """The ``ExperimentConfig`` of ``--weights`` (shipped or a run directory), read from its YAML alone."""
+def _weights_source(spec: str, network: bool) -> tuple[str, bool, str]:
+    """(dataset, with the network, the default --bias) of ``--weights`` (shipped or a run directory), from its
+    files alone: a shipped estimator alone has no network; the default form is a shipped name's
+    ``default_bias``; without the network, that of the dataset's shipped estimator alone (else online); a network
+    with a bias.yaml, online; else none."""
     from lgc_jax import pretrained, runs
 
-    if not Path(spec).is_dir():
-        return pretrained.load_config(spec)
-    if not (Path(spec) / runs.CONFIG).is_file():
-        raise FileNotFoundError(f"{Path(spec).absolute()} is not a training run directory (no {runs.CONFIG})")
-    return runs.read_config(spec)
+    if Path(spec).is_dir():
+        if not (Path(spec) / runs.CONFIG).is_file():
+            raise FileNotFoundError(f"{Path(spec).absolute()} is not a training run directory (no {runs.CONFIG})")
+        dataset, default = runs.read_config(spec).data.dataset, "online" if (Path(spec) / pretrained.BIAS).is_file() else "none"
+    else:
+        info = pretrained.load_info(spec)
+        dataset, network = info["dataset"], network and info.get("network", True)
+        default = info.get("default_bias") or ("online" if (pretrained.WEIGHTS_ROOT / spec / pretrained.BIAS).is_file() else "none")
+    if not network:
+        alone = Path(dataset).name in pretrained.available() and not pretrained.has_network(Path(dataset).name)
+        default = pretrained.load_info(Path(dataset).name)["default_bias"] if alone else "online"
+    return dataset, network, default
 
 
 def _load_weights(spec: str):
@@ -338,7 +351,7 @@ def _tilt_wxyz(acc_3) -> tuple[float, ...]:
 
 def check_flags(args) -> None:
     """The flag combinations ``correct`` refuses, before it reads anything or JAX starts (a ValueError naming them)."""
-    shipped = sorted(p.name for p in WEIGHTS.iterdir() if (p / "weights.npz").is_file())  # pretrained.available()
+    shipped = sorted(p.name for p in WEIGHTS.iterdir() if (p / "info.json").is_file())  # pretrained.available()
     if args.weights not in (GENERIC, *shipped) and not Path(args.weights).is_dir():
         raise ValueError(f"--weights {args.weights}: neither {GENERIC}, shipped weights ({', '.join(shipped)}) nor a run directory")
     if args.weights == GENERIC:
@@ -425,8 +438,11 @@ def correct_main(argv: list[str] | None = None) -> int:
                   + (f"{noise:.2e} rad/s/sqrt(Hz), {'given' if args.gyro_noise else f'measured over {measured.rest_s:.1f} s of rest'})"
                      if noise else "not measured: the log never rests; --gyro-noise gives it)"))
         else:
-            cfg = _weights_config(args.weights)  # the checks before the weights are loaded (or compiled)
-            dataset = cfg.data.dataset
+            dataset, args.network, default = _weights_source(args.weights, args.network)  # before any weights load
+            if args.bias is None:
+                args.bias = default
+            if args.bias == "none" and not args.network:
+                raise ValueError(f"--weights {args.weights} is a bias estimator alone: --bias none would leave the log as it is")
             spec = spec_of(dataset)
             trained_hz = spec.rate_hz
             resampled, warning = imu_log.check_rate(log, spec, args.resample)  # a rate far off: an error first
@@ -457,8 +473,8 @@ def correct_main(argv: list[str] | None = None) -> int:
         if q0 is None:
             q0 = _tilt_wxyz(log.imu_Nx6[0, 3:]) if args.bias in bias.ATTITUDE_FORMS else (1.0, 0.0, 0.0, 0.0)
         if estimator is not None:
-            rates = _remove_bias(estimator, args.bias or "online", log, rates, q0)
-            print(f"  bias estimator ({args.bias or 'online'}): mean |correction| {np.abs(log.imu_Nx6[:, :3] - rates).mean(axis=0)} rad/s")
+            rates = _remove_bias(estimator, args.bias, log, rates, q0)
+            print(f"  bias estimator ({args.bias}): mean |correction| {np.abs(log.imu_Nx6[:, :3] - rates).mean(axis=0)} rad/s")
         change = np.abs(rates - log.imu_Nx6[:, :3]).mean()
         print(f"  done in {time.perf_counter() - start:.1f} s; mean change {change:.2e} rad/s")
         if is_bag:

@@ -1,6 +1,6 @@
 """A seed ensemble: the mean corrected rate of K networks of one architecture (issue #12), loadable like one.
 
-    ens = ensemble.load(["runs/euroc-beyond-seed0", "runs/euroc-beyond-seed1", "euroc"])  # runs or shipped names
+    ens = ensemble.load(["runs/euroc-beyond-seed0", "runs/euroc-beyond-seed1", "euroc-faithful"])  # runs or shipped names
     rates_Tx3 = ensemble.rates(ens, imu_Tx6)
 
 Averaging the outputs (not the weights: BatchNorm statistics do not average) costs K forward passes.

@@ -1,7 +1,8 @@
 """Trained weights shipped inside the package, and their export from a training run.
 
-    cfg, weights, info = pretrained.load("euroc")
+    cfg, weights, info = pretrained.load("euroc-faithful")
     rates, _ = model.apply(cfg.model, weights.params, weights.model_state, imu_BxTx6, train=False)
+    estimator = pretrained.load_estimator("euroc")    # what follows the gyro: here the raw gyro, no network
 
 Layout of ``lgc_jax/weights/<name>/``::
 
@@ -13,10 +14,16 @@ Layout of ``lgc_jax/weights/<name>/``::
                   must reproduce): ``aoe_deg`` of the network alone, ``aoe_deg_online`` / ``aoe_deg_offline``
                   followed by its bias estimator
     bias.yaml     (optional) the bias estimator that follows this network (``lgc_jax.bias.BiasEstimator``,
-                  its prior the network's own); ``lgc-jax correct`` applies it
+                  its prior the network's own); ``lgc-jax correct --bias FORM`` applies it
 
-Shipped: ``euroc`` / ``tumvi`` (the best recipe, with its estimator), ``euroc-faithful`` / ``tumvi-faithful``
-(the paper's recipe).
+An estimator alone (what won on validation when no network beat the raw gyro) is a folder with ``info.json``
+only: ``"network": false``, the dataset whose raw-gyro estimator it is (``lgc_jax/configs/bias_<dataset>.yaml``,
+not copied: that file is the one ``tune_bias --ship`` writes), the form ``correct`` applies by default
+(``"default_bias"``), and its test AOE per form.
+
+Shipped: ``euroc`` / ``tumvi``, what won on validation (today the raw gyro's estimator alone, attitude form:
+``reports/<dataset>-selection.md``); ``euroc-faithful`` / ``tumvi-faithful``, the paper's networks (each with
+the estimator refit on its output, applied on request: ``--bias online``).
 """
 
 from __future__ import annotations
@@ -72,27 +79,45 @@ def _as_tree(weights: Weights) -> dict:
 
 
 def available(root: str | Path = WEIGHTS_ROOT) -> list[str]:
+    """The shipped names: networks and estimators alone."""
     root = Path(root)
-    return sorted(p.name for p in root.iterdir() if (p / WEIGHTS).is_file()) if root.is_dir() else []
+    return sorted(p.name for p in root.iterdir() if (p / INFO).is_file()) if root.is_dir() else []
+
+
+def load_info(name: str, root: str | Path = WEIGHTS_ROOT) -> dict:
+    """The ``info.json`` of the shipped ``name``; FileNotFoundError listing what is shipped."""
+    path = Path(root) / name / INFO
+    if not path.is_file():
+        names = ", ".join(available(root)) or "none"
+        raise FileNotFoundError(f"no pretrained weights {name!r} in {Path(root)}; available: {names}")
+    return json.loads(path.read_text())
+
+
+def has_network(name: str, root: str | Path = WEIGHTS_ROOT) -> bool:
+    """False for a shipped estimator alone (``info.json``'s ``"network": false``)."""
+    return load_info(name, root).get("network", True)
 
 
 def load_estimator(name: str, root: str | Path = WEIGHTS_ROOT):
-    """The ``BiasEstimator`` shipped beside the weights ``name``, or None when they have none."""
+    """The ``BiasEstimator`` shipped as ``name``: beside its network, or the dataset's raw-gyro one for an
+    estimator alone; None when a network has none."""
+    if not has_network(name, root):
+        return bias.load_estimator(load_info(name, root)["dataset"])
     path = Path(root) / name / BIAS
     return bias.load_estimator(path) if path.is_file() else None
 
 
 def load_config(name: str, root: str | Path = WEIGHTS_ROOT) -> ExperimentConfig:
-    """The config of the shipped weights ``name`` (``available()``), read without loading the weights."""
-    folder = Path(root) / name
-    if not (folder / WEIGHTS).is_file():
-        names = ", ".join(available(root)) or "none"
-        raise FileNotFoundError(f"no pretrained weights {name!r} in {Path(root)}; available: {names}")
-    return config_lib.load(ExperimentConfig, folder / CONFIG)
+    """The config of the shipped network ``name`` (``available()``), read without loading the weights."""
+    if not has_network(name, root):
+        raise ValueError(f"the shipped {name!r} is a bias estimator alone, no network (its info.json: "
+                         f"{load_info(name, root)['selection']}); the networks: "
+                         + ", ".join(n for n in available(root) if has_network(n, root)))
+    return config_lib.load(ExperimentConfig, Path(root) / name / CONFIG)
 
 
 def load(name: str, root: str | Path = WEIGHTS_ROOT) -> Pretrained:
-    """The shipped weights ``name`` (``available()``), checked against the structure ``model.init`` builds."""
+    """The shipped network ``name`` (``available()``), checked against the structure ``model.init`` builds."""
     folder = Path(root) / name
     cfg = load_config(name, root)
     # The structure, shapes and dtypes come from the model itself; the normalisation given here is overwritten.
@@ -107,8 +132,24 @@ def load(name: str, root: str | Path = WEIGHTS_ROOT) -> Pretrained:
     if wrong:
         raise ValueError(f"{folder / WEIGHTS}: wrong shapes for {wrong}")
     tree = unflatten_like(stored, like)
-    info = json.loads((folder / INFO).read_text())
-    return Pretrained(cfg, Weights(tree["params"], tree["model_state"]), info)
+    return Pretrained(cfg, Weights(tree["params"], tree["model_state"]), load_info(name, root))
+
+
+def ship_estimator(name: str, dataset: str, default_form: str, aoe_with_bias: Mapping[str, Mapping[str, float]],
+                   note: str, root: str | Path = WEIGHTS_ROOT) -> Path:
+    """Ships ``dataset``'s raw-gyro estimator alone as ``root/name`` (no network; ``correct`` applies
+    ``default_form``), with its test AOE per form and ``note``, why, in info.json. Returns the folder."""
+    folder = Path(root) / name
+    folder.mkdir(parents=True, exist_ok=True)
+    for stale in (WEIGHTS, CONFIG, BIAS):  # a network shipped under this name before
+        (folder / stale).unlink(missing_ok=True)
+    info = {"name": name, "dataset": dataset, "network": False,
+            "estimator": str(bias.default_config_path(dataset).relative_to(WEIGHTS_ROOT.parents[1])),
+            "default_bias": default_form, "selection": note, "exported": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+    for form, aoe in aoe_with_bias.items():
+        info[f"aoe_deg_{form}"] = {k: float(v) for k, v in aoe.items()}
+    (folder / INFO).write_text(json.dumps(info, indent=1))
+    return folder
 
 
 def reship(source: str, name: str, estimator, aoe_deg: Mapping[str, float],

@@ -228,12 +228,11 @@ def test_bad_input_is_one_line_error(capsys, seq, run_dir, tmp_path, case):
     assert not (tmp_path / "rates.csv").exists()
 
 
-def test_missing_shipped_weights(capsys, seq, tmp_path):
-    if "tumvi" in pretrained.available():
-        pytest.skip("TUM-VI weights are shipped")
+def test_unknown_weights_are_refused_before_the_log_is_read(capsys, seq, tmp_path):
     log = plain()(seq, tmp_path)
-    rc, _, err = correct(capsys, log, "--weights", "tumvi", "--out", tmp_path / "rates.csv")
-    assert rc == 2 and err.startswith("error: no pretrained weights 'tumvi'") and len(err.splitlines()) == 1
+    rc, _, err = correct(capsys, log, "--weights", "tumvi-best", "--out", tmp_path / "rates.csv")
+    assert rc == 2 and err.startswith("error: --weights tumvi-best: neither generic") and len(err.splitlines()) == 1
+    assert "euroc, euroc-faithful, tumvi, tumvi-faithful" in err and not (tmp_path / "rates.csv").exists()
 
 
 @pytest.mark.parametrize(
@@ -301,20 +300,18 @@ def test_import_is_cheap_and_the_api_resolves():
         lgc_jax.not_a_name  # noqa: B018
 
 
-def test_shipped_weights_apply_their_bias_estimator(capsys, seq, asl_dir, tmp_path):
-    """--weights euroc: the network, then its online filter (the default) or its offline fit, against the library
-    called directly on the uncorrected output; --bias none leaves the network's rates."""
-    from lgc_jax import pretrained
-
+def test_shipped_networks_apply_their_bias_estimator_on_request(capsys, seq, asl_dir, run_dir, tmp_path):
+    """--weights euroc-faithful: the network alone by default; --bias online / offline add the estimator refit on
+    its output, against the library called directly on the network's rates; a run with no bias.yaml refuses them."""
     imu_csv = asl_dir / "mav0" / "imu0" / "data.csv"
     outputs = {}
     for mode in ("none", "online", "offline"):
-        rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--bias", mode, "--out", tmp_path / f"{mode}.csv")
+        rc, _, err = correct(capsys, imu_csv, "--weights", "euroc-faithful", "--bias", mode, "--out", tmp_path / f"{mode}.csv")
         assert rc == 0, err
         outputs[mode] = read_output(tmp_path / f"{mode}.csv")[2]
-    rc, _, _ = correct(capsys, imu_csv, "--weights", "euroc", "--out", tmp_path / "default.csv")
-    np.testing.assert_array_equal(read_output(tmp_path / "default.csv")[2], outputs["online"])
-    estimator = pretrained.load_estimator("euroc")
+    rc, _, _ = correct(capsys, imu_csv, "--weights", "euroc-faithful", "--out", tmp_path / "default.csv")
+    np.testing.assert_array_equal(read_output(tmp_path / "default.csv")[2], outputs["none"])
+    estimator = pretrained.load_estimator("euroc-faithful")
     dt = np.diff(seq.t)
     dt = np.append(dt, dt[-1])
     acc = seq.acc.astype(np.float64)
@@ -323,8 +320,21 @@ def test_shipped_weights_apply_their_bias_estimator(capsys, seq, asl_dir, tmp_pa
     np.testing.assert_allclose(outputs["online"], online, rtol=0, atol=1e-8)  # the CSV's 9 digits
     np.testing.assert_allclose(outputs["offline"], offline, rtol=0, atol=1e-8)
     assert np.abs(outputs["online"] - outputs["none"]).max() > 1e-5  # the filter moved the bias
-    rc, _, err = correct(capsys, imu_csv, "--weights", "euroc-faithful", "--bias", "online", "--out", tmp_path / "x.csv")
+    rc, _, err = correct(capsys, imu_csv, "--weights", run_dir, "--bias", "online", "--out", tmp_path / "x.csv")
     assert rc == 2 and "carry no bias estimator" in err and not (tmp_path / "x.csv").exists()
+
+
+def test_shipped_estimator_alone_is_the_raw_gyro_and_its_attitude_filter(capsys, asl_dir, tmp_path):
+    """--weights euroc ships no network (none beat the raw gyro on validation): by default it is exactly
+    --weights euroc-faithful --no-network --bias attitude, and --bias none is refused."""
+    imu_csv = asl_dir / "mav0" / "imu0" / "data.csv"
+    rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--out", tmp_path / "shipped.csv")
+    assert rc == 0, err
+    rc, out, err = correct(capsys, imu_csv, "--weights", "euroc-faithful", "--no-network", "--out", tmp_path / "raw.csv")
+    assert rc == 0 and "bias estimator (attitude)" in out, err
+    np.testing.assert_array_equal(read_output(tmp_path / "shipped.csv")[2], read_output(tmp_path / "raw.csv")[2])
+    rc, _, err = correct(capsys, imu_csv, "--weights", "euroc", "--bias", "none", "--out", tmp_path / "n.csv")
+    assert rc == 2 and "a bias estimator alone" in err and not (tmp_path / "n.csv").exists()
 
 
 def test_no_network_is_the_raw_gyro_and_the_datasets_estimator(capsys, seq, asl_dir, tmp_path):

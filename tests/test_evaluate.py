@@ -170,11 +170,11 @@ def test_export_and_load_round_trip(fake_run, tmp_path, data_dir):
         pretrained.load("tumvi", root=tmp_path)
 
 
-@pytest.mark.parametrize("name", ["euroc", "tumvi", "euroc-faithful", "tumvi-faithful"])
-def test_shipped_weights_reproduce_their_recorded_aoe(data_dir, name):
+@pytest.mark.parametrize("name", ["euroc-faithful", "tumvi-faithful"])
+def test_shipped_networks_reproduce_their_recorded_aoe(data_dir, name):
     assert name in pretrained.available(), f"no weights {name!r} shipped in {pretrained.WEIGHTS_ROOT}"
-    estimator = pretrained.load_estimator(name)
-    assert (estimator is not None) == ("faithful" not in name)  # the best recipe ships with its estimator
+    estimator = pretrained.load_estimator(name)  # refit on the network's output, applied on request
+    assert pretrained.has_network(name) and estimator is not None
     assert_reproduces_recorded_aoe(pretrained.load(name), data_dir, estimator)
 
 
@@ -193,10 +193,17 @@ def test_shipped_estimators_reproduce_their_recorded_aoe(data_dir, dataset):
     methods = {form: evaluate.with_bias(evaluate.raw_gyro, estimator, form) for form in estimator.forms}
     seqs = data.load_sequences(dataset, "test", data_dir)
     assert sorted(s.name for s in seqs) == sorted(n for n in recorded["online"] if n != "average")
+    # Shipped under the dataset's name, alone (no network beat it on validation): its info.json records the same.
+    shipped = pretrained.load_info(dataset)
+    assert not pretrained.has_network(dataset) and pretrained.load_estimator(dataset) == estimator
+    assert evaluate.mode(f"raw+{shipped['default_bias']}") == "online"  # what a robot runs
+    with pytest.raises(ValueError, match="a bias estimator alone"):
+        pretrained.load(dataset)
     for r in evaluate.evaluate(methods, seqs):
         for form in methods:
             got = r.estimates[form].metrics["aoe_deg"]
             assert got == pytest.approx(recorded[form][r.window.name]["aoe_deg"], abs=0.01), (form, r.window.name)
+            assert got == pytest.approx(shipped[f"aoe_deg_{form}"][r.window.name], abs=0.01), (form, r.window.name)
 
 
 def test_bias_rows_on_a_real_sequence(fake_run, tmp_path, data_dir):
@@ -231,12 +238,11 @@ def test_an_ensemble_of_one_is_that_model(fake_run, data_dir):
     np.testing.assert_allclose(ensemble.rates(two, seq.imu[:-1]), single, rtol=0, atol=1e-7)  # the mean of equals
 
 
-def test_cli_reports_missing_shipped_weights(tmp_path):
-    if "tumvi" in pretrained.available():
-        pytest.skip("TUM-VI weights are shipped: test_shipped_weights_reproduce_their_recorded_aoe covers --weights")
-    cmd = [sys.executable, "-m", "experiments.evaluate", "--weights", "tumvi", "--out", str(tmp_path)]
+@pytest.mark.parametrize("name, says", [("no-such", "no pretrained weights 'no-such'"), ("euroc", "a bias estimator alone")])
+def test_cli_names_shipped_weights_it_cannot_score(tmp_path, name, says):
+    cmd = [sys.executable, "-m", "experiments.evaluate", "--weights", name, "--out", str(tmp_path)]
     proc = subprocess.run(cmd, cwd=REPO_ROOT, capture_output=True, text=True, timeout=120, env=os.environ)
-    assert proc.returncode == 2 and "no pretrained weights 'tumvi'" in proc.stderr
+    assert proc.returncode == 2 and says in proc.stderr and len(proc.stderr.splitlines()) == 1, proc.stderr
 
 
 def test_cli_scores_a_model_with_the_estimator_it_is_given(fake_run, tmp_path, data_dir, x64):

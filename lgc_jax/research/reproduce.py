@@ -336,10 +336,10 @@ def ablation_markdown(
     return "\n".join(lines)
 
 
-def selection_markdown(dataset: str, candidates: typing.Sequence[str], data_dir=None) -> str:
-    """Validation AOE (deg, mean over the tails of the training sequences) of each candidate alone and followed
-    by its bias estimator in each form the shipped estimator has (online, offline fit, smoother, attitude
-    filter); the raw gyro's rows for reference. Uses no test data."""
+def selection_scores(dataset: str, candidates: typing.Sequence[str], data_dir=None) -> dict[str, dict[str, float]]:
+    """Validation AOE (deg, mean over the tails of the training sequences) of the raw gyro and of each candidate
+    network, alone and followed by its bias estimator (the dataset's, its prior refit on the network's output) in
+    each form the dataset's estimator has: ``{input: {"alone": deg, form: deg}}``. Uses no test data."""
     from lgc_jax import ensemble
     from lgc_jax.research import tuning
 
@@ -353,11 +353,48 @@ def selection_markdown(dataset: str, candidates: typing.Sequence[str], data_dir=
         ens = ensemble.load([spec])
         rates_of = evaluate.network(ens.config, ens.members[0])
         inputs[str(spec)] = (rates_of, tuning.refit_prior(base, rates_of, windows))
-    lines = [f"# Choosing the shipped `{dataset}` model on validation", "",
-             f"AOE (deg), mean over the validation tails (samples {start} on) of {', '.join(s.name for s in train_seqs)}.", "",
-             "| input | alone | " + " | ".join(f"+ {form}" for form in base.forms) + " |", "| --- " * (len(base.forms) + 2) + "|"]
+    scores = {}
     for name, (rates_of, est) in inputs.items():
-        methods = [rates_of, *(evaluate.with_bias(rates_of, est, form) for form in base.forms)]
-        cells = [tuning.mean_aoe(tails, [method(t) for t in tails]) for method in methods]
-        lines.append(f"| `{name}` | " + " | ".join(f"{c:.2f}" for c in cells) + " |")
-    return "\n".join(lines + [""])
+        methods = {"alone": rates_of} | {form: evaluate.with_bias(rates_of, est, form) for form in base.forms}
+        scores[name] = {row: tuning.mean_aoe(tails, [method(t) for t in tails]) for row, method in methods.items()}
+    return scores
+
+
+def online_choice(scores: typing.Mapping[str, typing.Mapping[str, float]]) -> tuple[str, str]:
+    """The (input, form) of ``selection_scores`` with the lowest validation AOE among the causal pipelines
+    (``evaluate.mode``): what ships under the dataset's name."""
+    causal = [(aoe, name, form) for name, row in scores.items() for form, aoe in row.items()
+              if form != "alone" and evaluate.mode(f"{name}+{form}") == "online"]
+    _, name, form = min(causal)
+    return name, form
+
+
+def selection_markdown(dataset: str, scores: typing.Mapping[str, typing.Mapping[str, float]]) -> str:
+    """``selection_scores`` as the report ``experiments.select_shipped`` writes, with the online choice."""
+    start = ExperimentConfig().data.val_start
+    forms = [f for f in next(iter(scores.values())) if f != "alone"]
+    name, form = online_choice(scores)
+    lines = [f"# Choosing the shipped `{dataset}` model on validation", "",
+             f"AOE (deg), mean over the validation tails (samples {start} on) of the {dataset} training sequences.", "",
+             "| input | alone | " + " | ".join(f"+ {f}" for f in forms) + " |", "| --- " * (len(forms) + 2) + "|"]
+    lines += [f"| `{n}` | " + " | ".join(f"{row[f]:.2f}" for f in ("alone", *forms)) + " |" for n, row in scores.items()]
+    return "\n".join(lines + ["", f"Lowest among the online (causal) pipelines: `{name}` + {form}, {scores[name][form]:.2f}.", ""])
+
+
+def ship_estimator(dataset: str, form: str, scores: typing.Mapping[str, typing.Mapping[str, float]], report: Path,
+                   data_dir=None) -> Path:
+    """Ships the raw gyro's estimator of ``dataset`` alone under the dataset's name (``pretrained.ship_estimator``),
+    ``form`` by default, after ``selection_scores`` chose it; its test AOE per form measured here. Returns the folder."""
+    from lgc_jax import pretrained
+
+    estimator = bias.load_estimator(dataset)
+    methods = {f: evaluate.with_bias(evaluate.raw_gyro, estimator, f) for f in estimator.forms}
+    results = evaluate.evaluate(methods, data.load_sequences(dataset, "test", data_dir))
+    aoe = {f: {r.window.name: r.estimates[f].metrics["aoe_deg"] for r in results} for f in methods}
+    networks = {n: min(v for f, v in row.items() if f != "alone" and evaluate.mode(f"raw+{f}") == "online")
+                for n, row in scores.items() if n != "raw"}
+    beaten = "; ".join(f"`{n}` + its estimator {v:.2f}" for n, v in networks.items()) or "no network was a candidate"
+    note = (f"no network: the raw gyro followed by the {dataset} estimator ({bias.default_config_path(dataset).name}, {form} "
+            f"form by default), the lowest validation AOE among the online pipelines ({report}: {scores['raw'][form]:.2f}; "
+            f"{beaten})")
+    return pretrained.ship_estimator(dataset, dataset, form, aoe, note)

@@ -1,4 +1,4 @@
-# The bias estimator that follows the weights 'euroc'.
+# The bias estimator that follows the weights 'euroc-faithful'.
 prior:
 - -9.317302680501755e-05
 - 0.0001474362463745588

@@ -1,4 +1,4 @@
-# The bias estimator that follows the weights 'tumvi'.
+# The bias estimator that follows the weights 'tumvi-faithful'.
 prior:
 - -5.395964105815742e-05
 - 0.00021248178976871154
