@@ -1,6 +1,6 @@
 """LGC-Net trained through the shipped steered filter (issue #29; ``lgc_jax.research.end_to_end``).
 
-    python -m experiments.end_to_end --dataset euroc [--seeds 0 1 2] [--epochs E] [--form attitude|online]
+    python -m experiments.end_to_end --dataset euroc|tumvi|DIR [--seeds 0 1 2] [--epochs E] [--form attitude|online]
         [--variant faithful|calibration] [--runs runs] [--out reports/end_to_end] [--no-train]
 
 Trains one run per seed under RUNS/e2e-<name> (<dataset>-<form>[-<variant>]; resumable: run it again after an
@@ -18,7 +18,8 @@ from pathlib import Path
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m experiments.end_to_end", description=__doc__.splitlines()[0])
-    p.add_argument("--dataset", choices=("euroc", "tumvi"), required=True)
+    p.add_argument("--dataset", required=True, metavar="euroc|tumvi|DIR",
+                   help="a shipped dataset or a dataset folder (through its bias.yaml: tune_bias --dataset DIR first)")
     p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     p.add_argument("--epochs", type=int, default=None, help="default: the beyond recipe's")
     p.add_argument("--form", choices=("attitude", "online"), default="attitude")
@@ -31,9 +32,10 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import runtime
 
     runtime.configure(devices=1, x64=True, compilation_cache=True)
+    from lgc_jax import data
     from lgc_jax.research import end_to_end
 
-    name = f"{args.dataset}-{args.form}" + (f"-{args.variant}" if args.variant != "faithful" else "")
+    name = f"{data.spec_of(args.dataset).name}-{args.form}" + (f"-{args.variant}" if args.variant != "faithful" else "")
     root = args.runs / f"e2e-{name}"
     if args.train:
         end_to_end.train_seeds(end_to_end.recipe(args.dataset, args.form, args.epochs, args.variant), root, args.seeds, args.data_dir)

@@ -298,6 +298,12 @@ class OnlineConfig:
     # guess cost since the start (the heading part of the tilt error the bias error built up, sum R dt times it).
     # A prior tight enough for a gyro that never rests, and any bias for one that does (the generic estimator).
     anchor_std: float = 0.0
+    # rad/s; > 0: a twin filter with this wider prior runs beside. Until the first rest, once the twin's gravity and
+    # velocity innovations are more likely than this filter's by handover_odds (natural log), this filter takes its
+    # state, its output attitude kept (the steering then turns the output): a bias far outside the prior, learned
+    # while the IMU moves before any rest, without the wide prior's wander on a gyro that never rests.
+    wide_std: float = 0.0
+    handover_odds: float = 5.0
     rest: RestConfig = RestConfig()
 
 
@@ -313,6 +319,8 @@ class FilterCore(typing.NamedTuple):
     steer: jax.Array  # [3] steered output: body-frame rotation from out_rot toward rot, spread over the next block
     anchored: jax.Array  # bool: a rest block has replaced the prior (OnlineConfig.anchor_std)
     drift: jax.Array  # [3, 3] until then, d(world attitude error) / d(bias error): the sum of R dt since the start
+    loglik: jax.Array  # log-likelihood of the gravity and velocity innovations since the start
+    twin: typing.Any = None  # FilterCore: the wide-prior twin (OnlineConfig.wide_std), else None
 
 
 class FilterState(typing.NamedTuple):
@@ -351,7 +359,8 @@ class OnlineFilter:
         dtype = jnp.dtype(dtype)
         prior_cov = np.zeros((3, 3)) if prior_cov_3x3 is None else prior_cov_3x3
         rot0 = np.eye(3) if rot0_3x3 is None else rot0_3x3
-        core = _initial_core(self.config, prior_3, prior_cov, rot0, known_start=rot0_3x3 is not None, dtype=dtype)
+        core = _initial_core(self.config, prior_3, prior_cov, rot0, known_start=rot0_3x3 is not None, dtype=dtype,
+                             twin=self.config.wide_std > 0)
         empty = np.zeros((0, 3), dtype), np.zeros((0, 3), dtype), np.zeros(0, dtype)
         return FilterState(core, empty)
 
@@ -386,15 +395,18 @@ class OnlineFilter:
         return gyro - _per_sample(smoothed, core.bias, m, len(dt))
 
 
-@functools.partial(jax.jit, static_argnames=("known_start", "dtype"))
-def _initial_core(c: OnlineConfig, prior_3, prior_cov_3x3, rot0_3x3, known_start: bool, dtype) -> FilterCore:
+@functools.partial(jax.jit, static_argnames=("known_start", "dtype", "twin"))
+def _initial_core(c: OnlineConfig, prior_3, prior_cov_3x3, rot0_3x3, known_start: bool, dtype, twin: bool = False) -> FilterCore:
     """``OnlineFilter.init``'s state as one program (built op by op, its dozen small ops cost a fresh process a
-    lowering each: ~0.3 s)."""
-    cov = jax.scipy.linalg.block_diag(c.tilt_std**2 * jnp.eye(3, dtype=dtype), prior_covariance(c.prior_std, prior_cov_3x3, dtype),
-                                      c.velocity_std**2 * jnp.eye(3, dtype=dtype))
-    rot = jnp.asarray(rot0_3x3, dtype)
-    return FilterCore(rot, jnp.asarray(prior_3, dtype), jnp.zeros(3, dtype), cov, jnp.array(known_start), rot, jnp.zeros(3, dtype),
-                      jnp.array(False), jnp.zeros((3, 3), dtype))
+    lowering each: ~0.3 s); with ``twin``, the wide-prior twin (``OnlineConfig.wide_std``) inside it."""
+    def core(prior_std):
+        cov = jax.scipy.linalg.block_diag(c.tilt_std**2 * jnp.eye(3, dtype=dtype), prior_covariance(prior_std, prior_cov_3x3, dtype),
+                                          c.velocity_std**2 * jnp.eye(3, dtype=dtype))
+        rot = jnp.asarray(rot0_3x3, dtype)
+        return FilterCore(rot, jnp.asarray(prior_3, dtype), jnp.zeros(3, dtype), cov, jnp.array(known_start), rot, jnp.zeros(3, dtype),
+                          jnp.array(False), jnp.zeros((3, 3), dtype), jnp.zeros((), dtype))
+
+    return core(c.prior_std)._replace(twin=core(c.wide_std) if twin else None)
 
 
 def filtered_rates(c: OnlineConfig, gyro_Nx3, acc_Nx3, dt_N, prior_3, prior_cov_3x3=None, rot0_3x3=None, steer: str | None = None) -> jax.Array:
@@ -423,7 +435,8 @@ def _per_sample(block_bias_Kx3, last_3, m: int, n: int) -> np.ndarray:
 def _started(core: FilterCore, acc_3) -> FilterCore:
     """The first sample's tilt (unless the start attitude was given), refined by the updates that follow."""
     rot = jnp.where(core.started, core.rot, tilt_from_acc(acc_3))
-    return core._replace(rot=rot, out_rot=jnp.where(core.started, core.out_rot, rot), started=jnp.array(True))
+    twin = None if core.twin is None else _started(core.twin, acc_3)
+    return core._replace(rot=rot, out_rot=jnp.where(core.started, core.out_rot, rot), started=jnp.array(True), twin=twin)
 
 
 STEERING = (None, "attitude", "tilt")  # OnlineFilter's steer: none (gyro - b), to the filter's attitude, to its tilt
@@ -463,10 +476,21 @@ def _scan_blocks(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_Kx
     def body(s, block):
         gyro, acc, dt, valid = block
         new = _filter_block(c, s, gyro, acc, dt)[0]
+        if s.twin is not None:
+            new = _handed_over(c, new, _filter_block(c, s.twin, gyro, acc, dt)[0])
         return _kept(valid, _steered(s, new, gyro, dt, steer) if steer else new, s), (s.bias, s.steer)
 
     acc_KxMx3 = acc_KxMx3 - jnp.asarray(c.acc_bias, acc_KxMx3.dtype)
     return jax.lax.scan(body, _started(core, acc_KxMx3[0, 0]), (gyro_KxMx3, acc_KxMx3, dt_KxM, valid_K))
+
+
+def _handed_over(c: OnlineConfig, new: FilterCore, twin: FilterCore) -> FilterCore:
+    """``new`` beside its twin, both after the same block: until the first rest (``anchored``), the twin's state
+    once its innovations are ``handover_odds`` more likely, the output attitude and steering kept. From then on
+    the two are the same filter (the prior is only the start), so their odds stay even."""
+    hand = (twin.loglik - new.loglik > c.handover_odds) & ~new.anchored
+    taken = twin._replace(out_rot=new.out_rot, steer=new.steer)
+    return _kept(hand, taken, new._replace(twin=None))._replace(twin=twin)
 
 
 def _steered(s: FilterCore, new: FilterCore, gyro_Mx3, dt_M, steer: str) -> FilterCore:
@@ -597,9 +621,10 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
     # its rows of H are -e_1 and e_0 of the tilt (_TILT_JACOBIAN_2x3).
     g_norm = jnp.linalg.norm(mean_force)
     sigma_g = c.gravity_std * (1.0 + jnp.abs(g_norm - GRAVITY) / c.gravity_gate + acc_Mx3.std(axis=0).max() / c.gravity_gate)
-    dx = jnp.zeros(9, dtype)
+    dx, loglik = jnp.zeros(9, dtype), s.loglik
     for row, z in zip(_TILT_JACOBIAN_2x3, mean_force[:2] / g_norm):
-        dx, cov = _kalman_scalar(dx, cov, jnp.asarray(np.concatenate([row, np.zeros(6)]), dtype), z, sigma_g**2)
+        dx, cov, ll = _kalman_scalar(dx, cov, jnp.asarray(np.concatenate([row, np.zeros(6)]), dtype), z, sigma_g**2)
+        loglik = loglik + ll
     # Velocity (OnlineConfig): -(v_hat' - phi v_hat) = dv' - phi dv + w, written in the error state at the
     # block's start (dv' = dv + C x, C = [vel_by_tilt, vel_by_bias]), then mapped to its end by F^-1.
     phi = jnp.exp(-duration / c.velocity_time)
@@ -607,12 +632,13 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
     f_inv = jnp.block([[eye3, transition, zero3], [zero3, eye3, zero3],
                        [-vel_by_tilt, -_matmul(vel_by_tilt, transition) - vel_by_bias, eye3]])
     h_end = _matmul(h_start, f_inv)
-    dx_v, cov_v = dx, cov
+    dx_v, cov_v, loglik_v = dx, cov, loglik
     for axis in range(2):
-        dx_v, cov_v = _kalman_scalar(dx_v, cov_v, h_end[axis], -(vel[axis] - phi * s.vel[axis]),
-                                     c.velocity_std**2 * (1.0 - phi**2))
+        dx_v, cov_v, ll = _kalman_scalar(dx_v, cov_v, h_end[axis], -(vel[axis] - phi * s.vel[axis]),
+                                         c.velocity_std**2 * (1.0 - phi**2))
+        loglik_v = loglik_v + ll
     use_velocity = c.velocity_std > 0
-    dx, cov = jnp.where(use_velocity, dx_v, dx), jnp.where(use_velocity, cov_v, cov)
+    dx, cov, loglik = (jnp.where(use_velocity, v, x) for v, x in ((dx_v, dx), (cov_v, cov), (loglik_v, loglik)))
     bias, vel = s.bias + dx[3:6], vel + dx[6:]
     rot = _matmul(so3.exp(dx[:3]), rot)
     # Rest: the mean gyro less the rest offset measures the bias, one axis at a time. The first rest of a filter
@@ -623,7 +649,7 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
     reset = jnp.where(is_bias[:, None] | is_bias[None, :], jnp.diag(jnp.where(is_bias, c.anchor_std**2, 0.0)), cov)
     dx_r, cov_r = jnp.zeros(9, dtype), jnp.where(anchoring, reset, cov)
     for axis, z in enumerate(gyro_Mx3.mean(axis=0) - jnp.asarray(c.rest.offset, dtype) - bias):
-        dx_r, cov_r = _kalman_scalar(dx_r, cov_r, jnp.zeros(9, dtype).at[3 + axis].set(1.0), z, c.rest_std**2)
+        dx_r, cov_r, _ = _kalman_scalar(dx_r, cov_r, jnp.zeros(9, dtype).at[3 + axis].set(1.0), z, c.rest_std**2)
     drift = s.drift + transition
     # The heading error the replaced guess built up: -drift @ (bias change), its world-vertical part (gravity
     # has been correcting the rest).
@@ -638,17 +664,23 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
         steer=s.steer,
         anchored=s.anchored | anchoring,
         drift=drift,
+        loglik=loglik,
+        twin=s.twin,
     )
     return core, BlockStep(f, predicted_cov, jnp.where(rest, dx + dx_r, dx))
 
 
 def _kalman_scalar(dx_S, cov_SxS, h_S, z, noise_var):
     """One scalar measurement ``z = h . x + noise`` of the error state ``x`` (estimate ``dx_S`` so far):
-    ``(dx, cov)``. Measurements with independent noise, taken one after another, give the joint update."""
+    ``(dx, cov, log-likelihood of the innovation)``. Measurements with independent noise, taken one after
+    another, give the joint update (and their log-likelihoods add)."""
     ph = (cov_SxS * h_S[None, :]).sum(axis=1)  # P h
-    gain = ph / ((ph * h_S).sum() + noise_var)
+    variance = (ph * h_S).sum() + noise_var
+    gain = ph / variance
     cov = cov_SxS - gain[:, None] * ph[None, :]
-    return dx_S + gain * (z - (h_S * dx_S).sum()), (cov + cov.T) / 2
+    innovation = z - (h_S * dx_S).sum()
+    loglik = -0.5 * (innovation**2 / variance + jnp.log(2 * jnp.pi * variance))
+    return dx_S + gain * innovation, (cov + cov.T) / 2, loglik
 
 
 # --- the oracle: what a perfect constant bias would score (uses ground truth) ----------------------------------
@@ -808,8 +840,11 @@ class GenericSettings:
     offline_gravity_std: float = 0.1  # rad
     offline_prior_std: float = 0.05  # rad/s: the offline fit's prior_std
     steer: str = "tilt"
+    wide_std: float = 0.0  # rad/s: the online forms' wide-prior twin until the first rest (OnlineConfig.wide_std); 0: none
+    handover_odds: float = 5.0
 
 
+DEFAULT_GENERIC = GenericSettings()  # the dataclass's defaults (the grid searches about them), not the chosen ones
 GENERIC_CONFIG = CONFIGS / "generic.yaml"  # the chosen GenericSettings
 
 
@@ -830,11 +865,11 @@ def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings:
     online = OnlineConfig(block=samples(settings.block_s), gyro_noise=density, bias_walk=settings.bias_walk,
                           prior_std=settings.prior_std, gravity_std=settings.gravity_std, gravity_gate=settings.gravity_gate,
                           velocity_std=settings.velocity_std, velocity_time=settings.velocity_time, anchor_std=settings.bias_range,
-                          rest=rest)  # fmt: skip
+                          wide_std=settings.wide_std, handover_odds=settings.handover_odds, rest=rest)  # fmt: skip
     offline = OfflineConfig(window=samples(settings.window_s), gravity_std=settings.offline_gravity_std,
                             prior_std=settings.offline_prior_std, tilt_samples=samples(settings.tilt_s), rest=rest)
-    # The smoother's backward pass assumes no reset of the covariance: it keeps the prior (anchor_std 0).
-    return BiasEstimator(online=online, offline=offline, smoother=dataclasses.replace(online, anchor_std=0.0), attitude=online,
+    # The smoother's backward pass assumes no reset of the covariance, nor a handover: it keeps the prior.
+    return BiasEstimator(online=online, offline=offline, smoother=dataclasses.replace(online, anchor_std=0.0, wide_std=0.0), attitude=online,
                          steer=settings.steer)
 
 
@@ -856,15 +891,14 @@ def dataset_estimator(dataset: str) -> BiasEstimator:
     path = default_config_path(dataset)
     if data.is_folder(dataset) and not path.is_file():
         return generic_estimator(data.rate_hz(dataset), None, generic_settings())
-    return load_estimator(path)
+    return schema.load(BiasEstimator, path)
 
 
 def load_estimator(path_or_dataset: str | Path) -> BiasEstimator:
-    """A ``BiasEstimator`` from YAML (unknown keys rejected), or the shipped one of a dataset by name."""
+    """A ``BiasEstimator`` from YAML (unknown keys rejected), or a dataset's (``dataset_estimator``: a shipped
+    name, or a folder) when the path has no suffix."""
     path = Path(path_or_dataset)
-    if not path.suffix:
-        path = default_config_path(str(path_or_dataset))
-    return schema.load(BiasEstimator, path)
+    return dataset_estimator(str(path_or_dataset)) if not path.suffix else schema.load(BiasEstimator, path)
 
 
 def write_estimator(estimator: BiasEstimator, path: str | Path, header: str) -> None:

@@ -3,6 +3,8 @@ function (``bias.filtered_rates``) gives the batch filter's output, its gradient
 differences on a short synthetic log, and the increment loss after it on the raw gyro (a network that corrects
 nothing) is the two-stage pipeline's loss."""
 
+import dataclasses
+
 import jax
 import jax.numpy as jnp
 import numpy as np
@@ -97,3 +99,18 @@ def test_the_training_loss_sees_each_window_through_the_shipped_steered_filter(l
                                                                                        np.zeros(3), rot0_3x3=rot0)
         np.testing.assert_allclose(out[row], expected, rtol=0, atol=1e-9)
     assert train.through_filter(losses.LossConfig(), rates, batch.imu, batch) is rates  # unset: the rates as they are
+
+
+def test_the_recipe_on_a_dataset_folder_goes_through_its_own_estimator(tmp_path):
+    """``experiments.end_to_end --dataset DIR``: the folder's recipe, its loss after the folder's estimator: the
+    generic one until ``tune_bias --dataset DIR`` writes ``DIR/bias.yaml``, then that one."""
+    from lgc_jax.research import end_to_end, synthetic
+
+    folder = synthetic.write_dataset(tmp_path / "mine", synthetic.Calibration.example(), sequences=3, seconds=20.0)
+    cfg = end_to_end.recipe(str(folder), variant="calibration", epochs=40)
+    assert cfg.data.dataset == str(folder) and cfg.loss.through_filter == str(folder) and cfg.model.variant == "calibration"
+    assert not cfg.loss.debias and cfg.train.select_on == "aoe" and cfg.optim.restart_period == cfg.train.epochs == 40
+    assert bias.load_estimator(cfg.loss.through_filter) == bias.generic_estimator(200.0, None, bias.generic_settings())
+    tuned = dataclasses.replace(bias.load_estimator("euroc"), prior=(0.01, 0.0, 0.0), prior_cov=())
+    bias.write_estimator(tuned, folder / "bias.yaml", "a test estimator")
+    assert bias.load_estimator(cfg.loss.through_filter) == tuned

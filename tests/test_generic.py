@@ -98,31 +98,68 @@ def test_a_thousand_logs_of_other_lengths_compile_a_few_programs_in_flat_memory(
     assert peak_mib[-1] - peak_mib[199] < 50  # MiB
 
 
+def moving_then_rest(gyro_bias_3, moving_s: float = 20.0, seconds: float = 30.0, rate_hz: float = 200.0, amplitude: float = 0.5):
+    """A log that tilts and turns for ``moving_s`` (rates of ``amplitude`` rad/s) and then rests: ``(t, gyro, acc,
+    dt, truth)``, the first three of the periods (the last sample dropped), ``truth`` the attitudes at every
+    sample (scipy)."""
+    rng = np.random.default_rng(1)
+    t = np.arange(int(seconds * rate_hz)) / rate_hz
+    rate = np.where((t < moving_s)[:, None], amplitude * np.stack([np.sin(t + 1), np.cos(2 * t), np.sin(3 * t)], 1), 0.0)
+    truth = [Rotation.identity()]
+    for step in Rotation.from_rotvec(rate[:-1] / rate_hz):
+        truth.append(truth[-1] * step)
+    truth = Rotation.concatenate(truth)
+    gyro = rate + gyro_bias_3 + rng.normal(0, DENSITY * np.sqrt(rate_hz), rate.shape)
+    acc = truth.inv().apply([0.0, 0.0, 9.80665]) + rng.normal(0, 0.02, rate.shape)
+    return t[:-1], gyro[:-1], acc[:-1], np.diff(t), truth
+
+
+def attitude_error(rates, dt, truth, n: int) -> float:
+    """rad: the attitude the rates integrate to from the truth's start, against the truth, at sample ``n``."""
+    end = Rotation.from_matrix(np.asarray(integrate.integrate(rates[:n], dt[:n], np.eye(3))[-1]))
+    return (end * truth[n].inv()).magnitude()
+
+
 def test_the_first_rest_replaces_the_guess_and_turns_the_heading_it_cost(x64):
     """A log that tilts and turns for 20 s before it first rests, with a gyro bias far outside the generic prior:
     at the first rest block the filter takes the bias from it and turns its heading by what the guess cost
     (``anchor_std``); without that, the prior holds the bias back and the heading error is undone more slowly.
     (A steady turn about the vertical would look like rest to any detector: gyro and accelerometer constant.)"""
-    rate_hz, moving_s, rng = 200.0, 20.0, np.random.default_rng(1)
-    t = np.arange(int(30.0 * rate_hz)) / rate_hz
-    rate = np.where((t < moving_s)[:, None], 0.5 * np.stack([np.sin(t + 1), np.cos(2 * t), np.sin(3 * t)], 1), 0.0)
-    truth = [Rotation.identity()]
-    for step in Rotation.from_rotvec(rate[:-1] / rate_hz):
-        truth.append(truth[-1] * step)
-    truth = Rotation.concatenate(truth)
-    gyro = rate + LARGE_BIAS + rng.normal(0, DENSITY * np.sqrt(rate_hz), rate.shape)
-    acc = truth.inv().apply([0.0, 0.0, 9.80665]) + rng.normal(0, 0.02, rate.shape)
-    gyro, acc, dt = gyro[:-1], acc[:-1], np.diff(t)
-    estimator = bias.generic_estimator(rate_hz, DENSITY, bias.generic_settings())
-    first_block_after = (t[:-1] > moving_s + 0.5) & (t[:-1] < moving_s + 1.0)  # the bias the first rest block gave
+    t, gyro, acc, dt, truth = moving_then_rest(LARGE_BIAS)
+    estimator = bias.generic_estimator(200.0, DENSITY, bias.generic_settings())
+    first_block_after = (t > 20.5) & (t < 21.0)  # the bias the first rest block gave
     bias_error, end_error = {}, {}
     for anchor in (estimator.attitude.anchor_std, 0.0):
-        config = dataclasses.replace(estimator.attitude, anchor_std=anchor)
+        config = dataclasses.replace(estimator.attitude, anchor_std=anchor, wide_std=0.0)
         unsteered = bias.OnlineFilter(config).rates(gyro, acc, dt, np.zeros(3), rot0_3x3=np.eye(3))
         bias_error[anchor] = np.abs((gyro - unsteered)[first_block_after].mean(axis=0) - LARGE_BIAS).max()
         rates = bias.OnlineFilter(config, steer="attitude").rates(gyro, acc, dt, np.zeros(3), rot0_3x3=np.eye(3))
-        end = Rotation.from_matrix(np.asarray(integrate.integrate(rates, dt, np.eye(3))[-1]))
-        end_error[anchor] = (end * truth[-1].inv()).magnitude()
+        end_error[anchor] = attitude_error(rates, dt, truth, len(dt))
     assert bias_error[estimator.attitude.anchor_std] < 2e-3 < 5e-3 < bias_error[0.0]  # measured 0.7e-3, 9.5e-3 rad/s
     # rad; before the rest the guess (zero) cost 1.3 rad (0.076 rad/s x 20 s, where z stays near the vertical)
     assert end_error[estimator.attitude.anchor_std] < 0.04 < end_error[0.0]  # measured 0.029, 0.062
+
+
+def test_the_wide_twin_takes_over_a_bias_the_prior_rules_out_and_leaves_one_it_allows(x64):
+    """``wide_std``: moving from the start with a bias far outside the tight prior, the twin's innovations win
+    within seconds and its state is taken, so the attitude is held before any rest; with a bias the prior allows,
+    it never takes over (the output is the tight filter's, bit for bit). Streamed in chunks, the same numbers."""
+    config = bias.generic_estimator(200.0, DENSITY, bias.generic_settings()).attitude
+    twin, alone = dataclasses.replace(config, wide_std=0.2), dataclasses.replace(config, wide_std=0.0)
+    t, gyro, acc, dt, truth = moving_then_rest(LARGE_BIAS, amplitude=1.0)
+    before_rest = int(np.searchsorted(t, 20.0))
+    errors = {}
+    for name, c in (("twin", twin), ("alone", alone)):
+        rates = bias.OnlineFilter(c, steer="attitude").rates(gyro, acc, dt, np.zeros(3), rot0_3x3=np.eye(3))
+        errors[name] = attitude_error(rates, dt, truth, before_rest)
+    assert errors["twin"] < 0.05 < 0.5 < errors["alone"]  # rad at 20 s, measured 0.011, 0.79
+    t, gyro, acc, dt, _ = moving_then_rest(BIAS, amplitude=1.0)
+    filt = bias.OnlineFilter(twin, steer="attitude")
+    batch = filt.rates(gyro, acc, dt, np.zeros(3), rot0_3x3=np.eye(3))
+    np.testing.assert_array_equal(batch, bias.OnlineFilter(alone, steer="attitude").rates(gyro, acc, dt, np.zeros(3), rot0_3x3=np.eye(3)))
+    state, chunks, start = filt.init(np.zeros(3), rot0_3x3=np.eye(3)), [], 0
+    for size in (37, 2500, 1, 999999):
+        state, out = filt.step(state, gyro[start : start + size], acc[start : start + size], dt[start : start + size])
+        chunks.append(out)
+        start += size
+    np.testing.assert_allclose(np.concatenate(chunks), batch, rtol=0, atol=1e-9)

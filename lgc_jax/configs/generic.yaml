@@ -15,3 +15,5 @@ velocity_time: 3.0
 offline_gravity_std: 0.1
 offline_prior_std: 0.02
 steer: attitude
+wide_std: 0.2
+handover_odds: 5.0

@@ -25,11 +25,15 @@ RECIPES = Path(__file__).resolve().parents[2] / "experiments" / "configs"
 
 
 def recipe(dataset: str, form: str = "attitude", epochs: int | None = None, variant: str = "faithful") -> config.ExperimentConfig:
-    """The ``beyond`` recipe of ``dataset`` with the loss after its estimator's ``form`` filter: no ``debias``
+    """The ``beyond`` recipe of ``dataset`` (a folder's: ``experiments/configs/dataset.yaml``, through its
+    ``bias.yaml``, else the generic estimator) with the loss after its estimator's ``form`` filter: no ``debias``
     (the filter removes the bias; a loss blind to it would not see the filter's errors), weights kept on the
     validation AOE after the filter; ``variant`` the model's (``calibration``: ``A w + b`` alone, 12 parameters,
     what the filter cannot see of a constant calibration)."""
-    cfg = config.load(config.ExperimentConfig, RECIPES / f"{dataset}_beyond.yaml")
+    if data.is_folder(dataset):  # a dataset folder: its recipe (the EuRoC one, windows fitted to its sequences)
+        cfg = config.load(config.ExperimentConfig, RECIPES / "dataset.yaml", {"data": {"dataset": dataset}})
+    else:
+        cfg = config.load(config.ExperimentConfig, RECIPES / f"{dataset}_beyond.yaml")
     cfg = dataclasses.replace(cfg, model=dataclasses.replace(cfg.model, variant=variant))
     loss = dataclasses.replace(cfg.loss, debias=False, through_filter=dataset, through_form=form)
     train_cfg = dataclasses.replace(cfg.train, select_on="aoe", epochs=epochs or cfg.train.epochs)

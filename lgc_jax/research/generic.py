@@ -24,6 +24,9 @@ from lgc_jax.data import Sequence
 GRIDS = {"online": {"prior_std": (0.002, 0.003, 0.005), "bias_walk": (1e-5, 1e-4), "steer": ("tilt", "attitude"),
                     "gravity_std": (0.1, 0.3), "velocity_std,velocity_time": ((1.0, 0.3), (1.0, 1.0), (2.0, 3.0))},
          "offline": {"offline_prior_std": (0.005, 0.01, 0.02, 0.05)}}  # fmt: skip
+# Searched second, around each online choice: the wide-prior twin acts only before a log's first rest, so it is
+# chosen with the rest fixed (the handover odds fixed at 5: 10 and 20 hand over later, MH_01 6.2 / 6.8 against 6.0).
+TWIN_GRID = {"wide_std": (0.0, 0.05, 0.1, 0.2)}
 FORMS = {"online": "attitude", "offline": "offline"}  # the row's mode -> the estimator form it uses
 PEERS = ("vqf", "vqf_offline", "vqf_wide_bias", "fusion_offset")  # the classical filters a user would pick (baselines)
 
@@ -45,35 +48,44 @@ def _aoe(windows: typing.Sequence[Sequence], method: evaluate.Method) -> dict[st
     return {w.name: evaluate.score(evaluate.reference(w), evaluate.attitude(w, method(w)))["aoe_deg"] for w in windows}
 
 
-def grid_scores(windows: typing.Sequence[Sequence], mode: str, log=print) -> list[tuple[dict, dict[str, float]]]:
-    """Every point of ``GRIDS[mode]`` with its AOE on each of ``windows``."""
-    grid, out = GRIDS[mode], []
+def grid_scores(windows: typing.Sequence[Sequence], mode: str, log=print, grid=None,
+                base: bias.GenericSettings = bias.DEFAULT_GENERIC) -> list[tuple[dict, dict[str, float]]]:
+    """Every point of ``grid`` (default ``GRIDS[mode]``) about ``base`` with its AOE on each of ``windows``."""
+    grid, out = grid or GRIDS[mode], []
     for values in itertools.product(*grid.values()):
         point = {}
         for key, value in zip(grid, values):
             point |= dict(zip(key.split(","), value if "," in key else (value,)))
-        aoe = _aoe(windows, generic_method(dataclasses.replace(bias.GenericSettings(), **point), FORMS[mode]))
+        aoe = _aoe(windows, generic_method(dataclasses.replace(base, **point), FORMS[mode]))
         out.append((point, aoe))
         log(f"  {mode} {point}: {np.mean(list(aoe.values())):.3f}")
     return out
 
 
-def choose(scores: list[tuple[dict, dict[str, float]]], names: typing.Collection[str]) -> bias.GenericSettings:
-    """The grid point of lowest mean AOE over the windows ``names``."""
+def choose(scores: list[tuple[dict, dict[str, float]]], names: typing.Collection[str],
+           base: bias.GenericSettings = bias.DEFAULT_GENERIC) -> bias.GenericSettings:
+    """The grid point of lowest mean AOE over the windows ``names`` (the first of equals), about ``base``."""
     best = min(scores, key=lambda row: np.mean([row[1][n] for n in names]))[0]
-    return dataclasses.replace(bias.GenericSettings(), **best)
+    return dataclasses.replace(base, **best)
 
 
-def study(data_dir=None, log=print) -> dict:
-    """Settings chosen on EuRoC's, TUM-VI's and both training splits; each choice scored on both test splits,
-    beside the defaults, VQF (online, offline), the static-start bias and the raw gyro."""
+def study(data_dir=None, log=print, grid_from: dict | None = None) -> dict:
+    """Settings chosen on EuRoC's, TUM-VI's and both training splits (``GRIDS``, then ``TWIN_GRID`` about each
+    online choice); each choice scored on both test splits, beside the defaults, VQF (online, offline), the
+    static-start bias and the raw gyro. ``grid_from``: an earlier result whose ``GRIDS`` scores are reused."""
     windows = {(ds, split): [evaluate.evaluation_window(s) for s in data.load_sequences(ds, split, data_dir)]
                for ds in ("euroc", "tumvi") for split in ("train", "test")}  # fmt: skip
     train = windows["euroc", "train"] + windows["tumvi", "train"]
     tuned_on = {"euroc": [w.name for w in windows["euroc", "train"]], "tumvi": [w.name for w in windows["tumvi", "train"]],
                 "both": [w.name for w in train]}  # fmt: skip
-    scores = {mode: grid_scores(train, mode, log) for mode in FORMS}
+    scores = {mode: [(p, a) for p, a in grid_from["train"][mode]] if grid_from else grid_scores(train, mode, log) for mode in FORMS}
     choices = {(name, mode): choose(scores[mode], names) for name, names in tuned_on.items() for mode in FORMS}
+    twins = {}
+    for name, names in tuned_on.items():
+        chosen = choices[name, "online"]
+        if chosen not in twins:
+            twins[chosen] = grid_scores(train, "online", log, TWIN_GRID, chosen)
+        choices[name, "online"] = choose(twins[chosen], names, chosen)
     peers = {"raw": evaluate.raw_gyro, "static_bias": evaluate.static_bias, **{p: baselines.method(p) for p in PEERS}}
     test = {}
     for ds in ("euroc", "tumvi"):
@@ -83,7 +95,8 @@ def study(data_dir=None, log=print) -> dict:
         log(f"{ds}: " + ", ".join(f"{row} {np.mean(list(v.values())):.2f}" for row, v in test[ds].items()))
     return {"choices": {f"{n} {m}": dataclasses.asdict(c) for (n, m), c in choices.items()},
             "shipped": dataclasses.asdict(shipped(choices)),
-            "train": {mode: [[point, aoe] for point, aoe in rows] for mode, rows in scores.items()}, "test": test}
+            "train": {mode: [[point, aoe] for point, aoe in rows] for mode, rows in scores.items()},
+            "twin": [[dataclasses.asdict(base), [[p, a] for p, a in rows]] for base, rows in twins.items()], "test": test}
 
 
 def shipped(choices: dict) -> bias.GenericSettings:
@@ -95,7 +108,8 @@ def markdown(result: dict) -> str:
     lines = ["# The generic estimator, crossed", "",
              "Test AOE (deg) of the generic estimator (`bias.generic_estimator`, each log's own rate and noise, no",
              "dataset prior), its settings chosen on the training sequences of EuRoC, TUM-VI or both (the grid",
-             f"`research.generic.GRIDS`: {GRIDS}), beside VQF with its defaults and the static-start bias.",
+             f"`research.generic.GRIDS`: {GRIDS}; then the wide-prior twin about each online choice, `TWIN_GRID`:",
+             f"{TWIN_GRID}), beside VQF with its defaults and the static-start bias.",
              "Made by `python -m experiments.generic`.", ""]  # fmt: skip
     for ds, rows in result["test"].items():
         names = list(next(iter(rows.values())))
