@@ -475,9 +475,12 @@ def _scan_blocks(c: OnlineConfig, core: FilterCore, gyro_KxMx3, acc_KxMx3, dt_Kx
     the blocks not ``valid_K`` are padding (``bucket``) and change nothing."""
     def body(s, block):
         gyro, acc, dt, valid = block
-        new = _filter_block(c, s, gyro, acc, dt)[0]
-        if s.twin is not None:
-            new = _handed_over(c, new, _filter_block(c, s.twin, gyro, acc, dt)[0])
+        if s.twin is None:
+            new = _filter_block(c, s, gyro, acc, dt)[0]
+        else:  # the filter and its twin as one batch: one trace of the block, not two (a fresh process traces it)
+            pair = jax.tree.map(lambda a, b: jnp.stack([a, b]), s._replace(twin=None), s.twin)
+            stepped = jax.vmap(lambda core: _filter_block(c, core, gyro, acc, dt)[0])(pair)
+            new = _handed_over(c, *(jax.tree.map(lambda x, i=i: x[i], stepped) for i in (0, 1)))
         return _kept(valid, _steered(s, new, gyro, dt, steer) if steer else new, s), (s.bias, s.steer)
 
     acc_KxMx3 = acc_KxMx3 - jnp.asarray(c.acc_bias, acc_KxMx3.dtype)

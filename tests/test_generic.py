@@ -143,7 +143,7 @@ def test_the_first_rest_replaces_the_guess_and_turns_the_heading_it_cost(x64):
 def test_the_wide_twin_takes_over_a_bias_the_prior_rules_out_and_leaves_one_it_allows(x64):
     """``wide_std``: moving from the start with a bias far outside the tight prior, the twin's innovations win
     within seconds and its state is taken, so the attitude is held before any rest; with a bias the prior allows,
-    it never takes over (the output is the tight filter's, bit for bit). Streamed in chunks, the same numbers."""
+    it never takes over (the output is the tight filter's, to round-off). Streamed in chunks, the same numbers."""
     config = bias.generic_estimator(200.0, DENSITY, bias.generic_settings()).attitude
     twin, alone = dataclasses.replace(config, wide_std=0.2), dataclasses.replace(config, wide_std=0.0)
     t, gyro, acc, dt, truth = moving_then_rest(LARGE_BIAS, amplitude=1.0)
@@ -156,7 +156,8 @@ def test_the_wide_twin_takes_over_a_bias_the_prior_rules_out_and_leaves_one_it_a
     t, gyro, acc, dt, _ = moving_then_rest(BIAS, amplitude=1.0)
     filt = bias.OnlineFilter(twin, steer="attitude")
     batch = filt.rates(gyro, acc, dt, np.zeros(3), rot0_3x3=np.eye(3))
-    np.testing.assert_array_equal(batch, bias.OnlineFilter(alone, steer="attitude").rates(gyro, acc, dt, np.zeros(3), rot0_3x3=np.eye(3)))
+    alone_rates = bias.OnlineFilter(alone, steer="attitude").rates(gyro, acc, dt, np.zeros(3), rot0_3x3=np.eye(3))
+    np.testing.assert_allclose(batch, alone_rates, rtol=0, atol=1e-12)  # round-off: the pair is stepped as a batch
     state, chunks, start = filt.init(np.zeros(3), rot0_3x3=np.eye(3)), [], 0
     for size in (37, 2500, 1, 999999):
         state, out = filt.step(state, gyro[start : start + size], acc[start : start + size], dt[start : start + size])
