@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import json
 import math
 import sys
 import time
@@ -276,9 +277,9 @@ def _weights_source(spec: str, network: bool) -> tuple[str, bool, str]:
         info = pretrained.load_info(spec)
         dataset, network = info["dataset"], network and info.get("network", True)
         default = info.get("default_bias") or ("online" if (pretrained.WEIGHTS_ROOT / spec / pretrained.BIAS).is_file() else "none")
-    if not network:
-        alone = Path(dataset).name in pretrained.available() and not pretrained.has_network(Path(dataset).name)
-        default = pretrained.load_info(Path(dataset).name)["default_bias"] if alone else "online"
+    if not network:  # the raw gyro's estimator of the dataset: the form of its shipped estimator alone, if any
+        alone = pretrained.load_info(dataset) if dataset in pretrained.available() else {}
+        default = "online" if alone.get("network", True) else alone["default_bias"]
     return dataset, network, default
 
 
@@ -369,6 +370,9 @@ def check_flags(args) -> None:
         raise ValueError(f"--estimator {args.estimator} with --bias none: choose --bias online, offline, smoother or attitude")
     if not args.network and args.bias == "none":
         raise ValueError("--no-network --bias none would leave the log as it is: choose --bias online, offline, smoother or attitude")
+    alone = args.weights in shipped and not json.loads((WEIGHTS / args.weights / "info.json").read_text()).get("network", True)
+    if alone and args.bias == "none":
+        raise ValueError(f"--weights {args.weights} is a bias estimator alone: --bias none would leave the log as it is")
 
 
 def identity_path(weights: str, dataset: str) -> Path:
@@ -441,8 +445,6 @@ def correct_main(argv: list[str] | None = None) -> int:
             dataset, args.network, default = _weights_source(args.weights, args.network)  # before any weights load
             if args.bias is None:
                 args.bias = default
-            if args.bias == "none" and not args.network:
-                raise ValueError(f"--weights {args.weights} is a bias estimator alone: --bias none would leave the log as it is")
             spec = spec_of(dataset)
             trained_hz = spec.rate_hz
             resampled, warning = imu_log.check_rate(log, spec, args.resample)  # a rate far off: an error first

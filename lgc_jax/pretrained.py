@@ -101,8 +101,9 @@ def has_network(name: str, root: str | Path = WEIGHTS_ROOT) -> bool:
 def load_estimator(name: str, root: str | Path = WEIGHTS_ROOT):
     """The ``BiasEstimator`` shipped as ``name``: beside its network, or the dataset's raw-gyro one for an
     estimator alone; None when a network has none."""
-    if not has_network(name, root):
-        return bias.load_estimator(load_info(name, root)["dataset"])
+    info = load_info(name, root)
+    if not info.get("network", True):
+        return bias.load_estimator(info["dataset"])
     path = Path(root) / name / BIAS
     return bias.load_estimator(path) if path.is_file() else None
 

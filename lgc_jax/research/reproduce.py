@@ -360,12 +360,15 @@ def selection_scores(dataset: str, candidates: typing.Sequence[str], data_dir=No
     return scores
 
 
+def _causal(row: typing.Mapping[str, float]) -> dict[str, float]:
+    """The forms of one ``selection_scores`` row that are causal (``evaluate.mode``), with their AOE."""
+    return {form: aoe for form, aoe in row.items() if form != "alone" and evaluate.mode(f"raw+{form}") == "online"}
+
+
 def online_choice(scores: typing.Mapping[str, typing.Mapping[str, float]]) -> tuple[str, str]:
-    """The (input, form) of ``selection_scores`` with the lowest validation AOE among the causal pipelines
-    (``evaluate.mode``): what ships under the dataset's name."""
-    causal = [(aoe, name, form) for name, row in scores.items() for form, aoe in row.items()
-              if form != "alone" and evaluate.mode(f"{name}+{form}") == "online"]
-    _, name, form = min(causal)
+    """The (input, form) of ``selection_scores`` with the lowest validation AOE among the causal pipelines:
+    what ships under the dataset's name."""
+    _, name, form = min((aoe, name, form) for name, row in scores.items() for form, aoe in _causal(row).items())
     return name, form
 
 
@@ -391,8 +394,7 @@ def ship_estimator(dataset: str, form: str, scores: typing.Mapping[str, typing.M
     methods = {f: evaluate.with_bias(evaluate.raw_gyro, estimator, f) for f in estimator.forms}
     results = evaluate.evaluate(methods, data.load_sequences(dataset, "test", data_dir))
     aoe = {f: {r.window.name: r.estimates[f].metrics["aoe_deg"] for r in results} for f in methods}
-    networks = {n: min(v for f, v in row.items() if f != "alone" and evaluate.mode(f"raw+{f}") == "online")
-                for n, row in scores.items() if n != "raw"}
+    networks = {n: min(_causal(row).values()) for n, row in scores.items() if n != "raw"}
     beaten = "; ".join(f"`{n}` + its estimator {v:.2f}" for n, v in networks.items()) or "no network was a candidate"
     note = (f"no network: the raw gyro followed by the {dataset} estimator ({bias.default_config_path(dataset).name}, {form} "
             f"form by default), the lowest validation AOE among the online pipelines ({report}: {scores['raw'][form]:.2f}; "
