@@ -833,6 +833,9 @@ class GenericSettings:
     gyro_noise: float = 2e-3  # rad/s/sqrt(Hz), when the log does not measure its own (no rest) nor the user gives it
     rest_factor: float = 4.0  # a rest block's per-sample gyro spread is at most this times the noise's
     rest_gyro_std: float = 0.01  # rad/s: that bound when the noise is not known
+    # m/s^2: the accelerometer's bound, or rest_factor times its measured spread where that is more (the rotors
+    # of a MAV waiting to take off shake its IMU well past this)
+    rest_acc_std: float = 0.3
     # rad/s: rest needs no prior: any mean gyro within this of zero may be a bias (the filter's first rest replaces
     # its prior with it: OnlineConfig.anchor_std)
     bias_range: float = 0.2
@@ -847,6 +850,19 @@ class GenericSettings:
     handover_odds: float = 5.0
 
 
+# s: a datasheet's bias instability (the Allan deviation's floor, rad/s) read as the spread the bias walks in this
+# long, so that the walk's density is instability / sqrt(this). The shipped bias_walk, 1e-4 rad/s/sqrt(s) chosen
+# on logs, is 1e-3 rad/s (206 deg/h) by this reading: datasheets, at constant temperature, are tighter.
+INSTABILITY_TIME_S = 100.0
+
+
+def with_datasheet(settings: GenericSettings, bias_instability: float | None) -> GenericSettings:
+    """``settings`` with the bias walk of a datasheet's ``bias_instability`` (rad/s; ``INSTABILITY_TIME_S``)."""
+    if bias_instability is None:
+        return settings
+    return dataclasses.replace(settings, bias_walk=bias_instability / np.sqrt(INSTABILITY_TIME_S))
+
+
 DEFAULT_GENERIC = GenericSettings()  # the dataclass's defaults (the grid searches about them), not the chosen ones
 GENERIC_CONFIG = CONFIGS / "generic.yaml"  # the chosen GenericSettings
 
@@ -857,18 +873,26 @@ def generic_settings(path: str | Path = GENERIC_CONFIG) -> GenericSettings:
     return schema.load(GenericSettings, path)
 
 
-def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings: GenericSettings = GenericSettings()) -> BiasEstimator:
+def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings: GenericSettings = GenericSettings(),
+                      acc_noise: float | None = None) -> BiasEstimator:
     """A ``BiasEstimator`` for an IMU of unknown bias at ``rate_hz``: zero prior mean, ``settings.prior_std``
     about it, every block and window the same seconds at any rate; ``gyro_noise`` (rad/s/sqrt(Hz): measured at
-    the log's rest, ``identity.measure``, or from a datasheet) sets the filter's noise and the rest bound."""
+    the log's rest, ``identity.measure``, or from a datasheet) sets the filter's noise and the rest bound,
+    ``acc_noise`` (m/s^2/sqrt(Hz), likewise) the accelerometer's rest bound."""
     samples = lambda seconds: max(int(round(seconds * rate_hz)), 2)
     density = settings.gyro_noise if gyro_noise is None else gyro_noise
-    spread = settings.rest_gyro_std if gyro_noise is None else settings.rest_factor * gyro_noise * np.sqrt(rate_hz)
-    rest = RestConfig(block=samples(settings.block_s), gyro_std=float(spread), bias_range=settings.bias_range)
+    spread = lambda noise: settings.rest_factor * noise * np.sqrt(rate_hz)  # per sample, from a noise density
+    gyro_std = settings.rest_gyro_std if gyro_noise is None else spread(gyro_noise)
+    acc_std = settings.rest_acc_std if acc_noise is None else max(settings.rest_acc_std, spread(acc_noise))
+    rest = RestConfig(block=samples(settings.block_s), gyro_std=float(gyro_std), acc_std=settings.rest_acc_std, bias_range=settings.bias_range)
+    # The online filter must find its first rest to anchor (V2_02's is on a shaking MAV: missed, 101.6 deg). The
+    # offline fit sees the whole log's gravity and weighs every rest second: it keeps the fixed bound, for rotors
+    # spinning at rest bias it (their rest is not their flight: RestConfig.offset; training 2.03 -> 2.14 deg).
+    online_rest = dataclasses.replace(rest, acc_std=float(acc_std))
     online = OnlineConfig(block=samples(settings.block_s), gyro_noise=density, bias_walk=settings.bias_walk,
                           prior_std=settings.prior_std, gravity_std=settings.gravity_std, gravity_gate=settings.gravity_gate,
                           velocity_std=settings.velocity_std, velocity_time=settings.velocity_time, anchor_std=settings.bias_range,
-                          wide_std=settings.wide_std, handover_odds=settings.handover_odds, rest=rest)  # fmt: skip
+                          wide_std=settings.wide_std, handover_odds=settings.handover_odds, rest=online_rest)  # fmt: skip
     offline = OfflineConfig(window=samples(settings.window_s), gravity_std=settings.offline_gravity_std,
                             prior_std=settings.offline_prior_std, tilt_samples=samples(settings.tilt_s), rest=rest)
     # The smoother's backward pass assumes no reset of the covariance, nor a handover: it keeps the prior.

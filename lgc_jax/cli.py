@@ -195,6 +195,12 @@ def correct_parser() -> argparse.ArgumentParser:
         "measured where the log rests, else 2e-3)",
     )  # fmt: skip
     p.add_argument(
+        "--bias-instability", type=float, default=None, metavar="RAD_S",
+        help="with --weights generic: the gyro's bias instability from its datasheet (rad/s, the Allan deviation's "
+        "floor), taken as the bias's walk over 100 s (default: the walk chosen on EuRoC and TUM-VI, 1e-3 rad/s "
+        "over 100 s: real logs drift more than datasheets say)",
+    )  # fmt: skip
+    p.add_argument(
         "--out", type=Path, required=True,
         help="CSV to write: the log's time column, the corrected gyro (rad/s); for a bag, the corrected bag (new)",
     )  # fmt: skip
@@ -362,10 +368,14 @@ def check_flags(args) -> None:
             raise ValueError("--weights generic --bias none would leave the log as it is: choose --bias attitude, online, offline or smoother")
         if args.bias == "composite":
             raise ValueError("--weights generic has no composite form: choose --bias attitude, online, offline or smoother")
-    elif args.gyro_noise is not None:
-        raise ValueError(f"--gyro-noise is for --weights generic (the {args.weights} estimator's noise was tuned)")
-    if args.gyro_noise is not None and not args.gyro_noise > 0:
-        raise ValueError(f"--gyro-noise {args.gyro_noise}: expected a positive noise density (rad/s/sqrt(Hz))")
+    else:
+        for flag, value in (("--gyro-noise", args.gyro_noise), ("--bias-instability", args.bias_instability)):
+            if value is not None:
+                raise ValueError(f"{flag} is for --weights generic (the {args.weights} estimator's noise was tuned)")
+    for flag, value, what in (("--gyro-noise", args.gyro_noise, "noise density (rad/s/sqrt(Hz))"),
+                              ("--bias-instability", args.bias_instability, "bias instability (rad/s)")):
+        if value is not None and not value > 0:
+            raise ValueError(f"{flag} {value}: expected a positive {what}")
     if args.estimator is not None and args.bias == "none":
         raise ValueError(f"--estimator {args.estimator} with --bias none: choose --bias online, offline, smoother or attitude")
     if not args.network and args.bias == "none":
@@ -437,7 +447,8 @@ def correct_main(argv: list[str] | None = None) -> int:
             args.network, args.bias, resampled = False, args.bias or "offline", False  # its online forms trail (docs)
             measured = identity.measure(log.t_s, log.imu_Nx6[:, :3], log.imu_Nx6[:, 3:])
             noise = args.gyro_noise or measured.gyro_noise
-            estimator = bias.generic_estimator(log.rate_hz, noise, bias.generic_settings())
+            settings = bias.with_datasheet(bias.generic_settings(), args.bias_instability)
+            estimator = bias.generic_estimator(log.rate_hz, noise, settings, measured.acc_noise)
             print(f"correcting {n} samples, no network: the generic estimator ({args.bias}; gyro noise "
                   + (f"{noise:.2e} rad/s/sqrt(Hz), {'given' if args.gyro_noise else f'measured over {measured.rest_s:.1f} s of rest'})"
                      if noise else "not measured: the log never rests; --gyro-noise gives it)"))

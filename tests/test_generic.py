@@ -33,6 +33,23 @@ def test_a_known_bias_is_recovered_alike_at_any_rate(rate_hz, x64):
     np.testing.assert_allclose(online[rest].mean(axis=0), 0.0, atol=2e-3)  # the noise of 5 s of samples, ~0.5e-3
 
 
+def test_rest_on_a_shaking_platform_is_found_by_the_accelerometer_s_own_noise(x64):
+    """A MAV waiting with its rotors spinning: the accelerometer shakes at rest (0.4 m/s^2, beyond the fixed 0.3
+    bound). With the log's measured accelerometer noise the online filter still finds that rest and reads the
+    large z bias there; with the fixed bound alone it misses it, and gravity cannot see z on a level IMU."""
+    t, gyro, acc = log_at(200.0)
+    rest = t < 10.0
+    acc[rest] += np.random.default_rng(1).normal(0, 0.4, (rest.sum(), 3))
+    measured = identity.measure(t, gyro, acc)
+    assert measured.acc_noise is not None
+    dt, late_rest = np.diff(t), (t[:-1] > 5.0) & (t[:-1] < 10.0)
+    z_at_rest = {}
+    for acc_noise in (measured.acc_noise, None):
+        estimator = bias.generic_estimator(200.0, measured.gyro_noise, bias.generic_settings(), acc_noise)
+        z_at_rest[acc_noise] = abs(estimator.online_rates(gyro[:-1], acc[:-1], dt)[late_rest, 2].mean())
+    assert z_at_rest[measured.acc_noise] < 2e-3 < 0.03 < z_at_rest[None]  # rad/s, measured 0.7e-3, 0.077
+
+
 def test_the_online_form_streams_its_batch_output(x64):
     t, gyro, acc = log_at(200.0)
     gyro, acc, dt = gyro[:-1], acc[:-1], np.diff(t)
@@ -60,6 +77,11 @@ def test_correct_without_weights_is_the_generic_estimator(tmp_path, capsys):
     assert cli.correct_main([str(csv), "--out", str(tmp_path / "online.csv"), "--bias", "online"]) == 0
     corrected = np.loadtxt(tmp_path / "online.csv", delimiter=",", skiprows=1)[:, 1:4]
     np.testing.assert_allclose(np.median(gyro - corrected, axis=0), LARGE_BIAS, atol=3e-3)  # the causal filter
+    datasheet = tmp_path / "datasheet.csv"  # a stiffer bias walk: a different filter, the same bias at rest
+    assert cli.correct_main([str(csv), "--out", str(datasheet), "--bias", "online", "--bias-instability", "1e-5"]) == 0
+    stiff = np.loadtxt(datasheet, delimiter=",", skiprows=1)[:, 1:4]
+    assert np.abs(stiff - corrected).max() > 1e-5  # rad/s, measured 6.7e-5: the flag reaches the filter
+    np.testing.assert_allclose(np.median(gyro - stiff, axis=0), LARGE_BIAS, atol=3e-3)
     assert cli.correct_main([str(csv), "--out", str(tmp_path / "x.csv"), "--bias", "none"]) == 2
     assert "--weights generic --bias none" in capsys.readouterr().err
 
@@ -164,3 +186,17 @@ def test_the_wide_twin_takes_over_a_bias_the_prior_rules_out_and_leaves_one_it_a
         chunks.append(out)
         start += size
     np.testing.assert_allclose(np.concatenate(chunks), batch, rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("flags", [["--weights", "euroc", "--gyro-noise", "1e-3"], ["--weights", "euroc", "--bias-instability", "1e-5"],
+                                   ["--gyro-noise", "-1"], ["--bias-instability", "0"]])
+def test_datasheet_figures_are_refused_where_they_mean_nothing(tmp_path, capsys, flags):
+    """Refused before the log is read (it does not exist): for tuned weights, or not positive."""
+    assert cli.correct_main([str(tmp_path / "missing.csv"), "--out", str(tmp_path / "x.csv"), *flags]) == 2
+    assert flags[-2] in capsys.readouterr().err
+
+
+def test_a_datasheet_bias_instability_is_the_walk_over_its_time():
+    settings = bias.with_datasheet(bias.generic_settings(), 1e-4)
+    assert settings.bias_walk == pytest.approx(1e-4 / np.sqrt(bias.INSTABILITY_TIME_S))
+    assert bias.with_datasheet(bias.generic_settings(), None) == bias.generic_settings()

@@ -7,6 +7,7 @@ bias_walk: 0.0001
 gyro_noise: 0.002
 rest_factor: 4.0
 rest_gyro_std: 0.01
+rest_acc_std: 0.3
 bias_range: 0.2
 gravity_std: 0.1
 gravity_gate: 0.3

@@ -23,7 +23,8 @@ from lgc_jax.data import Sequence
 # naming several settings ("a,b") takes tuples of their values together.
 GRIDS = {"online": {"prior_std": (0.002, 0.003, 0.005), "bias_walk": (1e-5, 1e-4), "steer": ("tilt", "attitude"),
                     "gravity_std": (0.1, 0.3), "velocity_std,velocity_time": ((1.0, 0.3), (1.0, 1.0), (2.0, 3.0))},
-         "offline": {"offline_prior_std": (0.005, 0.01, 0.02, 0.05)}}  # fmt: skip
+         "offline": {"offline_prior_std": (0.005, 0.01, 0.02, 0.05), "offline_gravity_std": (0.03, 0.1, 0.3),
+                     "window_s": (5.0, 10.0, 20.0)}}  # fmt: skip
 # Searched second, around each online choice: the wide-prior twin acts only before a log's first rest, so it is
 # chosen with the rest fixed (the handover odds fixed at 5: 10 and 20 hand over later, MH_01 6.2 / 6.8 against 6.0).
 TWIN_GRID = {"wide_std": (0.0, 0.05, 0.1, 0.2)}
@@ -34,7 +35,7 @@ PEERS = ("vqf", "vqf_offline", "vqf_wide_bias", "fusion_offset")  # the classica
 def generic_for(seq: Sequence, settings: bias.GenericSettings) -> bias.BiasEstimator:
     """The generic estimator of one log: its own rate, and its own noise where it rests."""
     measured = identity.measure(seq.t, seq.gyro, seq.acc)
-    return bias.generic_estimator(measured.rate_hz, measured.gyro_noise, settings)
+    return bias.generic_estimator(measured.rate_hz, measured.gyro_noise, settings, measured.acc_noise)
 
 
 def generic_method(settings: bias.GenericSettings, form: str) -> evaluate.Method:
