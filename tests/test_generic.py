@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from lgc_jax import bias, cli, identity, integrate
+from lgc_jax import bias, cli, data, identity, integrate
 from tests.test_identity import BIAS, DENSITY, synthetic
 
 LARGE_BIAS = BIAS + np.array([0.0, 0.0, 0.07])  # rad/s: EuRoC-sized on z, far from any prior
@@ -48,6 +48,20 @@ def test_rest_on_a_shaking_platform_is_found_by_the_accelerometer_s_own_noise(x6
         estimator = bias.generic_estimator(200.0, measured.gyro_noise, bias.generic_settings(), acc_noise)
         z_at_rest[acc_noise] = abs(estimator.online_rates(gyro[:-1], acc[:-1], dt)[late_rest, 2].mean())
     assert z_at_rest[measured.acc_noise] < 2e-3 < 0.03 < z_at_rest[None]  # rad/s, measured 0.7e-3, 0.077
+
+
+def test_v2_02_rests_at_its_start_with_its_rotors_spinning(data_dir):
+    """Real data: EuRoC V2_02's first 2 s are at rest (ground-truth rate < 0.006 rad/s) on a shaking MAV, its
+    accelerometer spread 0.36-0.40 m/s^2. The online forms' rest bound, from the log's own noise, takes them; the
+    fixed bound (the offline fit's) does not."""
+    (seq,) = data.load_sequences("euroc", ["V2_02_medium"], data_dir)
+    measured = identity.measure(seq.t, seq.gyro, seq.acc)
+    estimator = bias.generic_estimator(measured.rate_hz, measured.gyro_noise, bias.generic_settings(), measured.acc_noise)
+    m = estimator.online.rest.block
+    first = slice(0, 4 * m)  # the first four blocks, 2 s
+    gyro, acc = seq.gyro[first].reshape(4, m, 3), seq.acc[first].reshape(4, m, 3)
+    assert np.asarray(bias.rest_blocks(estimator.online.rest, gyro, acc, np.zeros(3))).all()
+    assert not np.asarray(bias.rest_blocks(estimator.offline.rest, gyro, acc, np.zeros(3))).any()
 
 
 def test_the_online_form_streams_its_batch_output(x64):
