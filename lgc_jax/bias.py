@@ -833,8 +833,8 @@ class GenericSettings:
     gyro_noise: float = 2e-3  # rad/s/sqrt(Hz), when the log does not measure its own (no rest) nor the user gives it
     rest_factor: float = 4.0  # a rest block's per-sample gyro spread is at most this times the noise's
     rest_gyro_std: float = 0.01  # rad/s: that bound when the noise is not known
-    # m/s^2: the accelerometer's bound, or rest_factor times its measured spread where that is more (the rotors
-    # of a MAV waiting to take off shake its IMU well past this)
+    # m/s^2: the accelerometer's bound; in the online forms rest_factor times its measured spread where that is
+    # more (the rotors of a MAV waiting to take off shake its IMU well past this)
     rest_acc_std: float = 0.3
     # rad/s: rest needs no prior: any mean gyro within this of zero may be a bias (the filter's first rest replaces
     # its prior with it: OnlineConfig.anchor_std)

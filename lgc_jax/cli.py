@@ -371,7 +371,7 @@ def check_flags(args) -> None:
     else:
         for flag, value in (("--gyro-noise", args.gyro_noise), ("--bias-instability", args.bias_instability)):
             if value is not None:
-                raise ValueError(f"{flag} is for --weights generic (the {args.weights} estimator's noise was tuned)")
+                raise ValueError(f"{flag} is for --weights generic (the {args.weights} estimator's noise levels were tuned)")
     for flag, value, what in (("--gyro-noise", args.gyro_noise, "noise density (rad/s/sqrt(Hz))"),
                               ("--bias-instability", args.bias_instability, "bias instability (rad/s)")):
         if value is not None and not value > 0:
