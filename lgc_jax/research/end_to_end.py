@@ -128,3 +128,57 @@ def markdown(test: dict, validation: dict, how: str) -> str:
     """The report: the test table, then the validation tails' (what chooses)."""
     return "\n".join([f"# Trained through the filter: {test['dataset']}", "", f"Test AOE (deg). Made by `{how}`.", "", table(test),
                       "## Validation (the training sequences' tails: what chooses)", "", table(validation)])
+
+
+# --- headroom: what a gravity trust per block could give at most ------------------------------------------------
+
+ORACLE_ACC_NOISE = 0.02  # m/s^2: a still accelerometer's white noise, so that its spread looks like a real one's
+
+
+def gravity_only(seq: data.Sequence, noise: float = ORACLE_ACC_NOISE, seed: int = 0) -> data.Sequence:
+    """``seq`` with its accelerometer replaced by the true gravity in the body frame (the ground-truth attitude)
+    plus white noise: no linear acceleration at all, the best a filter's gravity trust could make of it."""
+    up_in_body = np.einsum("nji,j->ni", evaluate.reference(seq).rots, np.array([0.0, 0.0, bias.GRAVITY]))
+    return dataclasses.replace(seq, acc=up_in_body + np.random.default_rng(seed).normal(0.0, noise, up_in_body.shape))
+
+
+def _tilt_error_deg(ref: evaluate.Reference, rots_Np1x3x3) -> float:
+    """Mean angle between the true and the estimated vertical in the body frame (the heading left out)."""
+    up_true, up_est = (np.einsum("nji,j->ni", r, np.array([0.0, 0.0, 1.0])) for r in (ref.rots, rots_Np1x3x3))
+    return float(np.degrees(np.arccos(np.clip((up_true * up_est).sum(axis=1), -1.0, 1.0)))[ref.valid].mean())
+
+
+def gravity_headroom(dataset: str, split, data_dir=None, forms=("attitude", "online")) -> dict:
+    """Per sequence of ``split``: the raw gyro through each of the dataset's estimator ``forms`` with its real
+    accelerometer and with ``gravity_only``'s (AOE, heading RMS, tilt error, deg). If a perfect gravity does not
+    lower the AOE, no gravity trust per block (a network's noise-level output) can."""
+    estimator = bias.dataset_estimator(dataset)
+    out: dict[str, dict[str, dict[str, float]]] = {}
+    for seq in data.load_sequences(dataset, split, data_dir):
+        window = evaluate.evaluation_window(seq)
+        ref = evaluate.reference(window)
+        for form in forms:
+            method = evaluate.with_bias(evaluate.raw_gyro, estimator, form)
+            for accelerometer, w in (("real", window), ("gravity only", gravity_only(window))):
+                rots = evaluate.attitude(w, method(w))
+                scored = evaluate.score(ref, rots)
+                out.setdefault(f"{form}, {accelerometer}", {})[window.name] = {
+                    "aoe_deg": scored["aoe_deg"], "yaw_rms_deg": scored["yaw_rms_deg"], "tilt_deg": _tilt_error_deg(ref, rots)}  # fmt: skip
+    return {"dataset": dataset, "split": split if isinstance(split, str) else list(split), "rows": out}
+
+
+def headroom_markdown(results: typing.Sequence[dict], how: str) -> str:
+    lines = ["# Gravity headroom: the shipped filters with a perfect gravity", "",
+             "The raw gyro through the dataset's estimator with its real accelerometer, and with the true gravity in the "
+             f"body frame plus {ORACLE_ACC_NOISE} m/s^2 of white noise in its place (no linear acceleration). AOE / heading "
+             f"RMS / tilt error, deg. Made by `{how}`.", ""]  # fmt: skip
+    for result in results:
+        rows = result["rows"]
+        names = list(next(iter(rows.values())))
+        lines += [f"## {result['dataset']}, {result['split']}", "", "| row | " + " | ".join(names) + " | mean AOE |",
+                  "|" + " --- |" * (len(names) + 2)]  # fmt: skip
+        for row, by in rows.items():
+            cells = [f"{by[n]['aoe_deg']:.2f} / {by[n]['yaw_rms_deg']:.2f} / {by[n]['tilt_deg']:.2f}" for n in names]
+            lines.append(f"| {row} | " + " | ".join(cells) + f" | {np.mean([by[n]['aoe_deg'] for n in names]):.2f} |")
+        lines.append("")
+    return "\n".join(lines)
