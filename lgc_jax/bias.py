@@ -53,7 +53,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from lgc_jax import data, integrate, schema, so3
+from lgc_jax import data, integrate, programs, schema, so3
 
 GRAVITY = 9.80665  # m/s^2, only the scale of the acceleration gates
 CONFIGS = Path(__file__).resolve().parent / "configs"  # the shipped estimators, IMU identities, generic settings
@@ -370,7 +370,7 @@ class OnlineFilter:
         k = len(dt) // m
         core, biases, steers = state.core, np.zeros((0, 3), dtype), np.zeros((0, 3), dtype)
         if k:
-            scan = functools.partial(_scan_blocks, self.config, steer=self.steer)
+            scan = functools.partial(programs.call, _scan_blocks, self.config, steer=self.steer)
             core, (biases, steers) = _in_pieces(scan, state.core, [blocks(x, m) for x in (gyro, acc, dt)])
         # The bias (and steering) in use at every sample: its block's, then the newest for the samples still pending.
         rates = gyro - _per_sample(biases, core.bias, m, len(dt))
@@ -767,7 +767,7 @@ class BiasEstimator:
             size = 1 << (n - 1).bit_length()  # a power of two: one program for logs from half its length (~10 s a compile)
             rates, acc, dt = (integrate.padded(np.asarray(x, np.float64), size + extra) for x, extra in ((rates_Nx3, 0), (acc_Np1x3, 1), (dt_N, 0)))
             dt = np.where(np.arange(size) < n, dt, 0.0)  # padded periods turn nothing; numpy: no program per length
-            bias_3 = _offline_jit(self.offline, rates, acc, dt, *self._prior(self.offline.prior_weight), n_valid=n)[0]
+            bias_3 = programs.call(_offline_jit, self.offline, rates, acc, dt, *self._prior(self.offline.prior_weight), n)[0]
             return np.asarray(rates_Nx3, np.float64) - np.asarray(bias_3)
 
     def smoother_rates(self, rates_Nx3, acc_Nx3, dt_N) -> np.ndarray:

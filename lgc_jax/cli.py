@@ -429,10 +429,12 @@ def correct_main(argv: list[str] | None = None) -> int:
     runtime.configure(devices=1, x64=True, compilation_cache=True, cache_min_s=0.0)  # float64 for the integration; every program kept
     import numpy as np
 
-    from lgc_jax import bias, identity, integrate, resample, trajectory
+    from lgc_jax import bias, identity, integrate, programs, resample, trajectory
     from lgc_jax.data import DataError, bags, imu_log, spec_of
     from lgc_jax.schema import ConfigError
 
+    cache = runtime.compilation_cache_dir()
+    programs.enable(cache / "programs" if cache else None)  # the filter's scan untraced: 0.5 s a call
     try:
         is_bag = bags.is_bag(args.input)
         if not is_bag and (args.topic or args.as_topic):
@@ -503,6 +505,8 @@ def correct_main(argv: list[str] | None = None) -> int:
                   + ",".join(f"{v:.6g}" for v in q0))
     except (ConfigError, DataError, OSError, ValueError) as e:  # OSError: missing files, unwritable outputs
         return _error(e)
+    finally:
+        programs.enable(None)  # a caller in the same process (a test) keeps its own
     return 0
 
 

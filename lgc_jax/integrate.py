@@ -19,7 +19,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from lgc_jax import so3
+from lgc_jax import programs, so3
 
 METHODS = ("scan", "associative")
 
@@ -146,4 +146,4 @@ def attitudes_wxyz(t_s_N, rates_Nx3, q0_wxyz) -> np.ndarray:
     rates = padded(np.asarray(rates_Nx3, np.float64)[:n], size)  # in numpy: only the bucket's shapes reach JAX
     dt = np.where(np.arange(size) < n, padded(np.diff(np.asarray(t_s_N, np.float64)), size), 0.0)
     with jax.enable_x64(True):
-        return np.asarray(_attitudes_wxyz(rates, dt, np.asarray(q0_wxyz, np.float64)))[: n + 1]
+        return np.asarray(programs.call(_attitudes_wxyz, rates, dt, np.asarray(q0_wxyz, np.float64)))[: n + 1]

@@ -14,7 +14,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "lgc_jax"
 
 # Bottom to top: a module may import its own layer (without a circle) or one below, never one above.
 LAYERS = (
-    ("maths and plumbing", ("so3", "model", "checkpoint", "runtime", "distributed", "resample", "trajectory", "plots", "schema")),
+    ("maths and plumbing", ("so3", "model", "checkpoint", "runtime", "programs", "distributed", "resample", "trajectory", "plots", "schema")),
     ("dynamics and data", ("integrate", "data")),
     ("objectives", ("losses", "metrics")),
     ("configs and runs", ("config", "runs")),
