@@ -75,20 +75,21 @@ def _add(aoe: dict, scored: dict[str, float], name: str) -> None:
 
 
 def scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None, log=print) -> dict:
-    """Test AOE per sequence: each seed's network alone and through the filter it was trained with (online and
-    steered, zero prior), beside the raw gyro through the same single filter with the shipped prior, the shipped
+    """Test AOE per sequence: each seed's network alone, through the filter it was trained with (online and
+    steered, zero prior) and through the same estimator's offline fit, beside the raw gyro through the same single filter with the shipped prior, the shipped
     estimator (its bag) and the raw gyro."""
     windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "test", data_dir)]
     shipped = bias.dataset_estimator(dataset)
     fixed = {"raw": evaluate.raw_gyro,
              "raw+attitude (shipped estimator)": evaluate.with_bias(evaluate.raw_gyro, shipped, "attitude"),
              "raw+attitude (its single filter)": evaluate.with_bias(evaluate.raw_gyro, dataclasses.replace(shipped, attitude_bag=()), "attitude"),
-             "raw+online (its single filter)": evaluate.with_bias(evaluate.raw_gyro, shipped, "online")}  # fmt: skip
+             "raw+online (its single filter)": evaluate.with_bias(evaluate.raw_gyro, shipped, "online"),
+             "raw+offline (shipped estimator)": evaluate.with_bias(evaluate.raw_gyro, shipped, "offline")}  # fmt: skip
     aoe: dict[str, dict[str, list[float]]] = {}
     for w in windows:
         _add(aoe, evaluate.aoe_of(fixed, w), w.name)
     for seed, net, through in _trained(root, seeds):
-        methods = {"e2e": net, "e2e+attitude": evaluate.with_bias(net, through, "attitude"), "e2e+online": evaluate.with_bias(net, through, "online")}
+        methods = {"e2e": net, **{f"e2e+{form}": evaluate.with_bias(net, through, form) for form in ("attitude", "online", "offline")}}
         for w in windows:
             _add(aoe, evaluate.aoe_of(methods, w), w.name)
         log(f"{dataset} seed {seed}: " + ", ".join(f"{r} {np.mean([v[-1] for v in aoe[r].values()]):.2f}" for r in methods))
