@@ -304,6 +304,10 @@ class OnlineConfig:
     # while the IMU moves before any rest, without the wide prior's wander on a gyro that never rests.
     wide_std: float = 0.0
     handover_odds: float = 5.0
+    # > 0: each block's gyro noise is at least this times its own high-frequency spread (second differences,
+    # in which a smooth motion cancels and vibration does not): a gyro measured quiet at rest, trusted as
+    # much on a vibrating platform, turns the platform's accelerations into bias
+    motion_noise: float = 0.0
     rest: RestConfig = RestConfig()
 
 
@@ -616,8 +620,11 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
     # Covariance over the block, F P F^T, F = [[I, -T, 0], [0, I, 0], [-[sum f dt]x, V, I]].
     eye3, zero3 = jnp.eye(3, dtype=dtype), jnp.zeros((3, 3), dtype)
     f = jnp.block([[eye3, -transition, zero3], [zero3, eye3, zero3], [vel_by_tilt, vel_by_bias, eye3]])
+    second_differences = gyro_Mx3[2:] - 2.0 * gyro_Mx3[1:-1] + gyro_Mx3[:-2]  # white noise: variance 6 sigma^2
+    in_motion = second_differences.std(axis=0).max() / np.sqrt(6.0) * jnp.sqrt(duration / dt_M.shape[0])  # a density
+    gyro_noise = jnp.maximum(c.gyro_noise, c.motion_noise * in_motion)
     cov = _matmul(_matmul(f, s.cov), f.T) + jnp.diag(jnp.concatenate(
-        [jnp.full(3, c.gyro_noise**2 * duration), jnp.full(3, c.bias_walk**2 * duration), jnp.full(3, c.acc_noise**2 * duration)]))
+        [jnp.full(3, gyro_noise**2 * duration), jnp.full(3, c.bias_walk**2 * duration), jnp.full(3, c.acc_noise**2 * duration)]))
     predicted_cov = cov
 
     # Gravity: the horizontal direction of the mean world specific force, noisier the further |a| is from g;
@@ -848,6 +855,7 @@ class GenericSettings:
     steer: str = "tilt"
     wide_std: float = 0.0  # rad/s: the online forms' wide-prior twin until the first rest (OnlineConfig.wide_std); 0: none
     handover_odds: float = 5.0
+    motion_noise: float = 0.0  # the online forms' gyro noise in motion from each block's own (OnlineConfig.motion_noise)
 
 
 # s: a datasheet's bias instability (the Allan deviation's floor, rad/s) read as the spread the bias walks in this
@@ -892,7 +900,8 @@ def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings:
     online = OnlineConfig(block=samples(settings.block_s), gyro_noise=density, bias_walk=settings.bias_walk,
                           prior_std=settings.prior_std, gravity_std=settings.gravity_std, gravity_gate=settings.gravity_gate,
                           velocity_std=settings.velocity_std, velocity_time=settings.velocity_time, anchor_std=settings.bias_range,
-                          wide_std=settings.wide_std, handover_odds=settings.handover_odds, rest=online_rest)  # fmt: skip
+                          wide_std=settings.wide_std, handover_odds=settings.handover_odds, motion_noise=settings.motion_noise,
+                          rest=online_rest)  # fmt: skip
     offline = OfflineConfig(window=samples(settings.window_s), gravity_std=settings.offline_gravity_std,
                             prior_std=settings.offline_prior_std, tilt_samples=samples(settings.tilt_s), rest=rest)
     # The smoother's backward pass assumes no reset of the covariance, nor a handover: it keeps the prior.

@@ -64,6 +64,19 @@ def test_v2_02_rests_at_its_start_with_its_rotors_spinning(data_dir):
     assert not np.asarray(bias.rest_blocks(estimator.offline.rest, gyro, acc, np.zeros(3))).any()
 
 
+def test_the_gyro_noise_in_motion_is_measured_from_each_block(x64):
+    """``motion_noise``: a gyro whose white noise is ten times what the filter was told follows, block by block,
+    the filter told the true density (its second differences measure it), and not the one told too little."""
+    t, gyro, acc = log_at(200.0)
+    gyro = gyro + np.random.default_rng(2).normal(0, 10 * DENSITY * np.sqrt(200.0), gyro.shape)
+    gyro, acc, dt = gyro[:-1], acc[:-1], np.diff(t)
+    config = bias.generic_estimator(200.0, DENSITY, bias.generic_settings()).attitude
+    out = {(noise, k): bias.OnlineFilter(dataclasses.replace(config, gyro_noise=noise, motion_noise=k, wide_std=0.0)).rates(
+               gyro, acc, dt, np.zeros(3), rot0_3x3=np.eye(3)) for noise, k in ((DENSITY, 1.0), (DENSITY, 0.0), (10 * DENSITY, 0.0))}  # fmt: skip
+    measured, told_wrong = (np.abs(out[key] - out[10 * DENSITY, 0.0]).max() for key in ((DENSITY, 1.0), (DENSITY, 0.0)))
+    assert measured < 0.2 * told_wrong  # rad/s off the filter told the truth, measured 3.0e-4 and 2.4e-3
+
+
 def test_the_online_form_streams_its_batch_output(x64):
     t, gyro, acc = log_at(200.0)
     gyro, acc, dt = gyro[:-1], acc[:-1], np.diff(t)

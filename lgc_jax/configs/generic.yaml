@@ -18,3 +18,4 @@ offline_prior_std: 0.02
 steer: attitude
 wide_std: 0.2
 handover_odds: 5.0
+motion_noise: 2.0

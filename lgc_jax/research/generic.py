@@ -28,6 +28,10 @@ GRIDS = {"online": {"prior_std": (0.002, 0.003, 0.005), "bias_walk": (1e-5, 1e-4
 # Searched second, around each online choice: the wide-prior twin acts only before a log's first rest, so it is
 # chosen with the rest fixed (the handover odds fixed at 5: 10 and 20 hand over later, MH_01 6.2 / 6.8 against 6.0).
 TWIN_GRID = {"wide_std": (0.0, 0.05, 0.1, 0.2)}
+# Searched third, around each online choice with its twin: the gyro noise of a block in motion from its own
+# high-frequency spread, a factor of it (0: the noise measured at rest throughout).
+MOTION_GRID = {"motion_noise": (0.0, 1.0, 2.0, 4.0)}
+STAGES = {"twin": TWIN_GRID, "motion": MOTION_GRID}  # the online choice's searches after GRIDS, in this order
 FORMS = {"online": "attitude", "offline": "offline"}  # the row's mode -> the estimator form it uses
 PEERS = ("vqf", "vqf_offline", "vqf_wide_bias", "fusion_offset")  # the classical filters a user would pick (baselines)
 
@@ -71,8 +75,8 @@ def choose(scores: list[tuple[dict, dict[str, float]]], names: typing.Collection
 
 
 def study(data_dir=None, log=print, grid_from: dict | None = None) -> dict:
-    """Settings chosen on EuRoC's, TUM-VI's and both training splits (``GRIDS``, then ``TWIN_GRID`` about each
-    online choice); each choice scored on both test splits, beside the defaults, VQF (online, offline), the
+    """Settings chosen on EuRoC's, TUM-VI's and both training splits (``GRIDS``, then each of ``STAGES`` about
+    each online choice); each choice scored on both test splits, beside the defaults, VQF (online, offline), the
     static-start bias and the raw gyro. ``grid_from``: an earlier result whose ``GRIDS`` scores are reused."""
     windows = {(ds, split): [evaluate.evaluation_window(s) for s in data.load_sequences(ds, split, data_dir)]
                for ds in ("euroc", "tumvi") for split in ("train", "test")}  # fmt: skip
@@ -81,12 +85,13 @@ def study(data_dir=None, log=print, grid_from: dict | None = None) -> dict:
                 "both": [w.name for w in train]}  # fmt: skip
     scores = {mode: [(p, a) for p, a in grid_from["train"][mode]] if grid_from else grid_scores(train, mode, log) for mode in FORMS}
     choices = {(name, mode): choose(scores[mode], names) for name, names in tuned_on.items() for mode in FORMS}
-    twins = {}
-    for name, names in tuned_on.items():
-        chosen = choices[name, "online"]
-        if chosen not in twins:
-            twins[chosen] = grid_scores(train, "online", log, TWIN_GRID, chosen)
-        choices[name, "online"] = choose(twins[chosen], names, chosen)
+    staged: dict[str, dict] = {stage: {} for stage in STAGES}  # stage -> {the choice it searched about: scores}
+    for stage, grid in STAGES.items():
+        for name, names in tuned_on.items():
+            chosen = choices[name, "online"]
+            if chosen not in staged[stage]:
+                staged[stage][chosen] = grid_scores(train, "online", log, grid, chosen)
+            choices[name, "online"] = choose(staged[stage][chosen], names, chosen)
     peers = {"raw": evaluate.raw_gyro, "static_bias": evaluate.static_bias, **{p: baselines.method(p) for p in PEERS}}
     test = {}
     for ds in ("euroc", "tumvi"):
@@ -97,7 +102,8 @@ def study(data_dir=None, log=print, grid_from: dict | None = None) -> dict:
     return {"choices": {f"{n} {m}": dataclasses.asdict(c) for (n, m), c in choices.items()},
             "shipped": dataclasses.asdict(shipped(choices)),
             "train": {mode: [[point, aoe] for point, aoe in rows] for mode, rows in scores.items()},
-            "twin": [[dataclasses.asdict(base), [[p, a] for p, a in rows]] for base, rows in twins.items()], "test": test}
+            **{stage: [[dataclasses.asdict(base), [[p, a] for p, a in rows]] for base, rows in by_base.items()]
+               for stage, by_base in staged.items()}, "test": test}  # fmt: skip
 
 
 def shipped(choices: dict) -> bias.GenericSettings:
@@ -109,8 +115,8 @@ def markdown(result: dict) -> str:
     lines = ["# The generic estimator, crossed", "",
              "Test AOE (deg) of the generic estimator (`bias.generic_estimator`, each log's own rate and noise, no",
              "dataset prior), its settings chosen on the training sequences of EuRoC, TUM-VI or both (the grid",
-             f"`research.generic.GRIDS`: {GRIDS}; then the wide-prior twin about each online choice, `TWIN_GRID`:",
-             f"{TWIN_GRID}), beside VQF with its defaults and the static-start bias.",
+             f"`research.generic.GRIDS`: {GRIDS}; then about each online choice the wide-prior twin and the gyro noise in",
+             f"motion, `STAGES`: {STAGES}), beside VQF with its defaults and the static-start bias.",
              "Made by `python -m experiments.generic`.", ""]  # fmt: skip
     for ds, rows in result["test"].items():
         names = list(next(iter(rows.values())))
