@@ -77,6 +77,18 @@ def test_the_gyro_noise_in_motion_is_measured_from_each_block(x64):
     assert measured < 0.2 * told_wrong  # rad/s off the filter told the truth, measured 3.0e-4 and 2.4e-3
 
 
+def test_on_logs_that_start_at_rest_the_online_form_is_no_worse_than_the_first_rest_mean(data_dir):
+    """Issue #27: never more than 10 % worse than the gyro less its first-rest mean on a sequence that starts at
+    rest (EuRoC's V1_01, V2_02 and V1_03: measured 4.46 / 5.15, 2.16 / 4.08, 1.30 / 1.86 deg)."""
+    from lgc_jax import evaluate
+    from lgc_jax.research import generic
+
+    windows = [evaluate.evaluation_window(s) for s in data.load_sequences("euroc", ["V1_01_easy", "V2_02_medium", "V1_03_difficult"], data_dir)]
+    online = generic._aoe(windows, generic.generic_method(bias.generic_settings(), "attitude"))
+    first_rest = generic._aoe(windows, evaluate.first_rest)
+    assert all(online[name] <= 1.1 * first_rest[name] for name in online), (online, first_rest)
+
+
 def test_the_online_form_streams_its_batch_output(x64):
     t, gyro, acc = log_at(200.0)
     gyro, acc, dt = gyro[:-1], acc[:-1], np.diff(t)
