@@ -3,8 +3,8 @@
 JAX's persistent compilation cache skips XLA's compile, but a fresh process still traces and lowers each
 function to find its entry: 0.66 s of the generic filter's block scan in every ``lgc-jax correct`` (a 4-s call;
 docs/performance.md). ``call(fn, *args)`` runs a jitted ``fn`` through an executable stored under ``enable``'s
-folder, keyed by the function, its static arguments, the arguments' tree and shapes, JAX's version and this
-package's source, and loaded once per process (0.19 s from disk). Off until ``enable`` (``lgc-jax correct``
+folder, keyed by the function, its static arguments and the arguments' tree and shapes, in a subfolder of
+JAX's version and this package's source (another build's removed), and loaded once per process (0.19 s from disk). Off until ``enable`` (``lgc-jax correct``
 turns it on): elsewhere ``call`` is ``fn(*args)``. A program calling LAPACK (the offline fit's solves) is
 loaded after JAX has registered those kernels, which it does at its first lowering of one (without, the call
 crashes the process); one calling any other kernel is not stored.
@@ -20,6 +20,7 @@ import hashlib
 import os
 import pickle
 import re
+import shutil
 import tempfile
 from pathlib import Path
 
@@ -50,8 +51,19 @@ def _key(fn, args, static: dict) -> str:
     leaves, tree = jax.tree.flatten(args)
     dtype = lambda x: np.dtype(x.dtype) if hasattr(x, "dtype") else np.result_type(x)
     shapes = [(np.shape(x), dtype(x).str, isinstance(x, (bool, int, float))) for x in leaves]
-    text = repr((getattr(fn, "__qualname__", repr(fn)), sorted(static.items()), str(tree), shapes, _source_digest()))
+    text = repr((getattr(fn, "__qualname__", repr(fn)), sorted(static.items()), str(tree), shapes))
     return hashlib.sha256(text.encode()).hexdigest()
+
+
+def _build_folder() -> Path:
+    """This build's programs (a folder named by ``_source_digest``); another build's are removed when this one
+    first stores, so that upgrades do not pile up programs no code can load."""
+    here = _folder / _source_digest()[:16]
+    if not here.is_dir():
+        for stale in _folder.glob("*/"):
+            shutil.rmtree(stale, ignore_errors=True)
+        here.mkdir(parents=True, exist_ok=True)
+    return here
 
 
 @functools.lru_cache(maxsize=1)
@@ -67,7 +79,7 @@ def _compiled(fn, args, static: dict, key: str):
 
     if key in _loaded:
         return _loaded[key]
-    path = _folder / f"{key}.pkl"
+    path = _folder / _source_digest()[:16] / f"{key}.pkl"
     try:
         uses_lapack, *stored = pickle.loads(path.read_bytes())
         if uses_lapack:
@@ -77,8 +89,7 @@ def _compiled(fn, args, static: dict, key: str):
         program = fn.lower(*args, **static).compile()
         calls = set(re.findall(r'custom_call_target="([^"]+)"', program.as_text()))
         if all(c.startswith("lapack_") for c in calls):  # any other kernel might not be registered at load
-            _folder.mkdir(parents=True, exist_ok=True)
-            with tempfile.NamedTemporaryFile(dir=_folder, delete=False) as tmp:  # whole or not at all
+            with tempfile.NamedTemporaryFile(dir=_build_folder(), delete=False) as tmp:  # whole or not at all
                 tmp.write(pickle.dumps((bool(calls), *serialize_executable.serialize(program))))
             os.replace(tmp.name, path)
     _loaded[key] = program

@@ -31,14 +31,15 @@ def test_a_stored_program_gives_the_jitted_numbers_and_a_fresh_process_loads_it(
     x = np.linspace(0.0, 1.0, 7)
     expected = scaled(x, 2.0, power=3)
     np.testing.assert_array_equal(programs.call(scaled, x, 2.0, power=3), expected)
-    (stored,) = folder.iterdir()
+    (build,) = folder.iterdir()
+    (stored,) = build.iterdir()
     monkeypatch.setattr(programs, "_loaded", {})  # a fresh process: from the file
     np.testing.assert_array_equal(programs.call(scaled, x, 2.0, power=3), expected)
     np.testing.assert_array_equal(programs.call(scaled, x, 5.0, power=3), scaled(x, 5.0, power=3))  # a traced scalar
-    assert len(list(folder.iterdir())) == 1
+    assert len(list(build.iterdir())) == 1
     programs.call(scaled, x, 2.0, power=2)  # another static argument,
     programs.call(scaled, np.linspace(0.0, 1.0, 8), 2.0, power=3)  # another shape: other programs
-    assert len(list(folder.iterdir())) == 3
+    assert len(list(build.iterdir())) == 3
     stored.write_bytes(b"damaged")
     monkeypatch.setattr(programs, "_loaded", {})
     np.testing.assert_array_equal(programs.call(scaled, x, 2.0, power=3), expected)  # compiled afresh, stored again
@@ -53,7 +54,7 @@ def test_the_filter_through_stored_programs_is_the_filter(folder, x64):
     dt = np.full(n, 1 / 200)
     estimator = bias.generic_estimator(200.0, 1e-3, bias.generic_settings())
     stored = {form: estimator.rates(form, gyro, acc, dt, np.eye(3)) for form in ("attitude", "offline")}
-    assert len(list(folder.iterdir())) == 2
+    assert len(list(next(folder.iterdir()).iterdir())) == 2
     programs.enable(None)
     for form, rates in stored.items():
         np.testing.assert_array_equal(rates, estimator.rates(form, gyro, acc, dt, np.eye(3)))
@@ -87,5 +88,13 @@ def test_a_fresh_process_runs_a_stored_program_that_calls_lapack(tmp_path):
         done = subprocess.run([sys.executable, "-c", FRESH_PROCESS, str(tmp_path / "programs"), str(out)], capture_output=True, text=True)
         assert done.returncode == 0, done.stderr[-2000:]
         outputs.append(np.load(out))
-    assert len(list((tmp_path / "programs").iterdir())) == 1
+    assert len(list(next((tmp_path / "programs").iterdir()).iterdir())) == 1
     np.testing.assert_array_equal(outputs[0], outputs[1])
+
+
+def test_another_build_s_programs_are_removed_when_this_one_stores(folder, monkeypatch):
+    stale = folder / "0123456789abcdef"
+    stale.mkdir()
+    (stale / "old.pkl").write_bytes(b"from another build")
+    programs.call(scaled, np.ones(4), 1.0)
+    assert not stale.exists() and len(list(folder.iterdir())) == 1
