@@ -89,9 +89,12 @@ def _compiled(fn, args, static: dict, key: str):
         program = fn.lower(*args, **static).compile()
         calls = set(re.findall(r'custom_call_target="([^"]+)"', program.as_text()))
         if all(c.startswith("lapack_") for c in calls):  # any other kernel might not be registered at load
-            with tempfile.NamedTemporaryFile(dir=_build_folder(), delete=False) as tmp:  # whole or not at all
-                tmp.write(pickle.dumps((bool(calls), *serialize_executable.serialize(program))))
-            os.replace(tmp.name, path)
+            try:
+                with tempfile.NamedTemporaryFile(dir=_build_folder(), delete=False) as tmp:  # whole or not at all
+                    tmp.write(pickle.dumps((bool(calls), *serialize_executable.serialize(program))))
+                os.replace(tmp.name, path)
+            except OSError:  # a read-only or full cache: the program runs, unstored
+                pass
     _loaded[key] = program
     return program
 

@@ -98,3 +98,13 @@ def test_another_build_s_programs_are_removed_when_this_one_stores(folder, monke
     (stale / "old.pkl").write_bytes(b"from another build")
     programs.call(scaled, np.ones(4), 1.0)
     assert not stale.exists() and len(list(folder.iterdir())) == 1
+
+
+def test_a_cache_that_cannot_be_written_still_runs_the_program(tmp_path, monkeypatch):
+    monkeypatch.setattr(programs, "_loaded", {})
+    (tmp_path / "file").write_text("not a folder")
+    programs.enable(tmp_path / "file")  # no folder can be made under a file
+    try:
+        np.testing.assert_array_equal(programs.call(scaled, np.ones(5), 3.0), scaled(np.ones(5), 3.0))
+    finally:
+        programs.enable(None)
