@@ -4,8 +4,8 @@ JAX's persistent compilation cache skips XLA's compile, but a fresh process stil
 function to find its entry: 0.66 s of the generic filter's block scan in every ``lgc-jax correct`` (a 4-s call;
 docs/performance.md). ``call(fn, *args)`` runs a jitted ``fn`` through an executable stored under ``enable``'s
 folder, keyed by the function, its static arguments and the arguments' tree and shapes, in a subfolder of
-JAX's version and this package's source (another build's removed), and loaded once per process (0.19 s from disk). Off until ``enable`` (``lgc-jax correct``
-turns it on): elsewhere ``call`` is ``fn(*args)``. A program calling LAPACK (the offline fit's solves) is
+JAX's version and this package's source (another build's removed), and loaded once per process (0.19 s from
+disk). Off until ``enable`` (``lgc-jax correct`` turns it on): elsewhere ``call`` is ``fn(*args)``. A program calling LAPACK (the offline fit's solves) is
 loaded after JAX has registered those kernels, which it does at its first lowering of one (without, the call
 crashes the process); one calling any other kernel is not stored.
 
@@ -55,15 +55,16 @@ def _key(fn, args, static: dict) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def _build_folder() -> Path:
-    """This build's programs (a folder named by ``_source_digest``); another build's are removed when this one
-    first stores, so that upgrades do not pile up programs no code can load."""
-    here = _folder / _source_digest()[:16]
-    if not here.is_dir():
+def _store(path: Path, payload: bytes) -> None:
+    """Writes ``payload`` at ``path`` whole or not at all. The first program of a build (its folder, named by
+    ``_source_digest``) removes another build's, so that upgrades do not pile up programs no code can load."""
+    if not path.parent.is_dir():
         for stale in _folder.glob("*/"):
             shutil.rmtree(stale, ignore_errors=True)
-        here.mkdir(parents=True, exist_ok=True)
-    return here
+        path.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.NamedTemporaryFile(dir=path.parent, delete=False) as tmp:
+        tmp.write(payload)
+    os.replace(tmp.name, path)
 
 
 @functools.lru_cache(maxsize=1)
@@ -90,9 +91,7 @@ def _compiled(fn, args, static: dict, key: str):
         calls = set(re.findall(r'custom_call_target="([^"]+)"', program.as_text()))
         if all(c.startswith("lapack_") for c in calls):  # any other kernel might not be registered at load
             try:
-                with tempfile.NamedTemporaryFile(dir=_build_folder(), delete=False) as tmp:  # whole or not at all
-                    tmp.write(pickle.dumps((bool(calls), *serialize_executable.serialize(program))))
-                os.replace(tmp.name, path)
+                _store(path, pickle.dumps((bool(calls), *serialize_executable.serialize(program))))
             except OSError:  # a read-only or full cache: the program runs, unstored
                 pass
     _loaded[key] = program

@@ -136,17 +136,22 @@ def markdown(test: dict, validation: dict, how: str) -> str:
 ORACLE_ACC_NOISE = 0.02  # m/s^2: a still accelerometer's white noise, so that its spread looks like a real one's
 
 
+def _up_in_body(rots_Nx3x3) -> np.ndarray:
+    """``[N, 3]`` the world's vertical in the body frame of each attitude, ``R^T e_z``."""
+    return np.einsum("nji,j->ni", rots_Nx3x3, np.array([0.0, 0.0, 1.0]))
+
+
 def gravity_only(seq: data.Sequence, noise: float = ORACLE_ACC_NOISE, seed: int = 0) -> data.Sequence:
     """``seq`` with its accelerometer replaced by the true gravity in the body frame (the ground-truth attitude)
     plus white noise: no linear acceleration at all, the best a filter's gravity trust could make of it."""
-    up_in_body = np.einsum("nji,j->ni", evaluate.reference(seq).rots, np.array([0.0, 0.0, bias.GRAVITY]))
-    return dataclasses.replace(seq, acc=up_in_body + np.random.default_rng(seed).normal(0.0, noise, up_in_body.shape))
+    gravity = bias.GRAVITY * _up_in_body(evaluate.reference(seq).rots)
+    return dataclasses.replace(seq, acc=gravity + np.random.default_rng(seed).normal(0.0, noise, gravity.shape))
 
 
 def _tilt_error_deg(ref: evaluate.Reference, rots_Np1x3x3) -> float:
     """Mean angle between the true and the estimated vertical in the body frame (the heading left out)."""
-    up_true, up_est = (np.einsum("nji,j->ni", r, np.array([0.0, 0.0, 1.0])) for r in (ref.rots, rots_Np1x3x3))
-    return float(np.degrees(np.arccos(np.clip((up_true * up_est).sum(axis=1), -1.0, 1.0)))[ref.valid].mean())
+    cos = (_up_in_body(ref.rots) * _up_in_body(rots_Np1x3x3)).sum(axis=1)
+    return float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))[ref.valid].mean())
 
 
 def gravity_headroom(dataset: str, split, data_dir=None, forms=("attitude", "online")) -> dict:
