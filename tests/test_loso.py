@@ -1,9 +1,14 @@
 """Leave-one-sequence-out: each sequence held out once, and no fold's choice (the estimator's prior, the network's
 training and validation) ever sees its held-out sequence; the report's means and spreads against numpy."""
 
+import json
+import shutil
+
+import jax
 import numpy as np
 
-from lgc_jax import config, data, evaluate
+from lgc_jax import config, data, evaluate, model, runs
+from lgc_jax.checkpoint import Checkpoints
 from lgc_jax.research import loso, tuning
 
 
@@ -39,10 +44,44 @@ def test_no_fold_fits_anything_on_its_held_out_sequence(monkeypatch, data_dir, t
     cfg = config.load(config.ExperimentConfig, "experiments/configs/tumvi.yaml")
     loso.train_folds(cfg, tmp_path, seeds=[0, 1], epochs=7, data_dir=data_dir, only=["room2", "room5"])
     assert [(c.data.test, c.train.seed, c.train.epochs, f.name) for c, f in trained] == [
-        (("room2",), 0, 7, "room2-seed0"), (("room2",), 1, 7, "room2-seed1"),
-        (("room5",), 0, 7, "room5-seed0"), (("room5",), 1, 7, "room5-seed1")]  # fmt: skip
+        (("room2",), 0, 7, "room2-seed0"), (("room5",), 0, 7, "room5-seed0"),
+        (("room2",), 1, 7, "room2-seed1"), (("room5",), 1, 7, "room5-seed1")]  # seed by seed  # fmt: skip
     for c, _ in trained:  # trained and validated (the tails of its training sequences) on the others only
         assert c.data.train == tuple(n for n in data.split_names("tumvi", "all") if n != c.data.test[0])
+
+
+def _fake_training(trained: list):
+    """``train.train`` replaced: a finished run directory whose best weights are a random model."""
+
+    def fake_train(cfg, folder, data_dir=None, resume=False):
+        trained.append(folder.name)
+        folder.mkdir(parents=True)
+        config.dump(cfg, folder / runs.CONFIG)
+        runs.write_normalisation(folder, np.zeros(6), np.ones(6))
+        best = Checkpoints(folder / runs.BEST, keep=1)
+        best.save(3, runs.Weights(*model.init(cfg.model, jax.random.PRNGKey(len(trained)), np.zeros(6), np.ones(6))))
+        best.close()
+        (folder / runs.METRICS).write_text(json.dumps({"epoch": cfg.train.epochs, "val_loss": 1.0}) + "\n")
+
+    return fake_train
+
+
+def test_kept_runs_outlast_the_runs_folder_and_are_not_trained_again(monkeypatch, tmp_path):
+    trained = []
+    monkeypatch.setattr(loso.train, "train", _fake_training(trained))
+    cfg = config.load(config.ExperimentConfig, "experiments/configs/tumvi.yaml")
+    root, keep = tmp_path / "runs", tmp_path / "kept"
+    loso.train_folds(cfg, root, seeds=[0], epochs=7, only=["room2", "room5"], keep=keep)
+    assert trained == ["room2-seed0", "room5-seed0"]
+    room5 = next(f for f in loso.folds("tumvi") if f.held_out == "room5")
+    run_cfg, run_weights = runs.load_best_weights(root / "room5-seed0")
+    shutil.rmtree(root)  # runs/ lost between sessions: the kept exports remain
+    loso.train_folds(cfg, root, seeds=[0, 1], epochs=7, only=["room2", "room5"], keep=keep)
+    assert trained[2:] == ["room2-seed1", "room5-seed1"]
+    kept_cfg, kept_weights = loso._trained(tmp_path / "elsewhere", keep, room5, 0)
+    assert kept_cfg == run_cfg
+    assert jax.tree.all(jax.tree.map(np.array_equal, kept_weights, run_weights))
+    assert loso._trained(tmp_path / "elsewhere", keep, room5, 2) is None
 
 
 def test_the_report_gives_mean_and_spread_over_sequences_and_seeds():

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lgc_jax import baselines, bias, config, data, evaluate, runs, train
+from lgc_jax import baselines, bias, config, data, evaluate, pretrained, runs, train
 from lgc_jax.research import end_to_end, generic, reproduce, tuning
 
 
@@ -88,37 +88,62 @@ def run_dir(root: Path, fold: Fold, seed: int) -> Path:
 
 
 def train_folds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence[int], epochs: int, data_dir=None,
-                only: typing.Collection[str] = ()) -> list[Path]:
+                only: typing.Collection[str] = (), keep: Path | None = None) -> list[Path]:
     """A network per fold and seed under ``root`` (resumed where a run was interrupted; a finished run is kept);
-    ``only``: these held-out sequences."""
+    ``only``: these held-out sequences. With ``keep``, each finished run is also exported there (``keep_run``)
+    and a fold and seed already exported there is not trained again."""
     out = []
-    for fold in folds(cfg.data.dataset):
-        if only and fold.held_out not in only:
-            continue
-        for seed in seeds:
+    for seed in seeds:  # seed by seed: every fold has one run before any has two
+        for fold in folds(cfg.data.dataset):
+            if only and fold.held_out not in only:
+                continue
             folder = run_dir(root, fold, seed)
-            fold_cfg = fold_config(cfg, fold, seed, epochs)
+            if keep is not None and (keep / folder.name / pretrained.INFO).is_file():
+                continue
             if not reproduce.is_finished(folder, epochs):
-                train.train(fold_cfg, folder, data_dir=data_dir, resume=folder.exists())
+                train.train(fold_config(cfg, fold, seed, epochs), folder, data_dir=data_dir, resume=folder.exists())
+            if keep is not None:
+                keep_run(folder, keep)
             out.append(folder)
     return out
 
 
-def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None, log=print) -> dict:
-    """AOE of each held-out sequence by the networks trained without it (``train_folds``), alone and followed by
-    the dataset's estimator with its prior refit on the network's output on the other sequences (a network
-    trained through a filter, ``LossConfig.through_filter``: that estimator with the zero prior); seeds apart
-    (``row -> sequence -> [deg per seed]``). Folds with no finished run are left out."""
+def keep_run(folder: Path, keep: Path) -> Path:
+    """The finished run ``folder`` exported as ``keep/<its name>`` (``pretrained.export``: its best weights, its
+    config and how it was trained, ~150 kB, loadable by ``lgc-jax correct --weights``): what outlasts ``runs/``
+    (checkpoints and all, ~1 MB a run), so that a LOSO table can be assembled over sessions."""
+    return pretrained.export(folder, folder.name, {}, root=keep, recipe=f"loso fold {folder.name}",
+                             selection="the run's best validation weights (its validation: the training sequences' tails)")
+
+
+def _trained(root: Path, keep: Path | None, fold: Fold, seed: int):
+    """(config, weights) of the fold's network: its export under ``keep``, else its run under ``root``; None
+    when neither has one."""
+    name = run_dir(root, fold, seed).name
+    if keep is not None and (keep / name / pretrained.INFO).is_file():
+        kept = pretrained.load(name, keep)
+        return kept.config, kept.weights
+    folder = root / name
+    return runs.load_best_weights(folder) if (folder / runs.BEST).is_dir() else None
+
+
+def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None, log=print,
+                   keep: Path | None = None) -> dict:
+    """AOE of each held-out sequence by the networks trained without it (``train_folds``; those exported under
+    ``keep`` read from there), alone and followed by the dataset's estimator with its prior refit on the
+    network's output on the other sequences (a network trained through a filter, ``LossConfig.through_filter``:
+    that estimator with the zero prior); seeds apart (``row -> sequence -> [deg per seed]``). Folds with no
+    finished run are left out."""
     fold_list = folds(dataset)
     windows = {s.name: evaluate.evaluation_window(s) for s in data.load_sequences(dataset, [f.held_out for f in fold_list], data_dir)}
     base = bias.dataset_estimator(dataset)
     aoe: dict[str, dict[str, list[float]]] = {}
     for fold in fold_list:
         for seed in seeds:
-            folder = run_dir(root, fold, seed)
-            if not (folder / runs.BEST).is_dir():
+            trained = _trained(Path(root), keep, fold, seed)
+            if trained is None:
                 continue
-            cfg, weights = runs.load_best_weights(folder)
+            cfg, weights = trained
             net = evaluate.network(cfg.model, weights)
             if cfg.loss.through_filter:  # trained through that filter: scored through it, from its zero prior
                 tuned = end_to_end.zero_prior(bias.load_estimator(cfg.loss.through_filter))
