@@ -53,7 +53,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from lgc_jax import data, integrate, programs, schema, so3
+from lgc_jax import data, identity, integrate, programs, schema, so3
 
 GRAVITY = 9.80665  # m/s^2, only the scale of the acceleration gates
 CONFIGS = Path(__file__).resolve().parent / "configs"  # the shipped estimators, IMU identities, generic settings
@@ -907,6 +907,16 @@ def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings:
     # The smoother's backward pass assumes no reset of the covariance, nor a handover: it keeps the prior.
     return BiasEstimator(online=online, offline=offline, smoother=dataclasses.replace(online, anchor_std=0.0, wide_std=0.0), attitude=online,
                          steer=settings.steer)
+
+
+def generic_for_log(t_s_N, gyro_Nx3, acc_Nx3, settings: GenericSettings, gyro_noise: float | None = None
+                    ) -> tuple[BiasEstimator, identity.Measured]:
+    """The generic estimator of one log (``generic_estimator``): its own rate, and its noise densities measured
+    where it rests (``identity.measure``; ``gyro_noise``, e.g. a datasheet's, in place of the gyro's), with
+    what was measured."""
+    measured = identity.measure(t_s_N, gyro_Nx3, acc_Nx3)
+    noise = gyro_noise or measured.gyro_noise
+    return generic_estimator(measured.rate_hz, noise, settings, measured.acc_noise), measured
 
 
 _offline_jit = jax.jit(offline_bias)  # the config's numbers traced: one compile per padded length

@@ -429,7 +429,7 @@ def correct_main(argv: list[str] | None = None) -> int:
     runtime.configure(devices=1, x64=True, compilation_cache=True, cache_min_s=0.0)  # float64 for the integration; every program kept
     import numpy as np
 
-    from lgc_jax import bias, identity, integrate, programs, resample, trajectory
+    from lgc_jax import bias, integrate, programs, resample, trajectory
     from lgc_jax.data import DataError, bags, imu_log, spec_of
     from lgc_jax.schema import ConfigError
 
@@ -447,10 +447,9 @@ def correct_main(argv: list[str] | None = None) -> int:
         print(f"  {n} samples, {log.t_s[-1] - log.t_s[0]:.1f} s at {log.rate_hz:.2f} Hz; {log.how}")
         if args.weights == GENERIC:
             args.network, args.bias, resampled = False, args.bias or "offline", False  # its online forms trail (docs)
-            measured = identity.measure(log.t_s, log.imu_Nx6[:, :3], log.imu_Nx6[:, 3:])
-            noise = args.gyro_noise or measured.gyro_noise
             settings = bias.with_datasheet(bias.generic_settings(), args.bias_instability)
-            estimator = bias.generic_estimator(log.rate_hz, noise, settings, measured.acc_noise)
+            estimator, measured = bias.generic_for_log(log.t_s, log.imu_Nx6[:, :3], log.imu_Nx6[:, 3:], settings, args.gyro_noise)
+            noise = args.gyro_noise or measured.gyro_noise  # what the estimator was given
             print(f"correcting {n} samples, no network: the generic estimator ({args.bias}; gyro noise "
                   + (f"{noise:.2e} rad/s/sqrt(Hz), {'given' if args.gyro_noise else f'measured over {measured.rest_s:.1f} s of rest'})"
                      if noise else "not measured: the log never rests; --gyro-noise gives it)"))

@@ -16,7 +16,7 @@ import typing
 
 import numpy as np
 
-from lgc_jax import baselines, bias, data, evaluate, identity
+from lgc_jax import baselines, bias, data, evaluate
 from lgc_jax.data import Sequence
 
 # The settings searched (all combinations) for each mode's form; the offline fit uses the prior alone. A key
@@ -38,8 +38,7 @@ PEERS = ("vqf", "vqf_offline", "vqf_wide_bias", "fusion_offset")  # the classica
 
 def generic_for(seq: Sequence, settings: bias.GenericSettings) -> bias.BiasEstimator:
     """The generic estimator of one log: its own rate, and its own noise where it rests."""
-    measured = identity.measure(seq.t, seq.gyro, seq.acc)
-    return bias.generic_estimator(measured.rate_hz, measured.gyro_noise, settings, measured.acc_noise)
+    return bias.generic_for_log(seq.t, seq.gyro, seq.acc, settings)[0]
 
 
 def generic_method(settings: bias.GenericSettings, form: str) -> evaluate.Method:
