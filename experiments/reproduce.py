@@ -4,7 +4,7 @@ and spread over seeds beside the paper's numbers.
     python -m experiments.reproduce --dataset euroc|tumvi|DIR --seeds K [--recipe faithful|beyond] [--runs runs]
         [--out reports/<dataset>[-<recipe>]] [--data-dir D] [--epochs E] [--bias | --no-bias] [--jobs J]
         [--change NAME --set SECTION.KEY=VALUE ...] [--protocol paper|loso] [--networks | --no-networks] [--only SEQ ...]
-        [--rows-from JSON] [--keep DIR]
+        [--rows-from JSON] [--keep DIR] [--no-train]
 
 --protocol loso (any dataset, a folder too): leave-one-sequence-out (lgc_jax.research.loso), every sequence held
 out in turn; the rows that fit nothing, the dataset's estimator with its prior refit on the other sequences, and
@@ -12,7 +12,8 @@ with --networks a network per fold and seed (runs/loso-<dataset>[-<recipe>-<chan
 where interrupted; --only trains these folds) scored alone and with the estimator. Writes reports/loso/<dataset>.md
 and .json (--out elsewhere); --rows-from takes the estimator rows from an earlier report instead of recomputing;
 --keep DIR exports each finished run there (~150 kB: its weights and config; put it in git) and neither trains
-again nor needs runs/ for a run kept there, so that the runs of a long table can span sessions.
+again nor needs runs/ for a run kept there, so that the runs of a long table can span sessions; --no-train
+scores the runs there are (kept or finished) and trains none: a partial table while they train.
 
 --recipe beyond trains experiments/configs/<dataset>_beyond.yaml into runs/<dataset>-beyond-seed<k> and, by
 default, scores every seed and the seed ensemble followed by the bias estimator (online and offline rows).
@@ -39,6 +40,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--only", nargs="+", default=(), metavar="SEQUENCE", help="with --networks: train only these folds")
     p.add_argument("--rows-from", type=Path, default=None, metavar="JSON",
                    help="with --protocol loso: the estimator rows from this earlier report (e.g. reports/loso/euroc.json), not recomputed")
+    p.add_argument("--train", action=argparse.BooleanOptionalAction, default=True,
+                   help="with --networks: train the missing runs (--no-train: score the runs there are)")
     p.add_argument("--keep", type=Path, default=None, metavar="DIR",
                    help="with --networks: export each finished run here, and take the runs kept here as done")
     p.add_argument("--seeds", type=int, default=3, help="seeds 0 .. K-1 (default: %(default)s)")
@@ -98,7 +101,8 @@ def _loso(args, cfg, argv, recipe: str) -> int:
     if args.networks:
         root = args.runs / (f"loso-{label}" if recipe == "faithful" else f"loso-{label}-{recipe}")
         seeds = list(range(args.seeds))
-        loso.train_folds(cfg, root, seeds, cfg.train.epochs, args.data_dir, args.only, args.keep)
+        if args.train:
+            loso.train_folds(cfg, root, seeds, cfg.train.epochs, args.data_dir, args.only, args.keep)
         result |= loso.network_scores(args.dataset, root, seeds, args.data_dir, keep=args.keep)
         result["rows"] |= loso.network_rows(cfg)
     how = "python -m experiments.reproduce " + " ".join(argv if argv is not None else sys.argv[1:])
