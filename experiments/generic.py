@@ -19,8 +19,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=Path("reports/generic"))
     p.add_argument("--ship", action="store_true", help="write the choice on both IMUs to lgc_jax/configs/generic.yaml")
     p.add_argument("--grid-from", type=Path, default=None, metavar="JSON",
-                   help="the first grid's training scores from an earlier results.json, not recomputed (the staged "
-                        "grids and the test rows are)")
+                   help="the first grid's training scores from an earlier results.json, not recomputed, for each mode "
+                        "it holds (the staged grids and the test rows are)")
     args = p.parse_args(argv)
     from lgc_jax import runtime
 

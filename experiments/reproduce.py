@@ -4,13 +4,14 @@ and spread over seeds beside the paper's numbers.
     python -m experiments.reproduce --dataset euroc|tumvi|DIR --seeds K [--recipe faithful|beyond] [--runs runs]
         [--out reports/<dataset>[-<recipe>]] [--data-dir D] [--epochs E] [--bias | --no-bias] [--jobs J]
         [--change NAME --set SECTION.KEY=VALUE ...] [--protocol paper|loso] [--networks | --no-networks] [--only SEQ ...]
-        [--rows-from JSON] [--keep DIR] [--no-train]
+        [--rows-from JSON [--rescore ROW ...]] [--keep DIR] [--no-train]
 
 --protocol loso (any dataset, a folder too): leave-one-sequence-out (lgc_jax.research.loso), every sequence held
 out in turn; the rows that fit nothing, the dataset's estimator with its prior refit on the other sequences, and
 with --networks a network per fold and seed (runs/loso-<dataset>[-<recipe>-<change>]/<sequence>-seed<k>, resumed
 where interrupted; --only trains these folds) scored alone and with the estimator. Writes reports/loso/<dataset>.md
-and .json (--out elsewhere); --rows-from takes the estimator rows from an earlier report instead of recomputing;
+and .json (--out elsewhere); --rows-from takes the estimator rows (and without --networks the network rows) from an
+earlier report instead of recomputing, --rescore ROW... scores those of its rows again (an estimator changed);
 --keep DIR exports each finished run there (~150 kB: its weights and config; put it in git) and neither trains
 again nor needs runs/ for a run kept there, so that the runs of a long table can span sessions; --no-train
 scores the runs there are (kept or finished) and trains none: a partial table while they train.
@@ -40,6 +41,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--only", nargs="+", default=(), metavar="SEQUENCE", help="with --networks: train only these folds")
     p.add_argument("--rows-from", type=Path, default=None, metavar="JSON",
                    help="with --protocol loso: the estimator rows from this earlier report (e.g. reports/loso/euroc.json), not recomputed")
+    p.add_argument("--rescore", nargs="+", default=(), metavar="ROW",
+                   help="with --rows-from: score these rows that fit nothing again (e.g. generic+offline), keep the rest")
     p.add_argument("--train", action=argparse.BooleanOptionalAction, default=True,
                    help="with --networks: train the missing runs (--no-train: score the runs there are)")
     p.add_argument("--keep", type=Path, default=None, metavar="DIR",
@@ -57,6 +60,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE", dest="settings",
                    help="override one config value of the recipe (YAML syntax; repeatable; needs --change)")
     args = p.parse_args(argv)
+    if args.rescore and not args.rows_from:
+        p.error("--rescore ROW... rescores the rows of an earlier report: give it with --rows-from JSON")
     if bool(args.change) != bool(args.settings):
         p.error("--change NAME and --set go together: name the change that the settings make")
     from lgc_jax import runtime
@@ -97,8 +102,10 @@ def _loso(args, cfg, argv, recipe: str) -> int:
     out.mkdir(parents=True, exist_ok=True)
     # The estimator rows do not depend on the networks: --rows-from takes them from an earlier report.
     result = json.loads(args.rows_from.read_text()) if args.rows_from else loso.estimator_scores(args.dataset, args.data_dir)
-    result.pop("networks", None)
+    if args.rescore:
+        loso.rescore(result, args.dataset, args.rescore, args.data_dir)
     if args.networks:
+        result.pop("networks", None)
         root = args.runs / (f"loso-{label}" if recipe == "faithful" else f"loso-{label}-{recipe}")
         seeds = list(range(args.seeds))
         if args.train:

@@ -6,6 +6,7 @@ import shutil
 
 import jax
 import numpy as np
+import pytest
 
 from lgc_jax import config, data, evaluate, model, runs
 from lgc_jax.checkpoint import Checkpoints
@@ -48,6 +49,18 @@ def test_no_fold_fits_anything_on_its_held_out_sequence(monkeypatch, data_dir, t
         (("room2",), 1, 7, "room2-seed1"), (("room5",), 1, 7, "room5-seed1")]  # seed by seed  # fmt: skip
     for c, _ in trained:  # trained and validated (the tails of its training sequences) on the others only
         assert c.data.train == tuple(n for n in data.split_names("tumvi", "all") if n != c.data.test[0])
+
+
+def test_rescore_scores_again_only_the_rows_named(monkeypatch, data_dir):
+    monkeypatch.setattr(loso.evaluate, "aoe_of", lambda methods, window: dict.fromkeys(methods, 9.0))
+    earlier = {"dataset": "tumvi", "aoe": {"raw": {"room1": 1.0}, "generic+offline": {"room1": 2.0}},
+               "rows": {"raw": "the raw gyro", "generic+offline": "as it was"}}  # fmt: skip
+    result = loso.rescore(earlier, "tumvi", ["generic+offline"], data_dir, log=lambda _: None)
+    assert result["aoe"]["raw"] == {"room1": 1.0}
+    assert result["aoe"]["generic+offline"] == dict.fromkeys(data.split_names("tumvi", "all"), 9.0)
+    assert result["rows"]["generic+offline"] == loso.fixed_rows()["generic+offline"][1]
+    with pytest.raises(ValueError, match="not a row that fits nothing: tuned\\+online"):
+        loso.rescore(earlier, "tumvi", ["tuned+online"], data_dir)
 
 
 def _fake_training(trained: list):

@@ -74,6 +74,22 @@ def estimator_scores(dataset: str, data_dir=None, log=print) -> dict:
     return {"dataset": dataset, "aoe": aoe, "rows": what}
 
 
+def rescore(result: dict, dataset: str, names: typing.Collection[str], data_dir=None, log=print) -> dict:
+    """``result`` (``estimator_scores``') with the rows ``names`` of ``fixed_rows`` scored again on every sequence
+    (their estimator changed), the others kept as they were."""
+    fixed = fixed_rows()
+    unknown = sorted(set(names) - set(fixed))
+    if unknown:
+        raise ValueError(f"not a row that fits nothing: {', '.join(unknown)} (those rows: {', '.join(fixed)})")
+    for seq in data.load_sequences(dataset, [f.held_out for f in folds(dataset)], data_dir):
+        scored = evaluate.aoe_of({name: fixed[name][0] for name in names}, evaluate.evaluation_window(seq))
+        for row, value in scored.items():
+            result["aoe"].setdefault(row, {})[seq.name] = value
+        log(f"{dataset} {seq.name}: " + ", ".join(f"{r} {v:.2f}" for r, v in scored.items()))
+    result["rows"] |= {name: fixed[name][1] for name in names}
+    return result
+
+
 # --- networks -------------------------------------------------------------------------------------------------
 
 
