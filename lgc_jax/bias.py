@@ -139,10 +139,6 @@ class OfflineConfig:
     prior_std_no_rest: float = 0.0
     prior_weight: float = 1.0  # the prior's mean is shrunk to prior_weight * prior (shrunk_prior)
     iterations: int = 15  # Levenberg-Marquardt steps
-    # The fit starts from the bias measured at rest (where the log rests), not the prior's mean. The generic
-    # estimator's prior is zero: a large bias (EuRoC's 0.078 rad/s) is then far from the start, and a fit that
-    # weighs its rests less than 0.002 rad/s lands in the wrong minimum (the bias left near zero: 125 deg).
-    start_at_rest: bool = False
     tilt_samples: int = 200  # the initial tilt's first guess: the mean accelerometer over these samples
     rest: RestConfig = RestConfig()
 
@@ -238,8 +234,7 @@ def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prio
     window_valid = jnp.arange(acc_Np1x3.shape[0] // config.window) < (n + 1) // config.window
     residuals = _offline_residuals(config, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prior_chol, rot_init, rest_mean, rest_seconds,
                                    window_valid)
-    start = jnp.where(config.start_at_rest, rest_mean, prior_3)  # rest_mean is the prior where the log never rests
-    p, cost = _levenberg_marquardt(residuals, jnp.concatenate([start, jnp.zeros(2, gyro_Nx3.dtype)]), config.iterations)
+    p, cost = _levenberg_marquardt(residuals, jnp.concatenate([prior_3, jnp.zeros(2, gyro_Nx3.dtype)]), config.iterations)
     return p[:3], {"rest_s": rest_seconds, "tilt0": p[3:], "cost": cost}
 
 
@@ -857,8 +852,6 @@ class GenericSettings:
     velocity_time: float = 0.3  # s
     offline_gravity_std: float = 0.1  # rad
     offline_prior_std: float = 0.05  # rad/s: the offline fit's prior_std
-    # rad/s: the offline fit's rest_std, how far the bias in motion may be from the rest's (a MAV's rotors, g)
-    offline_rest_std: float = 0.002
     steer: str = "tilt"
     wide_std: float = 0.0  # rad/s: the online forms' wide-prior twin until the first rest (OnlineConfig.wide_std); 0: none
     handover_odds: float = 5.0
@@ -910,8 +903,7 @@ def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings:
                           wide_std=settings.wide_std, handover_odds=settings.handover_odds, motion_noise=settings.motion_noise,
                           rest=online_rest)  # fmt: skip
     offline = OfflineConfig(window=samples(settings.window_s), gravity_std=settings.offline_gravity_std,
-                            prior_std=settings.offline_prior_std, rest_std=settings.offline_rest_std, start_at_rest=True,
-                            tilt_samples=samples(settings.tilt_s), rest=rest)
+                            prior_std=settings.offline_prior_std, tilt_samples=samples(settings.tilt_s), rest=rest)
     # The smoother's backward pass assumes no reset of the covariance, nor a handover: it keeps the prior.
     return BiasEstimator(online=online, offline=offline, smoother=dataclasses.replace(online, anchor_std=0.0, wide_std=0.0), attitude=online,
                          steer=settings.steer)

@@ -201,21 +201,6 @@ def test_the_first_rest_replaces_the_guess_and_turns_the_heading_it_cost(x64):
     assert end_error[estimator.attitude.anchor_std] < 0.04 < end_error[0.0]  # measured 0.029, 0.062
 
 
-def test_the_offline_fit_started_at_the_rest_finds_a_bias_far_from_its_prior(x64):
-    """A minute of brisk motion, then a rest, a bias 0.07 rad/s on z and a fit that weighs the rest loosely
-    (0.05 rad/s): from the zero prior Levenberg-Marquardt settles in a wrong minimum; from the rest's mean
-    (``start_at_rest``, the generic estimator's) it finds the bias, at a far lower cost."""
-    t, gyro, acc, dt, _ = moving_then_rest(LARGE_BIAS, moving_s=60.0, seconds=70.0, amplitude=1.0)
-    acc = np.concatenate([acc, acc[-1:]])  # the offline fit takes the N + 1 samples
-    estimator = bias.generic_estimator(200.0, DENSITY, bias.generic_settings())
-    assert estimator.offline.start_at_rest
-    fits = {start: bias.offline_bias(dataclasses.replace(estimator.offline, rest_std=0.05, start_at_rest=start), gyro, acc, dt, np.zeros(3))
-            for start in (False, True)}  # fmt: skip
-    error = {start: np.abs(np.asarray(b) - LARGE_BIAS).max() for start, (b, _) in fits.items()}
-    assert error[True] < 0.01 < 0.05 < error[False], error  # measured 0.0055, 0.091 rad/s
-    assert float(fits[True][1]["cost"]) < 0.1 * float(fits[False][1]["cost"])  # measured 13.5, 347
-
-
 def test_the_wide_twin_takes_over_a_bias_the_prior_rules_out_and_leaves_one_it_allows(x64):
     """``wide_std``: moving from the start with a bias far outside the tight prior, the twin's innovations win
     within seconds and its state is taken, so the attitude is held before any rest; with a bias the prior allows,

@@ -13,9 +13,8 @@ gravity_std: 0.1
 gravity_gate: 0.3
 velocity_std: 2.0
 velocity_time: 3.0
-offline_gravity_std: 0.03
-offline_prior_std: 0.01
-offline_rest_std: 0.002
+offline_gravity_std: 0.1
+offline_prior_std: 0.02
 steer: attitude
 wide_std: 0.2
 handover_odds: 5.0

@@ -31,10 +31,7 @@ TWIN_GRID = {"wide_std": (0.0, 0.05, 0.1, 0.2)}
 # Searched third, around each online choice with its twin: the gyro noise of a block in motion from its own
 # high-frequency spread, a factor of it (0: the noise measured at rest throughout).
 MOTION_GRID = {"motion_noise": (0.0, 1.0, 2.0, 4.0)}
-# Searched after the offline grid, around each offline choice: how far the bias in motion may be from the rest's
-# (only a log that rests sees it; the fit starts from its rest since session 19, OfflineConfig.start_at_rest).
-REST_GRID = {"offline_rest_std": (0.002, 0.003, 0.005, 0.01)}
-STAGES = {"twin": ("online", TWIN_GRID), "motion": ("online", MOTION_GRID), "rest": ("offline", REST_GRID)}  # after GRIDS, in order
+STAGES = {"twin": ("online", TWIN_GRID), "motion": ("online", MOTION_GRID)}  # (mode, grid) searched after GRIDS, in order
 FORMS = {"online": "attitude", "offline": "offline"}  # the row's mode -> the estimator form it uses
 PEERS = ("vqf", "vqf_offline", "vqf_wide_bias", "fusion_offset")  # the classical filters a user would pick (baselines)
 
@@ -121,8 +118,7 @@ def markdown(result: dict) -> str:
              "Test AOE (deg) of the generic estimator (`bias.generic_estimator`, each log's own rate and noise, no",
              "dataset prior), its settings chosen on the training sequences of EuRoC, TUM-VI or both (the grid",
              f"`research.generic.GRIDS`: {GRIDS}; then about each choice the wide-prior twin and the gyro noise in",
-             f"motion (online), the bias in motion against the rest's (offline), `STAGES`: {STAGES}), beside VQF with",
-             "its defaults and the static-start bias.",
+             f"motion, `STAGES`: {STAGES}), beside VQF with its defaults and the static-start bias.",
              "Made by `python -m experiments.generic`.", ""]  # fmt: skip
     for ds, rows in result["test"].items():
         names = list(next(iter(rows.values())))

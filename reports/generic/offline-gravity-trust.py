@@ -2,10 +2,13 @@
 from the log itself. Each sequence's fit as shipped (pass 1), then refit from pass 1's solution (pass 2):
 - "rms<floor>x<mult>": gravity std = max(floor, mult x the RMS of pass 1's window residuals);
 - "g<std>a<sa>": gravity std fixed, with a joint accelerometer bias (prior std sa, m/s^2; 0: none).
-Run from the repository root: python reports/generic/offline-gravity-trust.py > reports/generic/offline-gravity-trust.txt
+Run from the repository root: python reports/generic/offline-gravity-trust.py [DATASET ...] > OUT.txt (default both;
+each fit compiles its own program, and one process of all 17 sequences ran XLA out of section memory after 12:
+offline-gravity-trust.txt holds EuRoC's, offline-gravity-trust-tumvi.txt TUM-VI's, from `... tumvi`).
 """
 
 import dataclasses
+import sys
 
 import jax
 import jax.numpy as jnp
@@ -68,14 +71,15 @@ def sequence_scores(w, settings: bias.GenericSettings) -> dict[str, float]:
 
 def main():
     settings = bias.generic_settings()
+    datasets = sys.argv[1:] or ["euroc", "tumvi"]
     rows = {}
-    for ds in ("euroc", "tumvi"):
+    for ds in datasets:
         for split in ("train", "test"):
             for seq in data.load_sequences(ds, split):
                 w = evaluate.evaluation_window(seq)
                 rows[ds, split, w.name] = row = sequence_scores(w, settings)
                 print(ds, split, w.name, " ".join(f"{k} {v:.3f}" for k, v in row.items()), flush=True)
-    for ds in ("euroc", "tumvi"):
+    for ds in datasets:
         for split in ("train", "test"):
             group = [v for k, v in rows.items() if k[:2] == (ds, split)]
             print("mean", ds, split, " ".join(f"{k} {np.mean([r[k] for r in group]):.3f}" for k in group[0]))
