@@ -95,6 +95,9 @@ def test_kept_runs_outlast_the_runs_folder_and_are_not_trained_again(monkeypatch
     assert kept_cfg == run_cfg
     assert jax.tree.all(jax.tree.map(np.array_equal, kept_weights, run_weights))
     assert loso._trained(tmp_path / "elsewhere", keep, room5, 2) is None
+    (root / "room5-seed1" / runs.METRICS).write_text(json.dumps({"epoch": 3, "val_loss": 1.0}) + "\n")  # still training
+    assert loso._trained(root, None, room5, 1) is None and loso._trained(root, None, room5, 0) is None
+    assert loso._trained(root, None, next(f for f in loso.folds("tumvi") if f.held_out == "room2"), 1) is not None
 
 
 def test_the_report_gives_mean_and_spread_over_sequences_and_seeds():

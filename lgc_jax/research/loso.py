@@ -133,14 +133,16 @@ def keep_run(folder: Path, keep: Path) -> Path:
 
 
 def _trained(root: Path, keep: Path | None, fold: Fold, seed: int):
-    """(config, weights) of the fold's network: its export under ``keep``, else its run under ``root``; None
-    when neither has one."""
+    """(config, weights) of the fold's network: its export under ``keep``, else its finished run under ``root``;
+    None when neither has one (a run still training is not scored)."""
     name = run_dir(root, fold, seed).name
     if keep is not None and (keep / name / pretrained.INFO).is_file():
         kept = pretrained.load(name, keep)
         return kept.config, kept.weights
     folder = root / name
-    return runs.load_best_weights(folder) if (folder / runs.BEST).is_dir() else None
+    if not (folder / runs.CONFIG).is_file() or not reproduce.is_finished(folder, runs.read_config(folder).train.epochs):
+        return None
+    return runs.load_best_weights(folder)
 
 
 def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None, log=print,
