@@ -31,7 +31,7 @@ TWIN_GRID = {"wide_std": (0.0, 0.05, 0.1, 0.2)}
 # Searched third, around each online choice with its twin: the gyro noise of a block in motion from its own
 # high-frequency spread, a factor of it (0: the noise measured at rest throughout).
 MOTION_GRID = {"motion_noise": (0.0, 1.0, 2.0, 4.0)}
-STAGES = {"twin": ("online", TWIN_GRID), "motion": ("online", MOTION_GRID)}  # (mode, grid) searched after GRIDS, in order
+STAGES = {"twin": TWIN_GRID, "motion": MOTION_GRID}  # the online choice's searches after GRIDS, in this order
 FORMS = {"online": "attitude", "offline": "offline"}  # the row's mode -> the estimator form it uses
 PEERS = ("vqf", "vqf_offline", "vqf_wide_bias", "fusion_offset")  # the classical filters a user would pick (baselines)
 
@@ -86,12 +86,12 @@ def study(data_dir=None, log=print, grid_from: dict | None = None) -> dict:
     scores = {mode: [(p, a) for p, a in reused[mode]] if mode in reused else grid_scores(train, mode, log) for mode in FORMS}
     choices = {(name, mode): choose(scores[mode], names) for name, names in tuned_on.items() for mode in FORMS}
     staged: dict[str, dict] = {stage: {} for stage in STAGES}  # stage -> {the choice it searched about: scores}
-    for stage, (mode, grid) in STAGES.items():
+    for stage, grid in STAGES.items():
         for name, names in tuned_on.items():
-            chosen = choices[name, mode]
+            chosen = choices[name, "online"]
             if chosen not in staged[stage]:
-                staged[stage][chosen] = grid_scores(train, mode, log, grid, chosen)
-            choices[name, mode] = choose(staged[stage][chosen], names, chosen)
+                staged[stage][chosen] = grid_scores(train, "online", log, grid, chosen)
+            choices[name, "online"] = choose(staged[stage][chosen], names, chosen)
     peers = {"raw": evaluate.raw_gyro, "static_bias": evaluate.static_bias, **{p: baselines.method(p) for p in PEERS}}
     test = {}
     for ds in ("euroc", "tumvi"):
@@ -109,7 +109,7 @@ def study(data_dir=None, log=print, grid_from: dict | None = None) -> dict:
 def shipped(choices: dict) -> bias.GenericSettings:
     """The settings to ship: the online form's chosen on both IMUs, and the offline fit's own (those its grids search)."""
     offline = choices["both", "offline"]
-    keys = [k for grid in [GRIDS["offline"]] + [g for mode, g in STAGES.values() if mode == "offline"] for key in grid for k in key.split(",")]
+    keys = [k for key in GRIDS["offline"] for k in key.split(",")]
     return dataclasses.replace(choices["both", "online"], **{k: getattr(offline, k) for k in keys})
 
 
@@ -117,7 +117,7 @@ def markdown(result: dict) -> str:
     lines = ["# The generic estimator, crossed", "",
              "Test AOE (deg) of the generic estimator (`bias.generic_estimator`, each log's own rate and noise, no",
              "dataset prior), its settings chosen on the training sequences of EuRoC, TUM-VI or both (the grid",
-             f"`research.generic.GRIDS`: {GRIDS}; then about each choice the wide-prior twin and the gyro noise in",
+             f"`research.generic.GRIDS`: {GRIDS}; then about each online choice the wide-prior twin and the gyro noise in",
              f"motion, `STAGES`: {STAGES}), beside VQF with its defaults and the static-start bias.",
              "Made by `python -m experiments.generic`.", ""]  # fmt: skip
     for ds, rows in result["test"].items():
