@@ -18,6 +18,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import sys
 import typing
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -26,7 +27,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from lgc_jax import bias, data, identity, integrate, metrics, model, plots, so3, trajectory
+from lgc_jax import bias, data, identity, integrate, metrics, model, so3, trajectory
 from lgc_jax.data import Sequence
 from lgc_jax.data.windows import MULTIPLE
 from lgc_jax.runs import Weights
@@ -474,7 +475,7 @@ def _unwrapped_deg(angles_Nx3) -> np.ndarray:
     return np.degrees(np.unwrap(angles_Nx3, axis=0))  # continuous curves: no jumps at +-180
 
 
-def _figure(path: Path, result: SequenceResult, correction_of: str) -> None:
+def _figure(plots, path: Path, result: SequenceResult, correction_of: str) -> None:
     w, ref, estimates = result.window, result.reference, result.estimates.items()
     with jax.enable_x64(True):
         rots_gt = jnp.asarray(ref.rots)
@@ -503,7 +504,7 @@ def write_report(
         results.md                                markdown()
         trajectories/<method>/<sequence>.txt      TUM format, every sample, positions zero
         trajectories/ground_truth/<sequence>.txt  the reference, same format
-        figures/<sequence>.png                    plots.sequence_figure()
+        figures/<sequence>.png                    plots.sequence_figure(), with the `plots` extra (matplotlib)
 
     The figures draw the correction ``w_tilde - w_hat`` of ``lgc_net`` (of the last method when there is
     none). ``sources`` says what each method is, for results.md. Returns the summary.
@@ -512,6 +513,11 @@ def write_report(
     out.mkdir(parents=True, exist_ok=True)
     names = list(results[0].estimates)
     correction_of = "lgc_net" if "lgc_net" in names else names[-1]
+    try:  # matplotlib is an extra: imported here, so that training and scoring run without it
+        from lgc_jax import plots
+    except ImportError:
+        plots = None
+        print("figures skipped: matplotlib is not installed (pip install 'lgc_jax[plots]')", file=sys.stderr)
     for r in results:
         w = r.window
         trajectory.write_tum(out / "trajectories" / GROUND_TRUTH / f"{w.name}.txt", w.t, w.q_gt_wxyz)
@@ -519,7 +525,8 @@ def write_report(
             for name, e in r.estimates.items():
                 q = np.asarray(_quaternions(jnp.asarray(e.rots)))
                 trajectory.write_tum(out / "trajectories" / name / f"{w.name}.txt", w.t, q)
-        _figure(out / "figures" / f"{w.name}.png", r, correction_of)
+        if plots is not None:
+            _figure(plots, out / "figures" / f"{w.name}.png", r, correction_of)
     table = summary(results, dataset)
     (out / "results.json").write_text(json.dumps(_json_safe(table), indent=1))
     (out / "results.md").write_text(markdown(table, dataset, sources))

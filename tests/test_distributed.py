@@ -1,5 +1,6 @@
-"""Multi-process training (jax.distributed on 127.0.0.1): 2 processes x 1 device train like 1 process x 2 devices
-(1 x 2 against 1 x 1: test_train.py's one-step test); a killed 2-process run resumes with 1 process; process 0 alone writes the run files; bad input
+"""Multi-process training (jax.distributed on 127.0.0.1): a 2 processes x 1 device run killed and resumed by 1
+process x 2 devices ends bitwise as the uninterrupted 2 x 1 run (1 x 2 against 1 x 1: test_train.py's one-step
+test); process 0 alone writes the run files; bad input
 fails fast. Every run is an ``lgc-jax train`` subprocess with a timeout; the launcher stops its processes."""
 
 import dataclasses
@@ -64,24 +65,14 @@ def final_state(run_dir: Path) -> train.TrainState:
 
 
 @pytest.fixture(scope="module")
-def layouts(cli, tmp_path_factory):
-    """The 24-epoch run as 2 processes x 1 device and 1 x 2: {layout: (run directory, process)}; the 1 x 2 run is
-    also the uninterrupted reference of the killed run (a process start and a compile fewer)."""
-    root = tmp_path_factory.mktemp("layouts")
-    args = {"2x1": ["--local-processes", "2"], "1x2": ["--devices", "2"]}
-    return {name: (root / name, cli(LONG, root / name, *a)) for name, a in args.items()}
+def two_by_one(cli, tmp_path_factory):
+    """The 24-epoch run as 2 processes x 1 device, uninterrupted: (run directory, process)."""
+    run_dir = tmp_path_factory.mktemp("layouts") / "2x1"
+    return run_dir, cli(LONG, run_dir, "--local-processes", "2")
 
 
-def test_two_processes_train_like_one_process_with_two_devices(layouts):
-    """2 x 1 runs the same partitioned program as 1 x 2 (measured: bitwise equal). One process with one device
-    reduces in another order: ``test_train.py::test_one_step_on_one_and_two_devices_agree`` bounds that."""
-    states = {name: final_state(run_dir) for name, (run_dir, _) in layouts.items()}
-    assert int(states["2x1"].epoch) == 24
-    jax.tree.map(np.testing.assert_array_equal, states["2x1"], states["1x2"])
-
-
-def test_process_0_alone_writes_the_run_files(layouts):
-    run_dir, proc = layouts["2x1"]
+def test_process_0_alone_writes_the_run_files(two_by_one):
+    run_dir, proc = two_by_one
     info = json.loads((run_dir / runs.RUN_INFO).read_text())
     assert info["processes"] == 2 and info["devices"] == 2
     metrics = runs.read_metrics(run_dir)
@@ -96,11 +87,12 @@ def test_process_0_alone_writes_the_run_files(layouts):
     )
 
 
-def test_killed_two_process_run_resumes_with_one_process(cli, layouts, tmp_path):
+def test_killed_two_process_run_resumes_with_one_process_with_two_devices(cli, two_by_one, tmp_path):
     """Killed (SIGTERM to the launcher) after a checkpoint, resumed by 1 process x 2 devices: the final state,
-    best weights and metrics of the uninterrupted run, exactly. That run is the 1 x 2 layout's, which trains
-    bitwise like 2 x 1 (the test above)."""
-    reference = layouts["1x2"][0]
+    best weights and metrics of the uninterrupted 2 x 1 run, bitwise. So 1 x 2 runs the same partitioned program
+    as 2 x 1 and the resume is exact (one process with one device reduces in another order:
+    ``test_train.py::test_one_step_on_one_and_two_devices_agree`` bounds that)."""
+    reference = two_by_one[0]
     run_dir = tmp_path / "run"
     launcher = cli(LONG, run_dir, "--local-processes", "2", popen=True)
     deadline = time.monotonic() + TIMEOUT_S
@@ -115,7 +107,9 @@ def test_killed_two_process_run_resumes_with_one_process(cli, layouts, tmp_path)
     assert 3 <= stopped_at < LONG.train.epochs  # killed in the middle
 
     cli(LONG, run_dir, "--devices", "2", "--resume")
-    jax.tree.map(np.testing.assert_array_equal, final_state(run_dir), final_state(reference))
+    resumed = final_state(run_dir)
+    assert int(resumed.epoch) == 24
+    jax.tree.map(np.testing.assert_array_equal, resumed, final_state(reference))
     _, weights = runs.load_best_weights(run_dir)
     _, ref_weights = runs.load_best_weights(reference)
     jax.tree.map(np.testing.assert_array_equal, weights, ref_weights)

@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
+from experiments import evaluate as evaluate_cli
 from lgc_jax import (
     bias,
     data,
@@ -206,10 +207,15 @@ def test_shipped_estimators_reproduce_their_recorded_aoe(data_dir, dataset):
             assert got == pytest.approx(shipped[f"aoe_deg_{form}"][r.window.name], abs=0.01), (form, r.window.name)
 
 
-def test_bias_rows_on_a_real_sequence(fake_run, tmp_path, data_dir):
+def test_bias_rows_on_a_real_sequence(fake_run, tmp_path, data_dir, monkeypatch, capsys):
     """Every input followed by the estimator, online and offline (fit and smoother) and the steered attitude
     filter (online), and the oracle, as named rows with their mode; on MH_04 the estimator takes the raw gyro
-    from 130 deg to a few, and the oracle is lower still."""
+    from 130 deg to a few, and the oracle is lower still. Without matplotlib (an extra) the report is written
+    but its figures, and says so."""
+    import lgc_jax
+
+    monkeypatch.delattr(lgc_jax, "plots", raising=False)
+    monkeypatch.setitem(sys.modules, "lgc_jax.plots", None)  # its import fails, as without matplotlib
     cfg, weights = runs.load_best_weights(fake_run)
     with jax.enable_x64(True):
         table = evaluate.evaluate_to_dir(tmp_path, "euroc", {"lgc_net": (cfg.model, weights)}, {"lgc_net": "random"},
@@ -223,6 +229,8 @@ def test_bias_rows_on_a_real_sequence(fake_run, tmp_path, data_dir):
     assert aoe["oracle_bias"] < min(aoe[f"raw+{f}"] for f in forms)
     md = (tmp_path / "results.md").read_text()
     assert "| `raw+offline` | offline |" in md and "| `oracle_bias` | bound |" in md
+    assert not (tmp_path / "figures").exists() and (tmp_path / "trajectories" / "raw" / f"{CLI_SEQUENCE}.txt").exists()
+    assert "figures skipped: matplotlib is not installed" in capsys.readouterr().err
 
 
 def test_an_ensemble_of_one_is_that_model(fake_run, data_dir):
@@ -252,10 +260,9 @@ def test_cli_scores_a_model_with_the_estimator_it_is_given(fake_run, tmp_path, d
     given = dataclasses.replace(bias.load_estimator("euroc"), prior=(5e-3, 5e-3, 5e-3), prior_cov=())
     bias.write_estimator(given, tmp_path / "est.yaml", "test")
     out = tmp_path / "eval"
-    cmd = [sys.executable, "-m", "experiments.evaluate", "--run", str(fake_run), "--estimator", str(tmp_path / "est.yaml"),
-           "--data-dir", str(data_dir), "--out", str(out), "--sequences", CLI_SEQUENCE]  # fmt: skip
-    proc = subprocess.run(cmd, check=False, cwd=REPO_ROOT, capture_output=True, text=True, timeout=600, env=os.environ)
-    assert proc.returncode == 0, proc.stderr
+    # In this process (the command's programs are the library's, compiled once for both), as the CLI runs it.
+    assert evaluate_cli.main(["--run", str(fake_run), "--estimator", str(tmp_path / "est.yaml"), "--data-dir", str(data_dir),
+                              "--out", str(out), "--sequences", CLI_SEQUENCE]) == 0  # fmt: skip
     table = json.loads((out / "results.json").read_text())
     cfg, weights = runs.load_best_weights(fake_run)
     method = evaluate.with_bias(evaluate.network(cfg.model, weights), given, "online")
