@@ -1,6 +1,7 @@
 """Leave-one-sequence-out: each sequence held out once, and no fold's choice (the estimator's prior, the network's
 training and validation) ever sees its held-out sequence; the report's means and spreads against numpy."""
 
+import dataclasses
 import json
 import shutil
 
@@ -8,7 +9,7 @@ import jax
 import numpy as np
 import pytest
 
-from lgc_jax import config, data, evaluate, model, runs
+from lgc_jax import bias, config, data, evaluate, model, runs
 from lgc_jax.checkpoint import Checkpoints
 from lgc_jax.research import loso, tuning
 
@@ -98,6 +99,32 @@ def test_kept_runs_outlast_the_runs_folder_and_are_not_trained_again(monkeypatch
     (root / "room5-seed1" / runs.METRICS).write_text(json.dumps({"epoch": 3, "val_loss": 1.0}) + "\n")  # still training
     assert loso._trained(root, None, room5, 1) is None and loso._trained(root, None, room5, 0) is None
     assert loso._trained(root, None, next(f for f in loso.folds("tumvi") if f.held_out == "room2"), 1) is not None
+
+
+def test_a_kept_runs_scores_are_stored_and_read_back_while_its_estimator_is_the_same(monkeypatch, tmp_path, data_dir):
+    """Scoring a run costs minutes (its prior refit on ten sequences): a kept run's are stored beside it and read
+    back, and scored again once the estimator they started from changes."""
+    monkeypatch.setattr(loso.train, "train", _fake_training([]))
+    cfg = config.load(config.ExperimentConfig, "experiments/configs/tumvi.yaml")
+    root, keep = tmp_path / "runs", tmp_path / "kept"
+    loso.train_folds(cfg, root, seeds=[0], epochs=7, only=["room2"], keep=keep)
+    scored = []
+
+    def fake_score(cfg, weights, start, fold, windows):
+        scored.append((fold.held_out, start.prior))
+        return {"lgc_net": float(len(scored))}
+
+    monkeypatch.setattr(loso, "_score_network", fake_score)
+
+    def scores():
+        return loso.network_scores("tumvi", root, [0], data_dir, log=lambda _: None, keep=keep)["networks"]
+
+    assert scores() == {"lgc_net": {"room2": [1.0]}} and (keep / "room2-seed0" / loso.SCORES).is_file()
+    assert scores() == {"lgc_net": {"room2": [1.0]}} and len(scored) == 1  # read back, not scored again
+    changed = dataclasses.replace(bias.dataset_estimator("tumvi"), prior=(1e-3, 0.0, 0.0))
+    monkeypatch.setattr(loso.bias, "dataset_estimator", lambda dataset: changed)
+    assert scores() == {"lgc_net": {"room2": [2.0]}} and scored[-1] == ("room2", (1e-3, 0.0, 0.0))
+    assert scores() == {"lgc_net": {"room2": [2.0]}} and len(scored) == 2
 
 
 def test_the_report_gives_mean_and_spread_over_sequences_and_seeds():

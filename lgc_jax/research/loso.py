@@ -13,6 +13,7 @@ as it is; their LOSO mean is their mean over the dataset's sequences.
 from __future__ import annotations
 
 import dataclasses
+import json
 import typing
 from pathlib import Path
 
@@ -145,13 +146,17 @@ def _trained(root: Path, keep: Path | None, fold: Fold, seed: int):
     return runs.load_best_weights(folder)
 
 
+SCORES = "loso_scores.json"  # beside a kept run: its scores and the estimator they were scored with
+
+
 def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None, log=print,
                    keep: Path | None = None) -> dict:
     """AOE of each held-out sequence by the networks trained without it (``train_folds``; those exported under
     ``keep`` read from there), alone and followed by the dataset's estimator with its prior refit on the
     network's output on the other sequences (a network trained through a filter, ``LossConfig.through_filter``:
     that estimator with the zero prior); seeds apart (``row -> sequence -> [deg per seed]``). Folds with no
-    finished run are left out."""
+    finished run are left out. A kept run's scores are stored beside it (``SCORES``) with the estimator they
+    started from, and read back while that estimator is the same (each costs minutes: 33 runs, ~1.5 h)."""
     fold_list = folds(dataset)
     windows = {s.name: evaluate.evaluation_window(s) for s in data.load_sequences(dataset, [f.held_out for f in fold_list], data_dir)}
     base = bias.dataset_estimator(dataset)
@@ -162,18 +167,38 @@ def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_d
             if trained is None:
                 continue
             cfg, weights = trained
-            net = evaluate.network(cfg.model, weights)
-            if cfg.loss.through_filter:  # trained through that filter: scored through it, from its zero prior
-                tuned = end_to_end.zero_prior(bias.load_estimator(cfg.loss.through_filter))
-            else:
-                tuned = tuning.refit_prior(base, net, [windows[n] for n in fold.others])
-            rows, _ = evaluate.bias_rows({"lgc_net": (net, tuned)})
-            rows.pop("oracle_bias")
-            scored = evaluate.aoe_of({"lgc_net": net} | rows, windows[fold.held_out])
+            # Trained through a filter: scored through it, from its zero prior; else the prior refit on its output.
+            start = end_to_end.zero_prior(bias.load_estimator(cfg.loss.through_filter)) if cfg.loss.through_filter else base
+            kept = keep / run_dir(Path(root), fold, seed).name if keep is not None else None
+            scored = _stored_scores(kept, start)
+            if scored is None:
+                scored = _score_network(cfg, weights, start, fold, windows)
+                if kept is not None and kept.is_dir():
+                    (kept / SCORES).write_text(json.dumps({"estimator": _as_json(start), "aoe": scored}, indent=1))
             for row, value in scored.items():
                 aoe.setdefault(row, {}).setdefault(fold.held_out, []).append(value)
             log(f"{dataset} {fold.held_out} seed {seed}: " + ", ".join(f"{r} {v:.2f}" for r, v in scored.items()))
     return {"networks": aoe}
+
+
+def _as_json(estimator: bias.BiasEstimator):
+    return json.loads(json.dumps(dataclasses.asdict(estimator)))
+
+
+def _stored_scores(kept: Path | None, start: bias.BiasEstimator) -> dict[str, float] | None:
+    path = kept / SCORES if kept is not None else None
+    if path is None or not path.is_file():
+        return None
+    stored = json.loads(path.read_text())
+    return stored["aoe"] if stored["estimator"] == _as_json(start) else None
+
+
+def _score_network(cfg, weights, start: bias.BiasEstimator, fold: Fold, windows) -> dict[str, float]:
+    net = evaluate.network(cfg.model, weights)
+    tuned = start if cfg.loss.through_filter else tuning.refit_prior(start, net, [windows[n] for n in fold.others])
+    rows, _ = evaluate.bias_rows({"lgc_net": (net, tuned)})
+    rows.pop("oracle_bias")
+    return evaluate.aoe_of({"lgc_net": net} | rows, windows[fold.held_out])
 
 
 def network_rows(cfg: config.ExperimentConfig) -> dict[str, str]:
