@@ -112,16 +112,20 @@ def test_the_graph_sees_imports_inside_functions():
     assert "lgc_jax.research.tuning" in GRAPH["lgc_jax.research.reproduce"]
 
 
-def test_the_library_imports_with_the_research_package_absent():
-    """Every module outside ``lgc_jax.research`` imports, and the command-line tool parses, in a process where
-    importing ``lgc_jax.research`` fails."""
-    core = sorted(n for n in MODULES if not n.startswith("lgc_jax.research"))
+EXTRAS = ("matplotlib", "rosbags", "h5py", "imufusion", "ahrs", "vqf", "torch")  # pyproject's optional extras
+
+
+def test_the_library_imports_with_the_research_package_and_the_extras_absent():
+    """Every module outside ``lgc_jax.research`` but ``lgc_jax.plots`` (the ``plots`` extra's) imports, and the
+    command-line tool parses, in a process where importing ``lgc_jax.research`` or any extra's package fails: the
+    README's main job runs after ``pip install -e .`` (until session 20 ``lgc_jax.train`` needed matplotlib)."""
+    core = sorted(n for n in MODULES if not n.startswith("lgc_jax.research") and n != "lgc_jax.plots")
     script = f"""
 import importlib, importlib.abc, sys
 class Absent(importlib.abc.MetaPathFinder):
     def find_spec(self, name, path=None, target=None):
-        if name == "lgc_jax.research" or name.startswith("lgc_jax.research."):
-            raise ImportError("lgc_jax.research is absent in this test")
+        if name == "lgc_jax.research" or name.startswith("lgc_jax.research.") or name.split(".")[0] in {EXTRAS!r}:
+            raise ImportError(name + " is absent in this test")
 sys.meta_path.insert(0, Absent())
 for name in {core!r}:
     importlib.import_module(name)
