@@ -114,9 +114,9 @@ def train_folds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence
         for fold in folds(cfg.data.dataset):
             if only and fold.held_out not in only:
                 continue
-            folder = run_dir(root, fold, seed)
-            if keep is not None and (keep / folder.name / pretrained.INFO).is_file():
+            if kept(keep, fold, seed) is not None:
                 continue
+            folder = run_dir(root, fold, seed)
             if not reproduce.is_finished(folder, epochs):
                 train.train(fold_config(cfg, fold, seed, epochs), folder, data_dir=data_dir, resume=folder.exists())
             if keep is not None:
@@ -133,14 +133,20 @@ def keep_run(folder: Path, keep: Path) -> Path:
                              selection="the run's best validation weights (its validation: the training sequences' tails)")
 
 
+def kept(keep: Path | None, fold: Fold, seed: int) -> Path | None:
+    """The fold and seed's export under ``keep`` (``keep_run``), None when it has none."""
+    folder = run_dir(keep, fold, seed) if keep is not None else None
+    return folder if folder is not None and (folder / pretrained.INFO).is_file() else None
+
+
 def _trained(root: Path, keep: Path | None, fold: Fold, seed: int):
     """(config, weights) of the fold's network: its export under ``keep``, else its finished run under ``root``;
     None when neither has one (a run still training is not scored)."""
-    name = run_dir(root, fold, seed).name
-    if keep is not None and (keep / name / pretrained.INFO).is_file():
-        kept = pretrained.load(name, keep)
-        return kept.config, kept.weights
-    folder = root / name
+    export = kept(keep, fold, seed)
+    if export is not None:
+        loaded = pretrained.load(export.name, keep)
+        return loaded.config, loaded.weights
+    folder = run_dir(root, fold, seed)
     if not (folder / runs.CONFIG).is_file() or not reproduce.is_finished(folder, runs.read_config(folder).train.epochs):
         return None
     return runs.load_best_weights(folder)
@@ -169,12 +175,12 @@ def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_d
             cfg, weights = trained
             # Trained through a filter: scored through it, from its zero prior; else the prior refit on its output.
             start = end_to_end.zero_prior(bias.load_estimator(cfg.loss.through_filter)) if cfg.loss.through_filter else base
-            kept = keep / run_dir(Path(root), fold, seed).name if keep is not None else None
-            scored = _stored_scores(kept, start)
+            export = kept(keep, fold, seed)
+            scored = _stored_scores(export, start)
             if scored is None:
                 scored = _score_network(cfg, weights, start, fold, windows)
-                if kept is not None and kept.is_dir():
-                    (kept / SCORES).write_text(json.dumps({"estimator": _as_json(start), "aoe": scored}, indent=1))
+                if export is not None:
+                    (export / SCORES).write_text(json.dumps({"estimator": _as_json(start), "aoe": scored}, indent=1))
             for row, value in scored.items():
                 aoe.setdefault(row, {}).setdefault(fold.held_out, []).append(value)
             log(f"{dataset} {fold.held_out} seed {seed}: " + ", ".join(f"{r} {v:.2f}" for r, v in scored.items()))
@@ -185,11 +191,10 @@ def _as_json(estimator: bias.BiasEstimator):
     return json.loads(json.dumps(dataclasses.asdict(estimator)))
 
 
-def _stored_scores(kept: Path | None, start: bias.BiasEstimator) -> dict[str, float] | None:
-    path = kept / SCORES if kept is not None else None
-    if path is None or not path.is_file():
+def _stored_scores(export: Path | None, start: bias.BiasEstimator) -> dict[str, float] | None:
+    if export is None or not (export / SCORES).is_file():
         return None
-    stored = json.loads(path.read_text())
+    stored = json.loads((export / SCORES).read_text())
     return stored["aoe"] if stored["estimator"] == _as_json(start) else None
 
 
