@@ -373,7 +373,8 @@ def train(
     best = Checkpoints(run_dir / runs.BEST, keep=1)
     state = place.put_replicated(init_state(cfg, mean, std))
     metrics_path = run_dir / runs.METRICS
-    if resume and checkpoints.latest_step() is not None:
+    resumed = resume and checkpoints.latest_step() is not None
+    if resumed:
         _check_resumable(cfg, run_dir)
         state = checkpoints.restore(state)
         distributed.barrier("config checked")  # by every process, before process 0 rewrites it
@@ -407,7 +408,7 @@ def train(
         progress.show(epoch, loss, float(lr_schedule(cfg.optim)(epoch)), np.median(step_times or [0.0]), chosen)
         return state
 
-    if start_epoch == 0:
+    if not resumed:  # a run killed before its first epoch's end resumes from this checkpoint 0
         state = validate(state)  # the untrained model's validation loss, for reference
         checkpoints.save(0, state)
     for epoch in range(start_epoch + 1, cfg.train.epochs + 1):

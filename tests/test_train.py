@@ -137,17 +137,22 @@ class Interrupted(Exception):
 
 
 def test_interrupted_run_resumes_to_the_same_parameters(tiny_run, tmp_path, data_dir):
-    """Killed after epoch 23 (last checkpoint at 20), resumed: the same final state as the uninterrupted run."""
+    """Killed after epoch 1 (only the untrained model's checkpoint 0 written), resumed, killed again after epoch
+    23 (last checkpoint at 20), resumed: the same final state as the uninterrupted run."""
     reference_dir, reference = tiny_run
 
-    def crash_after_23(epoch):
-        if epoch == 23:
-            raise Interrupted
+    def crash_after(at):
+        def hook(epoch):
+            if epoch == at:
+                raise Interrupted
+
+        return hook
 
     run_dir = tmp_path / "run"
     with jax.enable_x64(True):
-        with pytest.raises(Interrupted):
-            train.train(TINY, run_dir, data_dir=data_dir, quiet=True, on_epoch_end=crash_after_23)
+        for at, resume in [(1, False), (23, True)]:
+            with pytest.raises(Interrupted):
+                train.train(TINY, run_dir, data_dir=data_dir, resume=resume, quiet=True, on_epoch_end=crash_after(at))
         resumed = train.train(TINY, run_dir, data_dir=data_dir, resume=True, quiet=True)
     assert resumed.epochs == 30 and resumed.best_epoch == reference.best_epoch
     _, ref_weights = runs.load_best_weights(reference_dir)
