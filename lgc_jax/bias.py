@@ -140,6 +140,9 @@ class OfflineConfig:
     prior_weight: float = 1.0  # the prior's mean is shrunk to prior_weight * prior (shrunk_prior)
     iterations: int = 15  # Levenberg-Marquardt steps
     tilt_samples: int = 200  # the initial tilt's first guess: the mean accelerometer over these samples
+    # rad/s; > 0: a block that looks at rest but whose mean gyro is further than this from the median of those
+    # blocks' means on an axis is taken for motion (a slow turn; one log's rests share one bias)
+    rest_agree: float = 0.0
     rest: RestConfig = RestConfig()
 
 
@@ -220,11 +223,14 @@ def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prio
     m = config.rest.block
     gyro_blocks, acc_blocks = blocks(gyro_Nx3, m), blocks(acc_Np1x3[:-1], m)
     rest = rest_blocks(config.rest, gyro_blocks, acc_blocks, prior_3) & (jnp.arange(gyro_blocks.shape[0]) < n // m)
+    block_means = gyro_blocks.mean(axis=1)
+    consensus = jnp.nanmedian(jnp.where(rest[:, None], block_means, jnp.nan), axis=0)
+    rest = rest & ((jnp.abs(block_means - consensus).max(axis=1) <= config.rest_agree) | (config.rest_agree <= 0))
     n_rest = rest.sum()
     prior_std = jnp.where((n_rest == 0) & (config.prior_std_no_rest > 0), config.prior_std_no_rest, config.prior_std)
     prior_chol = jnp.linalg.cholesky(prior_covariance(prior_std, prior_cov_3x3, gyro_Nx3.dtype))
     rest_mean = jnp.where(  # of the bias in motion
-        n_rest > 0, (gyro_blocks.mean(axis=1) * rest[:, None]).sum(axis=0) / jnp.maximum(n_rest, 1) - jnp.asarray(config.rest.offset), prior_3
+        n_rest > 0, (block_means * rest[:, None]).sum(axis=0) / jnp.maximum(n_rest, 1) - jnp.asarray(config.rest.offset), prior_3
     )
     mean_dt = jnp.where(jnp.arange(dt_N.shape[0]) < n, dt_N, 0.0).sum() / n
     rest_seconds = n_rest * m * mean_dt  # 0 when no rest: the term drops out
@@ -308,6 +314,10 @@ class OnlineConfig:
     # in which a smooth motion cancels and vibration does not): a gyro measured quiet at rest, trusted as
     # much on a vibrating platform, turns the platform's accelerations into bias
     motion_noise: float = 0.0
+    # > 0: after the first rest, a block that looks at rest but whose mean gyro is further from the bias than this
+    # many innovation spreads (the bias's own and rest_std) on an axis is taken for motion: a MAV hovering in a
+    # slow turn, which a rest update would take for a bias (a 0.05 rad/s turn for 0.5 s: 35 deg over the log)
+    rest_gate: float = 0.0
     rest: RestConfig = RestConfig()
 
 
@@ -653,12 +663,16 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
     rot = _matmul(so3.exp(dx[:3]), rot)
     # Rest: the mean gyro less the rest offset measures the bias, one axis at a time. The first rest of a filter
     # with anchor_std replaces the prior: the bias's covariance is reset first (no correlations left).
-    rest = rest_blocks(c.rest, gyro_Mx3[None], acc_Mx3[None], bias)[0]
-    anchoring = rest & ~s.anchored & (c.anchor_std > 0)
+    looks_at_rest = rest_blocks(c.rest, gyro_Mx3[None], acc_Mx3[None], bias)[0]
+    anchoring = looks_at_rest & ~s.anchored & (c.anchor_std > 0)
+    innovation = gyro_Mx3.mean(axis=0) - jnp.asarray(c.rest.offset, dtype) - bias
+    spread2 = jnp.diagonal(cov)[3:6] + c.rest_std**2
+    agrees = (innovation**2 <= c.rest_gate**2 * spread2).all() | (c.rest_gate <= 0)
+    rest = looks_at_rest & (anchoring | agrees)
     is_bias = jnp.arange(9) // 3 == 1
     reset = jnp.where(is_bias[:, None] | is_bias[None, :], jnp.diag(jnp.where(is_bias, c.anchor_std**2, 0.0)), cov)
     dx_r, cov_r = jnp.zeros(9, dtype), jnp.where(anchoring, reset, cov)
-    for axis, z in enumerate(gyro_Mx3.mean(axis=0) - jnp.asarray(c.rest.offset, dtype) - bias):
+    for axis, z in enumerate(innovation):
         dx_r, cov_r, _ = _kalman_scalar(dx_r, cov_r, jnp.zeros(9, dtype).at[3 + axis].set(1.0), z, c.rest_std**2)
     drift = s.drift + transition
     # The heading error the replaced guess built up: -drift @ (bias change), its world-vertical part (gravity
@@ -852,10 +866,12 @@ class GenericSettings:
     velocity_time: float = 0.3  # s
     offline_gravity_std: float = 0.1  # rad
     offline_prior_std: float = 0.05  # rad/s: the offline fit's prior_std
+    offline_rest_agree: float = 0.0  # rad/s: the offline fit's rests must agree with their median (OfflineConfig.rest_agree); 0: any
     steer: str = "tilt"
     wide_std: float = 0.0  # rad/s: the online forms' wide-prior twin until the first rest (OnlineConfig.wide_std); 0: none
     handover_odds: float = 5.0
     motion_noise: float = 0.0  # the online forms' gyro noise in motion from each block's own (OnlineConfig.motion_noise)
+    rest_gate: float = 0.0  # sigmas: the online forms' later rests must agree with the bias (OnlineConfig.rest_gate); 0: any
 
 
 # s: a datasheet's bias instability (the Allan deviation's floor, rad/s) read as the spread the bias walks in this
@@ -901,9 +917,10 @@ def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings:
                           prior_std=settings.prior_std, gravity_std=settings.gravity_std, gravity_gate=settings.gravity_gate,
                           velocity_std=settings.velocity_std, velocity_time=settings.velocity_time, anchor_std=settings.bias_range,
                           wide_std=settings.wide_std, handover_odds=settings.handover_odds, motion_noise=settings.motion_noise,
-                          rest=online_rest)  # fmt: skip
+                          rest_gate=settings.rest_gate, rest=online_rest)  # fmt: skip
     offline = OfflineConfig(window=samples(settings.window_s), gravity_std=settings.offline_gravity_std,
-                            prior_std=settings.offline_prior_std, tilt_samples=samples(settings.tilt_s), rest=rest)
+                            prior_std=settings.offline_prior_std, tilt_samples=samples(settings.tilt_s),
+                            rest_agree=settings.offline_rest_agree, rest=rest)
     # The smoother's backward pass assumes no reset of the covariance, nor a handover: it keeps the prior.
     return BiasEstimator(online=online, offline=offline, smoother=dataclasses.replace(online, anchor_std=0.0, wide_std=0.0), attitude=online,
                          steer=settings.steer)

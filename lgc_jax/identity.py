@@ -30,6 +30,11 @@ REST_NORM = 0.3  # m/s^2: the largest | |mean specific force| - g | of a rest bl
 FLOOR_FACTOR = 2.0  # a rest block's gyro spread is at most this times the quietest calm blocks' (10th percentile)
 MIN_REST_SECONDS = 1.0  # less rest than this measures no noise and no bias
 STILL_FACTOR = 3.0  # at rest the blocks' mean gyros spread by at most this times their noise (spread / sqrt(samples))
+# The same within the rest, over SUB_SECONDS: a hand's tremor held still passes two 0.5-s blocks by chance
+# (TUM-VI's room6 at 400 Hz: 2.4) but not a tenth of a second (9.6-21 over TUM-VI's rooms at 100-400 Hz), where a
+# true rest's noise does, band-limited or not (0.5-3.0 over EuRoC's eleven sequences at 100-400 Hz)
+SUB_SECONDS = 0.1
+SUB_STILL_FACTOR = 5.0
 NOISE_FACTOR = 2.0  # a noise density more than this factor beyond the range recorded is another sensor
 BIAS_SIGMAS = 4.0  # a bias at rest further than this many recorded spreads (or BIAS_FLOOR) is another sensor
 BIAS_FLOOR = 0.005  # rad/s: the least tolerance on the bias (a day's change of a MEMS gyro's bias)
@@ -65,12 +70,11 @@ def measure(t_s_N, gyro_Nx3, acc_Nx3, first: bool = False) -> Measured:
     ``MIN_REST_SECONDS``)."""
     t = np.asarray(t_s_N, np.float64)
     rate = 1.0 / float(np.median(np.diff(t)))
-    m = max(int(round(REST_SECONDS * rate)), 2)
-    k = len(t) // m
-    if k == 0:
+    gyro = _blocks(np.asarray(gyro_Nx3, np.float64), REST_SECONDS * rate)
+    acc = _blocks(np.asarray(acc_Nx3, np.float64), REST_SECONDS * rate)
+    m = gyro.shape[1]
+    if not len(gyro):
         return Measured(rate, 0.0, None, None, None)
-    gyro = np.asarray(gyro_Nx3, np.float64)[: k * m].reshape(k, m, 3)
-    acc = np.asarray(acc_Nx3, np.float64)[: k * m].reshape(k, m, 3)
     gyro_spread, acc_spread = gyro.std(axis=1), acc.std(axis=1)
     calm = ((gyro_spread.max(axis=1) < REST_GYRO) & (acc_spread.max(axis=1) < REST_ACC)
             & (np.abs(np.linalg.norm(acc.mean(axis=1), axis=1) - GRAVITY) < REST_NORM))  # fmt: skip
@@ -82,12 +86,24 @@ def measure(t_s_N, gyro_Nx3, acc_Nx3, first: bool = False) -> Measured:
     rest_s = float(rest.sum() * m / rate)
     if rest.sum() < least:
         return Measured(rate, rest_s, None, None, None)
-    wander = gyro[rest].mean(axis=1).std(axis=0)  # of the blocks' means, per axis
-    if (wander > STILL_FACTOR * np.median(gyro_spread[rest], axis=0) / np.sqrt(m)).any():
+    if not _agree(gyro[rest], STILL_FACTOR) or not _agree(_blocks(gyro[rest].reshape(-1, 3), SUB_SECONDS * rate), SUB_STILL_FACTOR):
         return Measured(rate, 0.0, None, None, None)  # still, not at rest
     density = 1.0 / np.sqrt(rate)  # a white noise's per-sample spread times this is its density
     return Measured(rate, rest_s, float(np.median(gyro_spread[rest]) * density), float(np.median(acc_spread[rest]) * density),
                     tuple(float(b) for b in gyro[rest].mean(axis=(0, 1))))  # fmt: skip
+
+
+def _blocks(x_Nx3: np.ndarray, samples: float) -> np.ndarray:
+    """``[K, m, 3]``: ``x`` in whole blocks of ``m = round(samples)`` (at least 2)."""
+    m = max(int(round(samples)), 2)
+    return x_Nx3[: len(x_Nx3) // m * m].reshape(-1, m, 3)
+
+
+def _agree(blocks_KxMx3: np.ndarray, factor: float) -> bool:
+    """Whether the blocks' mean gyros spread by at most ``factor`` times their noise (spread / sqrt(samples))."""
+    wander = blocks_KxMx3.mean(axis=1).std(axis=0)  # per axis
+    noise = np.median(blocks_KxMx3.std(axis=1), axis=0) / np.sqrt(blocks_KxMx3.shape[1])
+    return bool((wander <= factor * noise).all())
 
 
 def _run(mask_K: np.ndarray, first_of: int | None = None) -> np.ndarray:

@@ -239,3 +239,34 @@ def test_a_datasheet_bias_instability_is_the_walk_over_its_time():
     settings = bias.with_datasheet(bias.generic_settings(), 1e-4)
     assert settings.bias_walk == pytest.approx(1e-4 / np.sqrt(bias.INSTABILITY_TIME_S))
     assert bias.with_datasheet(bias.generic_settings(), None) == bias.generic_settings()
+
+
+def test_a_slow_turn_that_looks_at_rest_is_not_taken_for_a_bias(x64):
+    """Rest 10 s, move 10 s, turn slowly and smoothly about the vertical for 2 s (0.05 rad/s: gyro and
+    accelerometer as quiet as at rest, what a hovering MAV shows), move again: the rest tests take the turn for a
+    rest. Online, it disagrees with the bias the first rest gave (``rest_gate``); offline, with the median of the
+    rests (``offline_rest_agree``). Without those checks the turn is read as bias (EuRoC V1_01 at 100 Hz: 33 deg
+    online, 23 offline, against 4.5 and 3.3 at 200 Hz)."""
+    rng, rate_hz = np.random.default_rng(5), 200.0
+    t = np.arange(int(32 * rate_hz)) / rate_hz
+    wave = 0.5 * np.stack([np.sin(t + 1), np.cos(2 * t), np.sin(3 * t)], 1)
+    moving = ((t >= 10) & (t < 20)) | (t >= 22)
+    rate = np.where(moving[:, None], wave, 0.0) + np.where(((t >= 20) & (t < 22))[:, None], [0.0, 0.0, 0.05], 0.0)
+    truth = [Rotation.identity()]
+    for step in Rotation.from_rotvec(rate[:-1] / rate_hz):
+        truth.append(truth[-1] * step)
+    gyro = rate + LARGE_BIAS + rng.normal(0, DENSITY * np.sqrt(rate_hz), rate.shape)
+    acc = Rotation.concatenate(truth).inv().apply([0.0, 0.0, 9.80665]) + rng.normal(0, 0.02, rate.shape)
+    acc[moving] += rng.normal(0, 1.0, (moving.sum(), 3))
+    dt, after = np.diff(t), t[:-1] >= 22.5
+    error = {}
+    for checked in (True, False):
+        settings = bias.generic_settings()
+        if not checked:
+            settings = dataclasses.replace(settings, rest_gate=0.0, offline_rest_agree=0.0)
+        estimator = bias.generic_estimator(rate_hz, DENSITY, settings)
+        online = estimator.online_rates(gyro[:-1], acc[:-1], dt)
+        offline = estimator.offline_rates(gyro[:-1], acc, dt)
+        error[checked] = [abs((out - rate[:-1])[after, 2].mean()) for out in (online, offline)]
+    assert max(error[True]) < 2e-3  # rad/s: measured 0.29e-3 online, 0.22e-3 offline
+    assert min(error[False]) > 5e-3  # 0.013, 0.0085

@@ -119,3 +119,17 @@ def test_a_run_is_checked_against_the_imu_it_was_trained_on(euroc_log, tmp_path,
     assert cli.correct_main([str(csv), "--weights", str(run), "--out", str(tmp_path / "out.csv")]) == 2
     err = capsys.readouterr().err
     assert "not the IMU the my_imu weights and estimator were fitted to" in err and "z = +0.07" in err
+
+
+def test_a_hand_held_still_is_not_a_rest_at_any_rate(data_dir):
+    """Real data at 400 Hz (``rate_study.at_rate``, band-limited): TUM-VI's room6, held still by hand for a
+    second, passed the two half-second blocks' test by chance (their means 2.4 noise spreads apart) and set a
+    noise floor from the hand's tremor; its tenths of a second do not agree (21 spreads). EuRoC's V1_01 rests
+    there as at 200 Hz, its band-limited noise's tenths within 1.7 spreads."""
+    from lgc_jax.research.rate_study import at_rate
+
+    room6, v101 = (data.load_sequences(ds, [name], data_dir)[0] for ds, name in (("tumvi", "room6"), ("euroc", "V1_01_easy")))
+    logs = [room6, v101.slice(0, 4001)]  # the whole room (its quietest blocks set the floor), V1_01's first 20 s
+    held, rests = (identity.measure(s.t, s.gyro, s.acc) for s in (at_rate(seq, 2.0) for seq in logs))
+    assert held.gyro_noise is None and held.rest_s == 0.0
+    assert rests.rest_s >= 2.0 and rests.bias_at_rest is not None

@@ -56,3 +56,30 @@ def test_a_constant_passes_exactly_and_a_bias_correction_comes_back(log):
     rates = resample.corrected_at_rate(lambda imu_Mx6: imu_Mx6[:, :3] - bias, t, imu, 150.0)
     assert rates.shape == (len(t), 3)
     np.testing.assert_allclose(rates, imu[:, :3].astype(np.float64) - bias, atol=1e-6)  # the network gets float32
+
+
+def test_a_sequence_at_another_rate(data_dir):
+    """``rate_study.at_rate``: 1/2 keeps every other sample and its ground truth exactly; 1.5 (not an integer
+    ratio) puts samples at 1.5x the rate with the ground-truth attitude slerped between its two neighbours
+    (oracle: scipy's Slerp in float64 at the new stamps) and the IMU band-limited."""
+    from scipy.spatial.transform import Rotation, Slerp
+
+    from lgc_jax import data
+    from lgc_jax.research.rate_study import at_rate
+
+    seq = data.load_sequences("euroc", ["MH_01_easy"], data_dir)[0].slice(0, 2001)  # 10 s at 200 Hz
+    half = at_rate(seq, 0.5)
+    np.testing.assert_array_equal(half.t, seq.t[::2])
+    np.testing.assert_array_equal(half.q_gt_wxyz, seq.q_gt_wxyz[::2])
+    np.testing.assert_array_equal(half.gt_valid, seq.gt_valid[::2])
+
+    faster = at_rate(seq, 1.5)
+    assert faster.n == 3001 and np.median(np.diff(faster.t)) == pytest.approx(np.median(np.diff(seq.t)) / 1.5, rel=1e-3)
+    gt = Rotation.from_quat(seq.q_gt_wxyz.astype(np.float64), scalar_first=True)
+    expected = Slerp(seq.t, gt)(faster.t)
+    ours = Rotation.from_quat(faster.q_gt_wxyz.astype(np.float64), scalar_first=True)
+    assert np.abs((expected.inv() * ours).magnitude()).max() < 1e-6  # float32 storage
+    edge = int(resample.ZEROS / (2 * resample.CUTOFF * seq.rate_hz) * seq.rate_hz * 1.5) + 1
+    inner = slice(edge, -edge)  # the resampler's documented less accurate ends
+    span = (seq.t >= faster.t[inner][0]) & (seq.t <= faster.t[inner][-1])  # the same seconds of the old log
+    np.testing.assert_allclose(faster.gyro[inner].mean(axis=0), seq.gyro[span].mean(axis=0), atol=1e-3)

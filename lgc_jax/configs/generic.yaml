@@ -19,3 +19,7 @@ steer: attitude
 wide_std: 0.2
 handover_odds: 5.0
 motion_noise: 2.0
+# Chosen on the same training sequences at 100, 120, 200, 300 and 400 Hz (reports/generic/rest-gate.txt): 3, 5
+# and 8 sigmas score alike there (5 kept, a common gate); 0.005 and 0.01 rad/s alike (the looser kept)
+rest_gate: 5.0
+offline_rest_agree: 0.01
