@@ -121,6 +121,11 @@ def test_a_kept_runs_scores_are_stored_and_read_back_while_its_estimator_is_the_
 
     assert scores() == {"lgc_net": {"room2": [1.0]}} and (keep / "room2-seed0" / loso.SCORES).is_file()
     assert scores() == {"lgc_net": {"room2": [1.0]}} and len(scored) == 1  # read back, not scored again
+    stored = keep / "room2-seed0" / loso.SCORES  # written before OnlineConfig.rest_gate existed: still the same
+    old = json.loads(stored.read_text())
+    del old["estimator"]["online"]["rest_gate"]
+    stored.write_text(json.dumps(old))
+    assert scores() == {"lgc_net": {"room2": [1.0]}} and len(scored) == 1
     changed = dataclasses.replace(bias.dataset_estimator("tumvi"), prior=(1e-3, 0.0, 0.0))
     monkeypatch.setattr(loso.bias, "dataset_estimator", lambda dataset: changed)
     assert scores() == {"lgc_net": {"room2": [2.0]}} and scored[-1] == ("room2", (1e-3, 0.0, 0.0))

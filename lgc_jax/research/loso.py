@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lgc_jax import baselines, bias, config, data, evaluate, pretrained, runs, train
+from lgc_jax import baselines, bias, config, data, evaluate, pretrained, runs, schema, train
 from lgc_jax.research import end_to_end, generic, reproduce, tuning
 
 
@@ -195,7 +195,8 @@ def _stored_scores(export: Path | None, start: bias.BiasEstimator) -> dict[str, 
     if export is None or not (export / SCORES).is_file():
         return None
     stored = json.loads((export / SCORES).read_text())
-    return stored["aoe"] if stored["estimator"] == _as_json(start) else None
+    # Read as an estimator: a setting added since, absent from the file, takes its default, which is the old behaviour.
+    return stored["aoe"] if _as_json(schema.from_dict(bias.BiasEstimator, stored["estimator"])) == _as_json(start) else None
 
 
 def _score_network(cfg, weights, start: bias.BiasEstimator, fold: Fold, windows) -> dict[str, float]:
