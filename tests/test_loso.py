@@ -144,6 +144,12 @@ def test_the_report_gives_mean_and_spread_over_sequences_and_seeds():
     seed_means = np.array([np.mean([1, 2, 4]), np.mean([3, 2, 8])])
     assert "(2 seeds, 3 folds)" in net and "| 2.00 | 2.00 | 6.00 |" in net
     assert net.endswith(f"{per_seq.mean():.2f} +- {per_seq.std(ddof=1):.2f}, seed std of the mean {seed_means.std(ddof=1):.2f} |")
+    # While runs are missing: the cells and their mean take every seed kept (a: 1 and 3, b and c: one each)
+    result["networks"]["lgc_net"] |= {"b": [2.0], "c": [4.0]}
+    net = next(line for line in loso.markdown(result, "cmd").splitlines() if line.startswith("| lgc_net"))
+    per_seq = np.array([2.0, 2.0, 4.0])
+    assert "(1-2 seeds, 3 folds) | 2.00 | 2.00 | 4.00 |" in net
+    assert net.endswith(f"{per_seq.mean():.2f} +- {per_seq.std(ddof=1):.2f} (1 of every fold, 4 runs) |")
 
 
 def test_first_rest_subtracts_the_mean_of_a_rest_at_the_start(data_dir):

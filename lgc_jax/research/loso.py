@@ -233,13 +233,18 @@ def markdown(result: dict, how: str) -> str:
         values = np.array([by[n] for n in names])
         lines.append(f"| {row} | " + " | ".join(f"{v:.2f}" for v in values) + f" | {values.mean():.2f} +- {values.std(ddof=1):.2f} |")
     for row, by in result.get("networks", {}).items():
-        seeds = min(len(v) for v in by.values())
+        # While runs are missing the folds have unequal seeds: the cells and their mean take every seed kept, the
+        # seeds' spread of the LOSO mean the seeds that every fold has.
+        fewest, most = min(len(v) for v in by.values()), max(len(v) for v in by.values())
         have = [n for n in names if n in by]
-        per_seed = np.array([[by[n][s] for n in have] for s in range(seeds)])  # [seed, sequence]
+        per_seed = np.array([[by[n][s] for n in have] for s in range(fewest)])  # [seed, sequence]
+        mean = np.array([np.mean(by[n]) for n in have])
         cells = [f"{np.mean(by[n]):.2f}" if n in by else "-" for n in names]
-        spread = f", seed std of the mean {per_seed.mean(axis=1).std(ddof=1):.2f}" if seeds > 1 else ", one seed"
-        mean = per_seed.mean(axis=0)
-        lines.append(f"| {row} ({seeds} seed{'s' * (seeds > 1)}, {len(have)} folds) | " + " | ".join(cells)
+        spread = f", seed std of the mean {per_seed.mean(axis=1).std(ddof=1):.2f}" if fewest > 1 else ", one seed" if most == 1 else ""
+        seeds = f"{fewest} seed{'s' * (fewest > 1)}" if fewest == most else f"{fewest}-{most} seeds"
+        if fewest < most:
+            spread += f" ({fewest} of every fold, {sum(map(len, by.values()))} runs)"
+        lines.append(f"| {row} ({seeds}, {len(have)} folds) | " + " | ".join(cells)
                      + f" | {mean.mean():.2f} +- {mean.std(ddof=1) if len(have) > 1 else 0:.2f}{spread} |")
     lines += ["", "Rows:", ""] + [f"- `{row}`: {what}" for row, what in result["rows"].items()]
     return "\n".join(lines) + "\n"
