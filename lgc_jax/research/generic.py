@@ -32,6 +32,9 @@ TWIN_GRID = {"wide_std": (0.0, 0.05, 0.1, 0.2)}
 # high-frequency spread, a factor of it (0: the noise measured at rest throughout).
 MOTION_GRID = {"motion_noise": (0.0, 1.0, 2.0, 4.0)}
 STAGES = {"twin": TWIN_GRID, "motion": MOTION_GRID}  # the online choice's searches after GRIDS, in this order
+# Chosen at five sample rates (reports/generic/rest-gate.py), not by these grids (at 200 Hz they change nothing):
+# --ship keeps the values shipped.
+REST_CHECKS = ("rest_gate", "offline_rest_agree")
 FORMS = {"online": "attitude", "offline": "offline"}  # the row's mode -> the estimator form it uses
 PEERS = ("vqf", "vqf_offline", "vqf_wide_bias", "fusion_offset")  # the classical filters a user would pick (baselines)
 
@@ -107,10 +110,12 @@ def study(data_dir=None, log=print, grid_from: dict | None = None) -> dict:
 
 
 def shipped(choices: dict) -> bias.GenericSettings:
-    """The settings to ship: the online form's chosen on both IMUs, and the offline fit's own (those its grids search)."""
+    """The settings to ship: the online form's chosen on both IMUs, the offline fit's own (those its grids search),
+    and the shipped ``REST_CHECKS``."""
     offline = choices["both", "offline"]
     keys = [k for key in GRIDS["offline"] for k in key.split(",")]
-    return dataclasses.replace(choices["both", "online"], **{k: getattr(offline, k) for k in keys})
+    kept = {k: getattr(bias.generic_settings(), k) for k in REST_CHECKS}
+    return dataclasses.replace(choices["both", "online"], **{k: getattr(offline, k) for k in keys}, **kept)
 
 
 def markdown(result: dict) -> str:
