@@ -36,7 +36,8 @@ def main(argv: list[str] | None = None) -> int:
 
         config.dump(bias.GenericSettings(**result["shipped"]), bias.GENERIC_CONFIG, "Generic estimator settings, chosen on the "
                     "EuRoC and TUM-VI training sequences together: `python -m experiments.generic --ship` "
-                    "(reports/generic/results.md)")
+                    "(reports/generic/results.md); rest_gate and offline_rest_agree chosen at five rates "
+                    "(reports/generic/rest-gate.txt) and kept")
     print((args.out / "results.md").read_text())
     return 0
 

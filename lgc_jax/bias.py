@@ -318,6 +318,11 @@ class OnlineConfig:
     # many innovation spreads (the bias's own and rest_std) on an axis is taken for motion: a MAV hovering in a
     # slow turn, which a rest update would take for a bias (a 0.05 rad/s turn for 0.5 s: 35 deg over the log)
     rest_gate: float = 0.0
+    # After the first rest (anchor_std > 0), the gravity and velocity updates correct the heading by this fraction
+    # of their gain (the covariance updated for that gain). A level platform's heading shows only through the
+    # velocity model's accelerations, which a MAV's sustained flight breaks (EuRoC MH_03: 10 deg of heading taken
+    # between 25 and 35 s); the first rest gave the vertical bias. 0: the heading is a consider state.
+    heading_trust: float = 1.0
     rest: RestConfig = RestConfig()
 
 
@@ -642,8 +647,9 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
     g_norm = jnp.linalg.norm(mean_force)
     sigma_g = c.gravity_std * (1.0 + jnp.abs(g_norm - GRAVITY) / c.gravity_gate + acc_Mx3.std(axis=0).max() / c.gravity_gate)
     dx, loglik = jnp.zeros(9, dtype), s.loglik
+    trust = jnp.ones(9, dtype).at[2].set(jnp.where(s.anchored, c.heading_trust, 1.0))  # per state: the gain's share
     for row, z in zip(_TILT_JACOBIAN_2x3, mean_force[:2] / g_norm):
-        dx, cov, ll = _kalman_scalar(dx, cov, jnp.asarray(np.concatenate([row, np.zeros(6)]), dtype), z, sigma_g**2)
+        dx, cov, ll = _kalman_scalar(dx, cov, jnp.asarray(np.concatenate([row, np.zeros(6)]), dtype), z, sigma_g**2, trust)
         loglik = loglik + ll
     # Velocity (OnlineConfig): -(v_hat' - phi v_hat) = dv' - phi dv + w, written in the error state at the
     # block's start (dv' = dv + C x, C = [vel_by_tilt, vel_by_bias]), then mapped to its end by F^-1.
@@ -655,7 +661,7 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
     dx_v, cov_v, loglik_v = dx, cov, loglik
     for axis in range(2):
         dx_v, cov_v, ll = _kalman_scalar(dx_v, cov_v, h_end[axis], -(vel[axis] - phi * s.vel[axis]),
-                                         c.velocity_std**2 * (1.0 - phi**2))
+                                         c.velocity_std**2 * (1.0 - phi**2), trust)
         loglik_v = loglik_v + ll
     use_velocity = c.velocity_std > 0
     dx, cov, loglik = (jnp.where(use_velocity, v, x) for v, x in ((dx_v, dx), (cov_v, cov), (loglik_v, loglik)))
@@ -694,14 +700,20 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
     return core, BlockStep(f, predicted_cov, jnp.where(rest, dx + dx_r, dx))
 
 
-def _kalman_scalar(dx_S, cov_SxS, h_S, z, noise_var):
+def _kalman_scalar(dx_S, cov_SxS, h_S, z, noise_var, trust_S=None):
     """One scalar measurement ``z = h . x + noise`` of the error state ``x`` (estimate ``dx_S`` so far):
     ``(dx, cov, log-likelihood of the innovation)``. Measurements with independent noise, taken one after
-    another, give the joint update (and their log-likelihoods add)."""
+    another, give the joint update (and their log-likelihoods add). ``trust_S``: each state's share of the
+    optimal gain ``K`` (1: the Kalman update; 0: a consider state, not corrected), the covariance then that of
+    the gain used, ``P - K h^T P - P h K^T + K (h^T P h + r) K^T``; where every share is 1 the two agree."""
     ph = (cov_SxS * h_S[None, :]).sum(axis=1)  # P h
     variance = (ph * h_S).sum() + noise_var
     gain = ph / variance
     cov = cov_SxS - gain[:, None] * ph[None, :]
+    if trust_S is not None:
+        shared = gain * trust_S
+        suboptimal = cov_SxS - shared[:, None] * ph[None, :] - ph[:, None] * shared[None, :] + variance * shared[:, None] * shared[None, :]
+        cov, gain = jnp.where((trust_S == 1).all(), cov, suboptimal), shared
     innovation = z - (h_S * dx_S).sum()
     loglik = -0.5 * (innovation**2 / variance + jnp.log(2 * jnp.pi * variance))
     return dx_S + gain * innovation, (cov + cov.T) / 2, loglik
@@ -872,6 +884,7 @@ class GenericSettings:
     handover_odds: float = 5.0
     motion_noise: float = 0.0  # the online forms' gyro noise in motion from each block's own (OnlineConfig.motion_noise)
     rest_gate: float = 0.0  # sigmas: the online forms' later rests must agree with the bias (OnlineConfig.rest_gate); 0: any
+    heading_trust: float = 1.0  # the online forms' heading corrections after the first rest (OnlineConfig.heading_trust)
 
 
 # s: a datasheet's bias instability (the Allan deviation's floor, rad/s) read as the spread the bias walks in this
@@ -917,7 +930,7 @@ def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings:
                           prior_std=settings.prior_std, gravity_std=settings.gravity_std, gravity_gate=settings.gravity_gate,
                           velocity_std=settings.velocity_std, velocity_time=settings.velocity_time, anchor_std=settings.bias_range,
                           wide_std=settings.wide_std, handover_odds=settings.handover_odds, motion_noise=settings.motion_noise,
-                          rest_gate=settings.rest_gate, rest=online_rest)  # fmt: skip
+                          rest_gate=settings.rest_gate, heading_trust=settings.heading_trust, rest=online_rest)  # fmt: skip
     offline = OfflineConfig(window=samples(settings.window_s), gravity_std=settings.offline_gravity_std,
                             prior_std=settings.offline_prior_std, tilt_samples=samples(settings.tilt_s),
                             rest_agree=settings.offline_rest_agree, rest=rest)

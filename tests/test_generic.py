@@ -282,3 +282,42 @@ def test_shipping_a_new_grid_choice_keeps_the_rest_checks_chosen_at_five_rates()
     ship = generic.shipped({("both", "online"): online, ("both", "offline"): offline})
     assert (ship.prior_std, ship.offline_prior_std, ship.window_s) == (0.004, 0.03, 20.0)
     assert all(getattr(ship, k) == getattr(bias.generic_settings(), k) > 0 for k in generic.REST_CHECKS)
+
+
+def test_a_kalman_update_with_a_share_of_its_gain_against_the_joseph_form(x64):
+    """``bias._kalman_scalar`` with ``trust_S``: the state estimate moves by that share of the optimal gain, and the
+    covariance is the Joseph form's ``(I - K h^T) P (I - K h^T)^T + r K K^T`` for that gain (numpy, float64); all
+    shares 1: the plain update."""
+    rng = np.random.default_rng(7)
+    a = rng.normal(size=(9, 9))
+    cov, h, dx, z, r = a @ a.T + np.eye(9), rng.normal(size=9), rng.normal(size=9) * 1e-2, 0.3, 0.05
+    trust = np.ones(9)
+    trust[2] = 0.0
+    new_dx, new_cov, _ = bias._kalman_scalar(dx, cov, h, z, r, trust)
+    gain = trust * (cov @ h) / (h @ cov @ h + r)
+    i_kh = np.eye(9) - np.outer(gain, h)
+    np.testing.assert_allclose(new_cov, i_kh @ cov @ i_kh.T + r * np.outer(gain, gain), rtol=1e-10, atol=1e-12)
+    np.testing.assert_allclose(new_dx, dx + gain * (z - h @ dx), rtol=1e-12)
+    assert new_dx[2] == dx[2]
+    plain = bias._kalman_scalar(dx, cov, h, z, r)
+    for ours, theirs in zip(bias._kalman_scalar(dx, cov, h, z, r, np.ones(9)), plain):
+        np.testing.assert_array_equal(ours, theirs)
+
+
+def test_after_the_first_rest_the_flight_does_not_turn_the_heading(data_dir, x64):
+    """EuRoC MH_03's first 45 s (it rests at 8-11 s, then flies): fully trusted, the velocity updates turned the
+    generic attitude filter's heading 10 deg between 25 and 35 s (its bias stayed within 0.001 rad/s); with the
+    shipped ``heading_trust`` they do not."""
+    from lgc_jax import evaluate
+
+    seq = evaluate.evaluation_window(data.load_sequences("euroc", ["MH_03_medium"], data_dir)[0]).slice(0, 45 * 200 + 1)
+    gyro, dt, start = seq.gyro[:-1].astype(np.float64), np.diff(seq.t), evaluate.start_attitude(seq)
+    truth = Rotation.from_quat(seq.q_gt_wxyz.astype(np.float64), scalar_first=True)[[7000, 8000, -1]]  # 35, 40, 45 s
+    heading = {}
+    for trust in (bias.generic_settings().heading_trust, 1.0):
+        settings = dataclasses.replace(bias.generic_settings(), heading_trust=trust)
+        estimator, _ = bias.generic_for_log(seq.t, seq.gyro, seq.acc, settings)
+        rates = estimator.attitude_rates(gyro, seq.acc[:-1].astype(np.float64), dt, start)
+        ends = np.asarray(integrate.integrate(rates, dt, np.asarray(start)))[[7000, 8000, -1]]
+        heading[trust] = np.abs(np.degrees((Rotation.from_matrix(ends) * truth.inv()).as_rotvec()[:, 2])).max()
+    assert heading[bias.generic_settings().heading_trust] < 4.0 < 8.0 < heading[1.0]  # deg: measured 3.0, 10.6

@@ -31,7 +31,10 @@ TWIN_GRID = {"wide_std": (0.0, 0.05, 0.1, 0.2)}
 # Searched third, around each online choice with its twin: the gyro noise of a block in motion from its own
 # high-frequency spread, a factor of it (0: the noise measured at rest throughout).
 MOTION_GRID = {"motion_noise": (0.0, 1.0, 2.0, 4.0)}
-STAGES = {"twin": TWIN_GRID, "motion": MOTION_GRID}  # the online choice's searches after GRIDS, in this order
+# Searched fourth (session 21): how much the gravity and velocity updates correct the heading after the first rest
+# (1: fully, as before; 0: not at all), the old behaviour first so that a tie keeps it.
+HEADING_GRID = {"heading_trust": (1.0, 0.3, 0.1, 0.0)}
+STAGES = {"twin": TWIN_GRID, "motion": MOTION_GRID, "heading": HEADING_GRID}  # the online searches after GRIDS, in order
 # Chosen at five sample rates (reports/generic/rest-gate.py), not by these grids (at 200 Hz they change nothing):
 # --ship keeps the values shipped.
 REST_CHECKS = ("rest_gate", "offline_rest_agree")
@@ -122,8 +125,8 @@ def markdown(result: dict) -> str:
     lines = ["# The generic estimator, crossed", "",
              "Test AOE (deg) of the generic estimator (`bias.generic_estimator`, each log's own rate and noise, no",
              "dataset prior), its settings chosen on the training sequences of EuRoC, TUM-VI or both (the grid",
-             f"`research.generic.GRIDS`: {GRIDS}; then about each online choice the wide-prior twin and the gyro noise in",
-             f"motion, `STAGES`: {STAGES}), beside VQF with its defaults and the static-start bias.",
+             f"`research.generic.GRIDS`: {GRIDS}; then about each online choice the wide-prior twin, the gyro noise in",
+             f"motion and the heading's trust after the first rest, `STAGES`: {STAGES}), beside VQF with its defaults and the static-start bias.",
              "Made by `python -m experiments.generic`.", ""]  # fmt: skip
     for ds, rows in result["test"].items():
         names = list(next(iter(rows.values())))

@@ -8,6 +8,9 @@ and the four worst (AOE, sequence, rate factor). The online rows (attitude form)
 offline setting and the reverse.
 
     python reports/generic/rest-gate.py > reports/generic/rest-gate.txt      (~10 min on two cores)
+
+rest-gate.txt was made at commit 652d16f, before the same session chose the online form's heading_trust (0.1 since):
+run again, the online rows take it.
 """
 
 import dataclasses
