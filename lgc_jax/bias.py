@@ -189,6 +189,23 @@ def _offline_residuals(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3
     return residuals
 
 
+def _median_of(values_KxC, mask_K, steps: int = 60) -> jax.Array:
+    """``[C]`` the lower median of the rows of ``values_KxC`` where ``mask_K`` (zero when none), by bisection on the
+    count at or below it: no sort (a sort's comparator does not serialise: ``lgc_jax.programs``)."""
+    mask = mask_K[:, None]
+    lo = jnp.where(mask, values_KxC, jnp.inf).min(axis=0)
+    hi = jnp.where(mask, values_KxC, -jnp.inf).max(axis=0)
+    half = mask_K.sum()
+
+    def bisect(_, bounds):
+        lo, hi = bounds
+        mid = (lo + hi) / 2
+        enough = 2 * (mask & (values_KxC <= mid)).sum(axis=0) >= half
+        return jnp.where(enough, lo, mid), jnp.where(enough, mid, hi)
+
+    return jnp.where(half > 0, jax.lax.fori_loop(0, steps, bisect, (lo, hi))[1], 0.0)
+
+
 def prior_covariance(prior_std: float, prior_cov_3x3=None, dtype=jnp.float64) -> jax.Array:
     """``[3, 3]`` the bias prior's covariance: the measured ``prior_cov_3x3`` (None: zero) plus ``prior_std^2 I``."""
     cov = jnp.zeros((3, 3), dtype) if prior_cov_3x3 is None else jnp.asarray(prior_cov_3x3, dtype)
@@ -224,7 +241,7 @@ def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prio
     gyro_blocks, acc_blocks = blocks(gyro_Nx3, m), blocks(acc_Np1x3[:-1], m)
     rest = rest_blocks(config.rest, gyro_blocks, acc_blocks, prior_3) & (jnp.arange(gyro_blocks.shape[0]) < n // m)
     block_means = gyro_blocks.mean(axis=1)
-    consensus = jnp.nanmedian(jnp.where(rest[:, None], block_means, jnp.nan), axis=0)
+    consensus = _median_of(block_means, rest)
     rest = rest & ((jnp.abs(block_means - consensus).max(axis=1) <= config.rest_agree) | (config.rest_agree <= 0))
     n_rest = rest.sum()
     prior_std = jnp.where((n_rest == 0) & (config.prior_std_no_rest > 0), config.prior_std_no_rest, config.prior_std)

@@ -92,7 +92,7 @@ def _compiled(fn, args, static: dict, key: str):
         if all(c.startswith("lapack_") for c in calls):  # any other kernel might not be registered at load
             try:
                 _store(path, pickle.dumps((bool(calls), *serialize_executable.serialize(program))))
-            except OSError:  # a read-only or full cache: the program runs, unstored
+            except (OSError, jax.errors.JaxRuntimeError):  # a read-only or full cache, or an op XLA cannot serialise: run unstored
                 pass
     _loaded[key] = program
     return program

@@ -613,3 +613,14 @@ def test_composite_form_has_the_smoothers_heading_and_the_attitude_forms_tilt(x6
     with pytest.raises(ValueError, match="composite: set, but there is no attitude form"):
         bias.BiasEstimator(composite=True)
     assert evaluate.mode("raw+composite") == "offline" and evaluate.mode("raw+attitude") == "online"  # its rows' mode
+
+
+def test_the_median_of_the_masked_rows_is_numpy_s_lower_median(x64):
+    """``bias._median_of`` (bisection, no sort: a sort does not serialise into a stored program) against numpy."""
+    rng = np.random.default_rng(8)
+    values = rng.normal(size=(41, 3))
+    for mask in (rng.random(41) < 0.5, np.ones(41, bool), np.eye(41, dtype=bool)[3]):
+        kept = np.sort(values[mask], axis=0)
+        lower = kept[(len(kept) - 1) // 2]
+        np.testing.assert_allclose(bias._median_of(values, mask), lower, atol=1e-12)
+    np.testing.assert_array_equal(bias._median_of(values, np.zeros(41, bool)), 0.0)

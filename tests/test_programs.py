@@ -108,3 +108,18 @@ def test_a_cache_that_cannot_be_written_still_runs_the_program(tmp_path, monkeyp
         np.testing.assert_array_equal(programs.call(scaled, np.ones(5), 3.0), scaled(np.ones(5), 3.0))
     finally:
         programs.enable(None)
+
+
+def test_a_program_xla_cannot_serialise_runs_unstored(folder, monkeypatch):
+    """Some programs do not serialise (session 21's CI: the offline fit with ``jnp.nanmedian`` in it, ``UNIMPLEMENTED:
+    `LessThan` is not serializable``, under pytest-xdist; not reproduced alone): such a program runs, unstored.
+    Before, the error reached the caller and ``lgc-jax correct`` stopped with it."""
+    from jax.experimental import serialize_executable
+
+    def refuse(program):
+        raise jax.errors.JaxRuntimeError("UNIMPLEMENTED: `LessThan` is not serializable.")
+
+    monkeypatch.setattr(serialize_executable, "serialize", refuse)
+    x = np.linspace(0.0, 1.0, 6)
+    np.testing.assert_array_equal(programs.call(scaled, x, 2.0), scaled(x, 2.0))
+    assert not list(folder.glob("*/*.pkl"))
