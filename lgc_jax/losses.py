@@ -19,6 +19,7 @@ constant bias: what a network is trained for when a long-memory bias estimator (
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import jax
 import jax.numpy as jnp
@@ -66,6 +67,8 @@ def _block_mask(valid_BxTp1: jax.Array, k: int, skip: int) -> jax.Array:
     return inner & ends & (jnp.arange(n_blocks) >= skip)
 
 
+# Jitted: op by op one call on a 12-s window took ~10 s, its gradient ~18 s (inlined where it is traced).
+@functools.partial(jax.jit, static_argnames="config")
 def increment_loss(
     rates_BxTx3: jax.Array,
     dt_BxT: jax.Array,

@@ -10,6 +10,9 @@
   set, else ``../shared/data`` beside the repository. A test that needs it is skipped when it is
   absent, except under CI (``$CI`` set), where a missing data folder fails the test.
 
+Tests that share an expensive module fixture (``SHARED_FIXTURES``: a training run, a command's output) run in
+one xdist worker (``--dist loadgroup``), so that the fixture is computed once, not once per worker.
+
 The tests keep nothing on disk outside their temporary folders: the on-disk compilation cache that the
 commands turn on is a folder of this run's (``$LGC_JAX_COMPILATION_CACHE``), shared by the processes the tests
 start (xdist's workers and the commands they run), and removed at the end.
@@ -35,6 +38,16 @@ def pytest_configure(config):
     # workers compile many of the same functions.
     jax.config.update("jax_compilation_cache_dir", os.environ[CACHE_ENV])
     jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.0)
+
+
+# Module fixtures that train a model, run a command or score many sequences (each 5 to 60 s).
+SHARED_FIXTURES = {"tiny_run", "killed_two_by_one", "fake_run", "baselines", "run_dir", "asl_dir", "one_job", "fold_runs", "models"}
+
+
+def pytest_collection_modifyitems(items):
+    for item in items:
+        if SHARED_FIXTURES.intersection(item.fixturenames):
+            item.add_marker(pytest.mark.xdist_group(item.module.__name__))
 
 
 def pytest_unconfigure(config):

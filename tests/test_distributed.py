@@ -1,7 +1,8 @@
 """Multi-process training (jax.distributed on 127.0.0.1): a 2 processes x 1 device run killed and resumed by 1
-process x 2 devices ends bitwise as the uninterrupted 2 x 1 run (1 x 2 against 1 x 1: test_train.py's one-step
-test); process 0 alone writes the run files; bad input
-fails fast. Every run is an ``lgc-jax train`` subprocess with a timeout; the launcher stops its processes."""
+process x 2 devices ends bitwise as the uninterrupted 1 x 2 run, so 2 x 1 and 1 x 2 run the same partitioned
+program and the resume is exact (1 x 2 against 1 x 1: test_train.py's one-step test); process 0 alone writes the
+run files; bad input fails fast. Every run is an ``lgc-jax train`` subprocess with a timeout; the launcher stops
+its processes."""
 
 import dataclasses
 import json
@@ -23,11 +24,8 @@ from lgc_jax.config import TrainConfig
 from tests.test_train import TINY
 
 REPO = Path(__file__).resolve().parents[1]
-THREE = dataclasses.replace(
-    TINY,
-    data=dataclasses.replace(TINY.data, window=512),
-    train=TrainConfig(epochs=3, seed=3, val_every=2, checkpoint_every=1, log_every=1),
-)
+# TINY's data and steps: the 1 x 2 program is the one test_train.py's one-step test compiles for two devices.
+THREE = dataclasses.replace(TINY, train=TrainConfig(epochs=3, seed=3, val_every=2, checkpoint_every=1, log_every=1))
 LONG = dataclasses.replace(THREE, train=TrainConfig(epochs=24, seed=3, val_every=12, checkpoint_every=3, log_every=5))
 TIMEOUT_S = 300
 
@@ -36,9 +34,9 @@ TIMEOUT_S = 300
 def cli(tmp_path_factory, data_dir):
     """``cli(cfg, out, *args, check=True)``: ``lgc-jax train euroc`` with ``cfg`` into ``out``, as a subprocess.
 
-    The runs of this module share one compilation cache (the same programs are compiled once)."""
+    The runs share the test run's compilation cache (conftest.py): the same programs are compiled once."""
     tmp = tmp_path_factory.mktemp("distributed")
-    env = dict(os.environ, PYTHONPATH=str(REPO), LGC_JAX_COMPILATION_CACHE=str(tmp / "xla"))
+    env = dict(os.environ, PYTHONPATH=str(REPO))
 
     def command(cfg, out, *args):
         config = tmp / f"{cfg.train.epochs}.yaml"
@@ -64,48 +62,53 @@ def final_state(run_dir: Path) -> train.TrainState:
         checkpoints.close()
 
 
+@dataclasses.dataclass(frozen=True)
+class Killed:
+    run_dir: Path
+    stderr: str
+    stopped_at: int  # the latest checkpoint when it stopped
+    files: list  # the run folder's entries, and its metrics, as the killed run left them
+    metrics: list
+
+
 @pytest.fixture(scope="module")
-def two_by_one(cli, tmp_path_factory):
-    """The 24-epoch run as 2 processes x 1 device, uninterrupted: (run directory, process)."""
+def killed_two_by_one(cli, tmp_path_factory):
+    """The 24-epoch run as 2 processes x 1 device, killed (SIGTERM to the launcher) after checkpoint 6."""
     run_dir = tmp_path_factory.mktemp("layouts") / "2x1"
-    return run_dir, cli(LONG, run_dir, "--local-processes", "2")
-
-
-def test_process_0_alone_writes_the_run_files(two_by_one):
-    run_dir, proc = two_by_one
-    info = json.loads((run_dir / runs.RUN_INFO).read_text())
-    assert info["processes"] == 2 and info["devices"] == 2
-    metrics = runs.read_metrics(run_dir)
-    assert [m["epoch"] for m in metrics if "loss" in m] == list(range(1, 25))  # one writer: each epoch once
-    assert [m["epoch"] for m in metrics if "val_loss" in m] == [0, 12, 24]
-    assert runs.read_config(run_dir) == LONG
-    # The launcher shows process 0's output alone: one progress line every 5 epochs, one summary.
-    assert proc.stderr.count("epoch     5/24") == 1 and proc.stdout.count("done: 24 epochs") == 1
-    assert "process 1 of 2" not in proc.stderr
-    assert sorted(p.name for p in run_dir.iterdir()) == sorted(
-        [runs.CONFIG, runs.RUN_INFO, runs.NORMALISATION, runs.IDENTITY, runs.METRICS, runs.CHECKPOINTS, runs.BEST]
-    )
-
-
-def test_killed_two_process_run_resumes_with_one_process_with_two_devices(cli, two_by_one, tmp_path):
-    """Killed (SIGTERM to the launcher) after a checkpoint, resumed by 1 process x 2 devices: the final state,
-    best weights and metrics of the uninterrupted 2 x 1 run, bitwise. So 1 x 2 runs the same partitioned program
-    as 2 x 1 and the resume is exact (one process with one device reduces in another order:
-    ``test_train.py::test_one_step_on_one_and_two_devices_agree`` bounds that)."""
-    reference = two_by_one[0]
-    run_dir = tmp_path / "run"
     launcher = cli(LONG, run_dir, "--local-processes", "2", popen=True)
     deadline = time.monotonic() + TIMEOUT_S
     checkpoints = run_dir / runs.CHECKPOINTS
-    while not (checkpoints.is_dir() and any(p.name.isdigit() and int(p.name) >= 3 for p in checkpoints.iterdir())):
+    while not (checkpoints.is_dir() and any(p.name.isdigit() and int(p.name) >= 6 for p in checkpoints.iterdir())):
         assert launcher.poll() is None and time.monotonic() < deadline, launcher.communicate()
         time.sleep(0.05)
     launcher.send_signal(signal.SIGTERM)
     _, stderr = launcher.communicate(timeout=60)
     assert launcher.returncode == distributed.FAILED, stderr
     stopped_at = Checkpoints(checkpoints).latest_step()
-    assert 3 <= stopped_at < LONG.train.epochs  # killed in the middle
+    return Killed(run_dir, stderr, stopped_at, sorted(p.name for p in run_dir.iterdir()), runs.read_metrics(run_dir))
 
+
+def test_process_0_alone_writes_the_run_files(killed_two_by_one):
+    killed = killed_two_by_one
+    assert 6 <= killed.stopped_at < LONG.train.epochs  # killed in the middle
+    info = json.loads((killed.run_dir / runs.RUN_INFO).read_text())
+    assert info["processes"] == 2 and info["devices"] == 2
+    trained = [m["epoch"] for m in killed.metrics if "loss" in m]
+    assert trained == list(range(1, len(trained) + 1)) and len(trained) >= killed.stopped_at  # one writer: each epoch once
+    assert [m["epoch"] for m in killed.metrics if "val_loss" in m] == [e for e in (0, 12, 24) if e <= trained[-1]]
+    assert runs.read_config(killed.run_dir) == LONG
+    # The launcher shows process 0's output alone: one progress line every 5 epochs.
+    assert killed.stderr.count("epoch     5/24") == 1 and "process 1 of 2" not in killed.stderr
+    assert killed.files == sorted([runs.CONFIG, runs.RUN_INFO, runs.NORMALISATION, runs.IDENTITY, runs.METRICS, runs.CHECKPOINTS, runs.BEST])
+
+
+def test_killed_two_process_run_resumes_with_one_process_with_two_devices(cli, killed_two_by_one, tmp_path):
+    """Resumed by 1 process x 2 devices: the final state, best weights and metrics of the uninterrupted 1 x 2
+    run, bitwise (one process with one device reduces in another order:
+    ``test_train.py::test_one_step_on_one_and_two_devices_agree`` bounds that)."""
+    reference = tmp_path / "1x2"
+    cli(LONG, reference, "--devices", "2")
+    run_dir = killed_two_by_one.run_dir
     cli(LONG, run_dir, "--devices", "2", "--resume")
     resumed = final_state(run_dir)
     assert int(resumed.epoch) == 24

@@ -88,6 +88,7 @@ def test_gradient_through_integration_matches_finite_differences(x64, method):
     rates, dt = rng.normal(size=(24, 3)), rng.uniform(0.04, 0.06, 24)
     weights = jnp.array(rng.normal(size=(3,)))
 
+    @jax.jit  # compiled once: op by op, the 144 differences took ~10 s
     def final_attitude_score(r):
         rots = integrate.integrate(r, jnp.array(dt), jnp.eye(3), method=method)
         return jnp.dot(so3.log(rots[-1]), weights) + jnp.sum(so3.log(rots[12]))

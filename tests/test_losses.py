@@ -7,6 +7,7 @@ import pytest
 
 from lgc_jax import losses, so3
 from lgc_jax.data import load_npz
+from lgc_jax.losses import increment_loss
 
 T = 512  # 32 blocks of 16, 16 of 32: 27 + 11 count after the 5 skipped at each scale
 
@@ -22,10 +23,6 @@ def window(data_dir):
         rots = so3.quat_to_matrix_wxyz(jnp.array(q))
         rates = np.asarray(so3.log(so3.relative(rots[:-1], rots[1:]))) / dt[:, None]
     return dt, q, rates
-
-
-# One compiled program per config and shape: run op by op, each call of the loss took ~1 s.
-increment_loss = jax.jit(losses.increment_loss, static_argnums=4)
 
 
 def loss64(rates, dt, q, valid=None):

@@ -102,7 +102,9 @@ def test_tiny_training_run_end_to_end(tiny_run):
     cfg, weights = runs.load_best_weights(run_dir)
     seqs = data.load_sequences("euroc", list(TINY.data.train))
     with jax.enable_x64(True):
-        val = train.validation_metrics(cfg, weights.params, weights.model_state, data.validation_batch(seqs, TINY.data.val_start))["loss"]
+        # Compiled (the run's program, from the compilation cache): op by op it took ~30 s.
+        validate = jax.jit(train.validation_metrics, static_argnums=0)
+        val = validate(cfg, weights.params, weights.model_state, data.validation_batch(seqs, TINY.data.val_start))["loss"]
     assert float(val) == pytest.approx(result.best_val_loss, rel=1e-5)
 
 
@@ -169,36 +171,39 @@ def test_interrupted_run_resumes_to_the_same_parameters(tiny_run, tmp_path, data
     assert losses == [m["loss"] for m in runs.read_metrics(reference_dir) if "loss" in m]
 
 
-ONE_STEP = textwrap.dedent(
-    """
-    import sys
-    from lgc_jax import runtime
-    runtime.configure(devices=int(sys.argv[1]), x64=True)
-    import jax, numpy as np
-    from lgc_jax import data, train
-    from tests.test_train import TINY
-    seqs = data.load_sequences("euroc", list(TINY.data.train), sys.argv[3])
+def one_step(data_dir) -> dict:
+    """TINY's first optimiser step (float64 on) over all of this process's devices: loss, gradient norm, device
+    count and every parameter array after the step. The step is the training loop's program, so that the one
+    device run here loads what ``tiny_run`` compiled."""
+    seqs = data.load_sequences("euroc", list(TINY.data.train), data_dir)
     place = train.Placement.over_devices(len(seqs))
     state = place.put_replicated(train.init_state(TINY, *data.normalisation(seqs)))
     source = place.put_batch(data.train_source(seqs, TINY.data.window, TINY.data.max_offset))
     k_window, k_step = train.epoch_keys(state.rng, 1)
     batch = data.sample_train_batch(source, k_window, TINY.data.window, TINY.data.max_offset)
     assert len(batch.imu.sharding.device_set) == jax.device_count()
-    state, metrics = jax.jit(train.train_step, static_argnums=0)(TINY, state, batch, k_step)
+    state, metrics = train._train_step_jit(train._step_config(TINY), state, batch, k_step)
     flat = {jax.tree_util.keystr(k): np.asarray(v) for k, v in jax.tree_util.tree_leaves_with_path(state.params)}
-    np.savez(sys.argv[2], loss=np.asarray(metrics["loss"]), grad_norm=np.asarray(metrics["grad_norm"]),
-             devices=jax.device_count(), **flat)
+    return dict(loss=np.asarray(metrics["loss"]), grad_norm=np.asarray(metrics["grad_norm"]), devices=jax.device_count(), **flat)
+
+
+TWO_DEVICES = textwrap.dedent(
+    """
+    import sys
+    from lgc_jax import runtime
+    runtime.configure(devices=2, x64=True, compilation_cache=True, cache_min_s=0.0)  # the test run's cache
+    import numpy as np
+    from tests.test_train import one_step
+    np.savez(sys.argv[1], **one_step(sys.argv[2]))
     """
 )
 
 
-def test_one_step_on_one_and_two_devices_agree(tmp_path, data_dir):
-    results = {}
+def test_one_step_on_one_and_two_devices_agree(tmp_path, data_dir, x64):
+    """One device in this process, two in a fresh one."""
     env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[1]))
-    for n in (1, 2):
-        out = tmp_path / f"{n}.npz"
-        subprocess.run([sys.executable, "-c", ONE_STEP, str(n), str(out), str(data_dir)], check=True, env=env, timeout=300)
-        results[n] = dict(np.load(out))
+    subprocess.run([sys.executable, "-c", TWO_DEVICES, str(tmp_path / "2.npz"), str(data_dir)], check=True, env=env, timeout=300)
+    results = {1: one_step(data_dir), 2: dict(np.load(tmp_path / "2.npz"))}
     assert results[1].pop("devices") == 1 and results[2].pop("devices") == 2
     assert results[2]["loss"] == pytest.approx(float(results[1]["loss"]), rel=1e-5)
     assert len(results[1]) > 10  # the loss and every parameter array
