@@ -102,9 +102,9 @@ def test_tiny_training_run_end_to_end(tiny_run):
     cfg, weights = runs.load_best_weights(run_dir)
     seqs = data.load_sequences("euroc", list(TINY.data.train))
     with jax.enable_x64(True):
-        # Compiled (the run's program, from the compilation cache): op by op it took ~30 s.
-        validate = jax.jit(train.validation_metrics, static_argnums=0)
-        val = validate(cfg, weights.params, weights.model_state, data.validation_batch(seqs, TINY.data.val_start))["loss"]
+        # The loop's own compiled program (op by op it took ~30 s).
+        val_batch = data.validation_batch(seqs, TINY.data.val_start)
+        val = train._validation_jit(train._step_config(cfg), weights.params, weights.model_state, val_batch)["loss"]
     assert float(val) == pytest.approx(result.best_val_loss, rel=1e-5)
 
 
