@@ -121,6 +121,22 @@ def test_correct_a_plain_csv(capsys, seq, run_dir, expected, tmp_path, header, s
     np.testing.assert_allclose(rates, expected, rtol=0, atol=1e-6)
 
 
+def test_plain_csv_read_fast_and_checked_alike(seq, tmp_path):
+    """numpy's C reader and the cell-by-cell one give the same log (blank lines and spaces about cells included)."""
+    log = write_plain(tmp_path / "log.csv", seq, "temp,t,ax,ay,az,gx,gy,gz", seconds(seq))
+    lines = log.read_text().splitlines()
+    lines[3], lines[40] = lines[3].replace(",", " , "), ""
+    header = [f.strip() for f in lines[0].split(",")]
+    cols, _ = imu_log._columns(header, "log")
+    order = [cols[r] for r in ("time",) + imu_log.CHANNELS]
+    fast, checked = imu_log._numbers(lines, len(header), order), imu_log._numbers_checked(lines, header, order, "log")
+    for a, b in zip(fast, checked, strict=True):
+        np.testing.assert_array_equal(a, b)
+    assert fast[0][39] == 42 and fast[1][2] == seconds(seq)[2]  # line numbers skip the blank line 41
+    lines[9] = lines[9].replace("21.5", "warm")  # an unused column the checked reader accepts: the fast one declines
+    assert imu_log._numbers(lines, len(header), order) is None
+
+
 def test_a_different_rate_is_resampled_or_warned_about(capsys, seq, run_dir, tmp_path):
     log = write_plain(tmp_path / "slow.csv", seq, "temp,t,ax,ay,az,gx,gy,gz", seconds(seq, 1.05))
     rc, out, err = correct(capsys, log, "--weights", run_dir, "--out", tmp_path / "rates.csv")

@@ -141,10 +141,9 @@ def _read_plain(path: pathlib.Path, lines: list[str]) -> ImuLog:
     if is_number(header[0]):
         raise DataError(f"{label}: line 1: missing header, expected one such as 'time [s],gx,gy,gz,ax,ay,az'")
     cols, unit = _columns(header, label)
-    rows, cells = data_cells(lines, len(header), label, min_rows=2)
     order = [cols[r] for r in ("time",) + CHANNELS]
-    values = finite_floats(cells[:, order], rows, order, header, label)
-    time_text, t = cells[:, cols["time"]], values[:, 0]
+    rows, time_text, values = _numbers(lines, len(header), order) or _numbers_checked(lines, header, order, label)
+    t = values[:, 0]
     steps = np.diff(t)
     if (steps <= 0).any():
         r = int(np.argmax(steps <= 0)) + 1
@@ -164,6 +163,27 @@ def _read_plain(path: pathlib.Path, lines: list[str]) -> ImuLog:
         )
     how = f"time: column {header[cols['time']]!r} in {unit} ({how}); channels from columns {[o + 1 for o in order[1:]]}"
     return ImuLog(label, t / TIME_UNITS[unit], values[:, 1:].astype(np.float32), time_text, header[cols["time"]], how)
+
+
+def _numbers(lines: list[str], width: int, order: list[int]):
+    """(line numbers [R], the time column as written [R], values [R, len(order)]) by numpy's C reader, 3-4 x
+    faster than ``_numbers_checked`` on a long log; None unless every data line is ``width`` finite numbers
+    (the checked reader then names the first cell that is not)."""
+    body = [ln for ln in lines[1:] if ln.strip()]
+    try:
+        values = np.loadtxt(body, delimiter=",", dtype=np.float64, ndmin=2, comments=None)
+    except ValueError:
+        return None
+    if len(body) < 2 or values.shape[1] != width or not np.isfinite(values).all():
+        return None
+    rows = np.array([i + 1 for i, ln in enumerate(lines) if i and ln.strip()])
+    return rows, np.array([ln.split(",")[order[0]].strip() for ln in body]), values[:, order]
+
+
+def _numbers_checked(lines: list[str], header: list[str], order: list[int], label: str):
+    """``_numbers``'s three arrays, cell by cell: a DataError names the line and column of a bad one."""
+    rows, cells = data_cells(lines, len(header), label, min_rows=2)
+    return rows, cells[:, order[0]], finite_floats(cells[:, order], rows, order, header, label)
 
 
 def check_rate(log: ImuLog, spec, resample: bool | None = None) -> tuple[bool, str | None]:
