@@ -20,6 +20,7 @@ import json
 import math
 import sys
 import time
+import typing
 from pathlib import Path
 
 from lgc_jax import distributed
@@ -414,6 +415,63 @@ def check_identity(log, ident_path: Path, source, force: bool) -> None:
         print(f"warning: {text} (--force: corrected anyway)", file=sys.stderr)
 
 
+class _Plan(typing.NamedTuple):
+    """What ``correct`` does to one log: the network's rates of raw ``[M, 6]`` samples (None: the raw gyro), the
+    rate the network runs at when the log is resampled to it (None: the log's own), and the bias estimator (None:
+    none) with its form."""
+
+    rates_of: typing.Callable | None
+    resample_hz: float | None
+    estimator: typing.Any
+    form: str | None
+
+
+def _generic_plan(args, log) -> _Plan:
+    """``--weights generic``: no network, the generic estimator of this log (its rate and measured noise)."""
+    from lgc_jax import bias
+
+    form = args.bias or "offline"  # its online forms trail (docs)
+    settings = bias.with_datasheet(bias.generic_settings(), args.bias_instability)
+    estimator, measured = bias.generic_for_log(log.t_s, log.imu_Nx6[:, :3], log.imu_Nx6[:, 3:], settings, args.gyro_noise)
+    noise = args.gyro_noise or measured.gyro_noise  # what the estimator was given
+    print(f"correcting {len(log.t_s)} samples, no network: the generic estimator ({form}; gyro noise "
+          + (f"{noise:.2e} rad/s/sqrt(Hz), {'given' if args.gyro_noise else f'measured over {measured.rest_s:.1f} s of rest'})"
+             if noise else "not measured: the log never rests; --gyro-noise gives it)"))
+    return _Plan(None, None, estimator, form)
+
+
+def _weights_plan(args, log) -> _Plan:
+    """Shipped weights or a run: the log's rate and IMU identity checked against theirs, then their network (unless
+    ``--no-network``) and estimator, each loaded after the checks."""
+    import numpy as np
+
+    from lgc_jax.data import imu_log, spec_of
+
+    dataset, network, default = _weights_source(args.weights, args.network)  # before any weights load
+    form = args.bias or default
+    spec = spec_of(dataset)
+    resampled, warning = imu_log.check_rate(log, spec, args.resample)  # a rate far off: an error first
+    ident_path = identity_path(args.weights, dataset)
+    check_identity(log, ident_path, args.input, args.force)
+    if warning and not ident_path.is_file():  # else check_identity warned
+        print(f"warning: {args.input}: {warning}", file=sys.stderr)
+    estimator = _estimator(args.weights, form, dataset, network, args.estimator)  # its errors before the work
+    rates_of = None
+    if network:
+        print(f"loading the weights {args.weights}")
+        cfg, weights, what = _load_weights(args.weights)
+        print(f"  {what}: variant {cfg.model.variant}, trained on {spec.name} at {spec.rate_hz:g} Hz")
+
+        def rates_of(imu_Mx6):
+            from lgc_jax import stream  # the network's: flax is not imported for the generic estimator
+
+            return np.asarray(stream.batch_rates(cfg.model, weights.params, weights.model_state, imu_Mx6), np.float64)
+
+    print(f"correcting {len(log.t_s)} samples" + (f", resampled to {spec.rate_hz:g} Hz and back" if resampled and network else "")
+          + ("" if network else f", no network: the raw gyro and the {args.estimator or dataset} estimator"))
+    return _Plan(rates_of, spec.rate_hz if resampled and network else None, estimator, form)
+
+
 def correct_main(argv: list[str] | None = None) -> int:
     args = correct_parser().parse_args(argv)
     try:
@@ -430,7 +488,7 @@ def correct_main(argv: list[str] | None = None) -> int:
     import numpy as np
 
     from lgc_jax import bias, integrate, programs, resample, trajectory
-    from lgc_jax.data import DataError, bags, imu_log, spec_of
+    from lgc_jax.data import DataError, bags, imu_log
     from lgc_jax.schema import ConfigError
 
     cache = runtime.compilation_cache_dir()
@@ -445,50 +503,19 @@ def correct_main(argv: list[str] | None = None) -> int:
         log, topic = bags.read_imu(args.input, args.topic) if is_bag else (imu_log.read(args.input), None)
         n = len(log.t_s)
         print(f"  {n} samples, {log.t_s[-1] - log.t_s[0]:.1f} s at {log.rate_hz:.2f} Hz; {log.how}")
-        if args.weights == GENERIC:
-            args.network, args.bias, resampled = False, args.bias or "offline", False  # its online forms trail (docs)
-            settings = bias.with_datasheet(bias.generic_settings(), args.bias_instability)
-            estimator, measured = bias.generic_for_log(log.t_s, log.imu_Nx6[:, :3], log.imu_Nx6[:, 3:], settings, args.gyro_noise)
-            noise = args.gyro_noise or measured.gyro_noise  # what the estimator was given
-            print(f"correcting {n} samples, no network: the generic estimator ({args.bias}; gyro noise "
-                  + (f"{noise:.2e} rad/s/sqrt(Hz), {'given' if args.gyro_noise else f'measured over {measured.rest_s:.1f} s of rest'})"
-                     if noise else "not measured: the log never rests; --gyro-noise gives it)"))
-        else:
-            dataset, args.network, default = _weights_source(args.weights, args.network)  # before any weights load
-            if args.bias is None:
-                args.bias = default
-            spec = spec_of(dataset)
-            trained_hz = spec.rate_hz
-            resampled, warning = imu_log.check_rate(log, spec, args.resample)  # a rate far off: an error first
-            ident_path = identity_path(args.weights, dataset)
-            check_identity(log, ident_path, args.input, args.force)
-            if warning and not ident_path.is_file():  # else check_identity warned
-                print(f"warning: {args.input}: {warning}", file=sys.stderr)
-            estimator = _estimator(args.weights, args.bias, dataset, args.network, args.estimator)  # its errors before the work
-            if args.network:
-                print(f"loading the weights {args.weights}")
-                cfg, weights, what = _load_weights(args.weights)
-                print(f"  {what}: variant {cfg.model.variant}, trained on {spec.name} at {trained_hz:g} Hz")
-            print(f"correcting {n} samples" + (f", resampled to {trained_hz:g} Hz and back" if resampled and args.network else "")
-                  + ("" if args.network else f", no network: the raw gyro and the {args.estimator or dataset} estimator"))
+        plan = _generic_plan(args, log) if args.weights == GENERIC else _weights_plan(args, log)
         start = time.perf_counter()
-
-        def rates_of(imu_Mx6):
-            from lgc_jax import stream  # the network's: flax is not imported for the generic estimator
-
-            return np.asarray(stream.batch_rates(cfg.model, weights.params, weights.model_state, imu_Mx6), np.float64)
-
-        if not args.network:
+        if plan.rates_of is None:
             rates = log.imu_Nx6[:, :3].astype(np.float64)
-        elif resampled:
-            rates = resample.corrected_at_rate(rates_of, log.t_s, log.imu_Nx6, trained_hz)
+        elif plan.resample_hz:
+            rates = resample.corrected_at_rate(plan.rates_of, log.t_s, log.imu_Nx6, plan.resample_hz)
         else:
-            rates = rates_of(log.imu_Nx6)
+            rates = plan.rates_of(log.imu_Nx6)
         if q0 is None:
-            q0 = _tilt_wxyz(log.imu_Nx6[0, 3:]) if args.bias in bias.ATTITUDE_FORMS else (1.0, 0.0, 0.0, 0.0)
-        if estimator is not None:
-            rates = _remove_bias(estimator, args.bias, log, rates, q0)
-            print(f"  bias estimator ({args.bias}): mean |correction| {np.abs(log.imu_Nx6[:, :3] - rates).mean(axis=0)} rad/s")
+            q0 = _tilt_wxyz(log.imu_Nx6[0, 3:]) if plan.form in bias.ATTITUDE_FORMS else (1.0, 0.0, 0.0, 0.0)
+        if plan.estimator is not None:
+            rates = _remove_bias(plan.estimator, plan.form, log, rates, q0)
+            print(f"  bias estimator ({plan.form}): mean |correction| {np.abs(log.imu_Nx6[:, :3] - rates).mean(axis=0)} rad/s")
         change = np.abs(rates - log.imu_Nx6[:, :3]).mean()
         print(f"  done in {time.perf_counter() - start:.1f} s; mean change {change:.2e} rad/s")
         if is_bag:
