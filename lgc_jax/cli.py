@@ -467,9 +467,10 @@ def _weights_plan(args, log) -> _Plan:
 
             return np.asarray(stream.batch_rates(cfg.model, weights.params, weights.model_state, imu_Mx6), np.float64)
 
-    print(f"correcting {len(log.t_s)} samples" + (f", resampled to {spec.rate_hz:g} Hz and back" if resampled and network else "")
+    resample_hz = spec.rate_hz if resampled and network else None
+    print(f"correcting {len(log.t_s)} samples" + (f", resampled to {resample_hz:g} Hz and back" if resample_hz else "")
           + ("" if network else f", no network: the raw gyro and the {args.estimator or dataset} estimator"))
-    return _Plan(rates_of, spec.rate_hz if resampled and network else None, estimator, form)
+    return _Plan(rates_of, resample_hz, estimator, form)
 
 
 def correct_main(argv: list[str] | None = None) -> int:

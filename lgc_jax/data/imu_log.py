@@ -169,15 +169,15 @@ def _numbers(lines: list[str], width: int, order: list[int]):
     """(line numbers [R], the time column as written [R], values [R, len(order)]) by numpy's C reader, 3-4 x
     faster than ``_numbers_checked`` on a long log; None unless every data line is ``width`` finite numbers
     (the checked reader then names the first cell that is not)."""
-    body = [ln for ln in lines[1:] if ln.strip()]
+    rows = [i + 1 for i, ln in enumerate(lines) if i and ln.strip()]
+    body = [lines[r - 1] for r in rows]
     try:
         values = np.loadtxt(body, delimiter=",", dtype=np.float64, ndmin=2, comments=None)
     except ValueError:
         return None
     if len(body) < 2 or values.shape[1] != width or not np.isfinite(values).all():
         return None
-    rows = np.array([i + 1 for i, ln in enumerate(lines) if i and ln.strip()])
-    return rows, np.array([ln.split(",")[order[0]].strip() for ln in body]), values[:, order]
+    return np.array(rows), np.array([ln.split(",")[order[0]].strip() for ln in body]), values[:, order]
 
 
 def _numbers_checked(lines: list[str], header: list[str], order: list[int], label: str):
