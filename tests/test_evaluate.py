@@ -2,6 +2,7 @@
 baselines' ordering, the TUM writer, shipped-weights export / load, and the CLI end to end on a random model."""
 
 import dataclasses
+import io
 import json
 import os
 import subprocess
@@ -98,6 +99,9 @@ def test_tum_writer_reads_back(tmp_path):
     trajectory.write_tum(path, t, q)
     first = path.read_text().splitlines()[1].split()
     assert len(first) == 8 and first[1:4] == ["0.000000000"] * 3
+    savetxt = io.StringIO()  # the writer's one-call format against numpy's row-by-row writer
+    np.savetxt(savetxt, np.column_stack([t, np.zeros((5000, 3)), q[:, 1:], q[:, :1]]), fmt="%.9f", header=trajectory.HEADER)
+    assert path.read_text() == savetxt.getvalue()
     t_back, p_back, q_back = trajectory.read_tum(path)
     assert np.max(np.abs(t_back - t)) < 1e-6 and np.all(p_back == 0)
     angle = (Rotation.from_quat(q, scalar_first=True).inv() * Rotation.from_quat(q_back, scalar_first=True)).magnitude()
