@@ -485,7 +485,7 @@ def correct_main(argv: list[str] | None = None) -> int:
     from lgc_jax import runtime
 
     runtime.tune_malloc()  # before JAX allocates: see its docstring
-    runtime.configure(devices=1, x64=True, compilation_cache=True, cache_min_s=0.0)  # float64 for the integration; every program kept
+    runtime.configure(devices=1, x64=True, compilation_cache=True)  # float64 for the integration
     import numpy as np
 
     from lgc_jax import bias, integrate, programs, resample, trajectory

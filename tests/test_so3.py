@@ -149,13 +149,17 @@ def test_no_nan_values_or_gradients_at_zero_and_pi(x64, dtype):
         scalar = lambda v, f=f: jnp.sum(f(v) * jnp.arange(1, f(v).size + 1, dtype=dtype).reshape(f(v).shape))
         values, grads = jax.jit(jax.vmap(lambda p, f=f, scalar=scalar: (f(p), jax.grad(scalar)(p))))(points)
         assert np.isfinite(np.asarray(values)).all() and np.isfinite(np.asarray(grads)).all(), name
-    # log directly on matrices at pi (all of its Shepperd branches) and at the identity.
-    rots = so3.exp(points)
-    grad_log = jax.vmap(jax.grad(lambda r: jnp.sum(so3.log(r))))(rots)
-    grad_angle = jax.vmap(jax.grad(lambda r, rot: so3.geodesic_angle(r, rot)))(rots, rots)
+    # log directly on matrices at pi (all of its Shepperd branches) and at the identity; and the gradient of exp
+    # at 0, which is hat(.) exactly: d exp(v) / dv_i = hat(e_i). One program: op by op these took 8 s.
+    @jax.jit
+    def matrix_gradients(points):
+        rots = so3.exp(points)
+        grad_log = jax.vmap(jax.grad(lambda r: jnp.sum(so3.log(r))))(rots)
+        grad_angle = jax.vmap(jax.grad(lambda r, rot: so3.geodesic_angle(r, rot)))(rots, rots)
+        return grad_log, grad_angle, jax.jacfwd(so3.exp)(jnp.zeros(3, dtype))
+
+    grad_log, grad_angle, jac0 = matrix_gradients(points)
     assert np.isfinite(np.asarray(grad_log)).all() and np.isfinite(np.asarray(grad_angle)).all()
-    # Gradient of exp at 0 is hat(.) exactly: d exp(v) / dv_i = hat(e_i).
-    jac0 = np.asarray(jax.jacfwd(so3.exp)(jnp.zeros(3, dtype)))
     np.testing.assert_allclose(np.moveaxis(jac0, -1, 0), so3.hat(jnp.eye(3, dtype=dtype)), atol=1e-7)
 
 

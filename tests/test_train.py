@@ -191,7 +191,7 @@ TWO_DEVICES = textwrap.dedent(
     """
     import sys
     from lgc_jax import runtime
-    runtime.configure(devices=2, x64=True, compilation_cache=True, cache_min_s=0.0)  # the test run's cache
+    runtime.configure(devices=2, x64=True, compilation_cache=True)  # the test run's cache
     import numpy as np
     from tests.test_train import one_step
     np.savez(sys.argv[1], **one_step(sys.argv[2]))
