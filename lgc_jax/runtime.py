@@ -34,9 +34,9 @@ def compilation_cache_dir() -> Path | None:
 
 def configure(devices: int | None = None, x64: bool = True, compilation_cache: bool = False, cache_min_s: float = 0.0) -> None:
     """Sets the number of CPU devices, float64 support and the on-disk compilation cache, which keeps the
-    programs that took ``cache_min_s`` or more to compile (0: all of them. The hundreds of small programs a
-    process compiles op by op cost more to compile than to load: a training run's start 27.5 -> 18 s once
-    cached, ``lgc-jax correct``'s likewise; 1.6 MB for a training run's 131).
+    programs that took ``cache_min_s`` or more to compile (0: all of them, since the hundreds of small programs
+    a process compiles op by op cost more to compile than to load: a warm training run starts in 18 s, not
+    27.5, and ``lgc-jax correct`` likewise; a training run's 131 programs take 1.6 MB).
 
     Call before any JAX computation.
     """
