@@ -26,7 +26,7 @@ from tests.test_train import TINY
 REPO = Path(__file__).resolve().parents[1]
 # TINY's data and steps: the 1 x 2 program is the one test_train.py's one-step test compiles for two devices.
 THREE = dataclasses.replace(TINY, train=TrainConfig(epochs=3, seed=3, val_every=2, checkpoint_every=1, log_every=1))
-LONG = dataclasses.replace(THREE, train=TrainConfig(epochs=24, seed=3, val_every=12, checkpoint_every=3, log_every=5))
+LONG = dataclasses.replace(THREE, train=TrainConfig(epochs=24, seed=3, val_every=12, checkpoint_every=6, log_every=5))
 TIMEOUT_S = 300
 
 

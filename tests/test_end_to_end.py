@@ -77,7 +77,7 @@ def test_gradients_through_the_filter_match_finite_differences(log, loss_after_f
         assert grad[idx] == pytest.approx(fd, rel=1e-4, abs=1e-10), idx
     # Not the loss on the rates alone: the filter's bias, estimated from the samples, is in the gradient.
     valid = jnp.ones((1, len(dt) + 1), bool)
-    plain = np.asarray(jax.grad(lambda r: losses.increment_loss(r[None], dt[None], jnp.asarray(q_gt)[None], valid))(rates))
+    plain = np.asarray(jax.jit(jax.grad(lambda r: losses.increment_loss(r[None], dt[None], jnp.asarray(q_gt)[None], valid)))(rates))
     assert np.abs(grad - plain).max() > 0.01 * np.abs(plain).max()
 
 

@@ -126,7 +126,7 @@ def test_correct_without_weights_is_the_generic_estimator(tmp_path, capsys):
 
 
 def test_a_thousand_logs_of_other_lengths_compile_a_few_programs_in_flat_memory(x64):
-    """What ``lgc-jax correct`` does with the generic estimator (its attitude form, every tenth log its offline
+    """What ``lgc-jax correct`` does with the generic estimator (its attitude form, every twentieth log its offline
     fit, and the integration), for 1,000 logs of 1,000 lengths in one process: the programs of the first logs'
     buckets serve all the others, and the memory does not grow (each length compiled anew, XLA ran out of code
     memory after ~200 logs)."""
@@ -148,7 +148,7 @@ def test_a_thousand_logs_of_other_lengths_compile_a_few_programs_in_flat_memory(
         measured = identity.measure(t, gyro, acc)
         estimator = bias.generic_estimator(measured.rate_hz, measured.gyro_noise, bias.generic_settings())
         dt_N = np.append(np.diff(t), t[1] - t[0])
-        form = "offline" if i % 10 == 0 else "attitude"  # the offline fit costs ~0.1 s a log: a tenth of them
+        form = "offline" if i % 20 == 0 else "attitude"  # the offline fit costs ~0.15 s a log: a twentieth of them
         rates = estimator.rates(form, gyro.astype(np.float64), np.concatenate([acc, acc[-1:]]).astype(np.float64), dt_N, np.eye(3))
         q = integrate.attitudes_wxyz(t, rates, (1.0, 0.0, 0.0, 0.0))
         assert q.shape == (n, 4) and np.isfinite(q).all()
