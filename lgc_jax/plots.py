@@ -16,6 +16,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 MAX_POINTS = 4000
+LEGEND_COLUMNS = 4  # more methods wrap to further rows: one wide row squeezes the panels to nothing
 
 
 def sequence_figure(
@@ -46,14 +47,14 @@ def sequence_figure(
         for name, rpy in rpy_deg.items():
             ax.plot(t[thin], rpy[thin, k], lw=1.0, label=name)
         ax.set_ylabel(f"{label} (deg)")
-    axes[0].legend(loc="best", fontsize="small", ncol=len(rpy_deg) + 1)
+    axes[0].legend(loc="best", fontsize="small", ncol=min(len(rpy_deg) + 1, LEGEND_COLUMNS))
     ax = axes[3]
     for name, err in error_deg.items():
         ax.plot(t[thin], err[thin], lw=1.0, label=name)
     ax.set_yscale("log", nonpositive="mask")  # errors start at exactly 0
     ax.set_ylim(bottom=1e-2)  # not the round-off of the first samples
     ax.set_ylabel("orientation error (deg)")
-    ax.legend(loc="best", fontsize="small", ncol=len(error_deg))
+    ax.legend(loc="best", fontsize="small", ncol=min(len(error_deg), LEGEND_COLUMNS))
     name, corr = correction
     ax = axes[4]
     for k, axis in enumerate("xyz"):

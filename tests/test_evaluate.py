@@ -257,9 +257,11 @@ def test_cli_names_shipped_weights_it_cannot_score(tmp_path, name, says):
     assert proc.returncode == 2 and says in proc.stderr and len(proc.stderr.splitlines()) == 1, proc.stderr
 
 
+@pytest.mark.filterwarnings("error:constrained_layout not applied:UserWarning")
 def test_cli_scores_a_model_with_the_estimator_it_is_given(fake_run, tmp_path, data_dir, x64):
     """``--estimator YAML``: the `lgc_net+online` row is that estimator's online filter after the network, as the
-    library computes it (here a prior 5 mrad/s off on every axis, which no measured prior would be)."""
+    library computes it (here a prior 5 mrad/s off on every axis, which no measured prior would be). Its figure
+    has a dozen rows: their legends wrap (``plots.LEGEND_COLUMNS``), the panels keep their size."""
     seq = evaluate.evaluation_window(data.load_sequences("euroc", [CLI_SEQUENCE], data_dir)[0])
     given = dataclasses.replace(bias.load_estimator("euroc"), prior=(5e-3, 5e-3, 5e-3), prior_cov=())
     bias.write_estimator(given, tmp_path / "est.yaml", "test")
