@@ -32,9 +32,9 @@ def compilation_cache_dir() -> Path | None:
     return Path(value).expanduser() if value else None
 
 
-def configure(devices: int | None = None, x64: bool = True, compilation_cache: bool = False, cache_min_s: float = 0.0) -> None:
-    """Sets the number of CPU devices, float64 support and the on-disk compilation cache, which keeps the
-    programs that took ``cache_min_s`` or more to compile (0: all of them, since the hundreds of small programs
+def configure(devices: int | None = None, x64: bool = True, compilation_cache: bool = False) -> None:
+    """Sets the number of CPU devices, float64 support and the on-disk compilation cache, which keeps every
+    program however fast it compiled (the hundreds of small programs
     a process compiles op by op cost more to compile than to load: a warm training run starts in 18 s, not
     27.5, and ``lgc-jax correct`` likewise; a training run's 131 programs take 1.6 MB).
 
@@ -55,7 +55,7 @@ def configure(devices: int | None = None, x64: bool = True, compilation_cache: b
     cache = compilation_cache_dir() if compilation_cache else None
     if cache is not None:
         jax.config.update("jax_compilation_cache_dir", str(cache))
-        jax.config.update("jax_persistent_cache_min_compile_time_secs", cache_min_s)
+        jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.0)
 
 
 def tune_malloc(mmap_threshold: int = 1 << 30) -> bool:
