@@ -34,9 +34,9 @@ def compilation_cache_dir() -> Path | None:
 
 def configure(devices: int | None = None, x64: bool = True, compilation_cache: bool = False) -> None:
     """Sets the number of CPU devices, float64 support and the on-disk compilation cache, which keeps every
-    program however fast it compiled (the hundreds of small programs
-    a process compiles op by op cost more to compile than to load: a warm training run starts in 18 s, not
-    27.5, and ``lgc-jax correct`` likewise; a training run's 131 programs take 1.6 MB).
+    program however fast it compiled (the hundreds of small programs a process compiles op by op cost more
+    to compile than to load: a warm training run starts in 18 s, not 27.5, and ``lgc-jax correct``
+    likewise; a training run's 131 programs take 1.6 MB).
 
     Call before any JAX computation.
     """
