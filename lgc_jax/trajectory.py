@@ -24,7 +24,7 @@ def write_tum(path: str | Path, t_N, q_wxyz_Nx4, p_Nx3=None) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     # one %-format of the whole table: what np.savetxt writes, in half its time (it formats row by row)
-    path.write_text(f"# {HEADER}\n" + ("%.9f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n" * len(table)) % tuple(table.ravel().tolist()))
+    path.write_text(f"# {HEADER}\n" + ((" ".join(["%.9f"] * table.shape[1]) + "\n") * len(table)) % tuple(table.ravel().tolist()))
 
 
 def read_tum(path: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
