@@ -1,9 +1,9 @@
 """LGC-Net trained through the shipped steered filter (issue #29; ``lgc_jax.research.end_to_end``).
 
     python -m experiments.end_to_end --dataset euroc|tumvi|DIR [--seeds 0 1 2] [--epochs E] [--form attitude|online]
-        [--variant faithful|calibration] [--runs runs] [--out reports/end_to_end] [--no-train]
+        [--variant faithful|calibration] [--residual] [--runs runs] [--out reports/end_to_end] [--no-train]
 
-Trains one run per seed under RUNS/e2e-<name> (<dataset>-<form>[-<variant>]; resumable: run it again after an
+Trains one run per seed under RUNS/e2e-<name> (<dataset>-<form>[-<variant>][-residual]; resumable: run it again after an
 interruption), then scores the test split and the validation tails and writes OUT/<name>.md / .json. Two processes with different --seeds use
 both cores; --no-train scores what is there.
 """
@@ -24,6 +24,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--epochs", type=int, default=None, help="default: the beyond recipe's")
     p.add_argument("--form", choices=("attitude", "online"), default="attitude")
     p.add_argument("--variant", choices=("faithful", "calibration"), default="faithful", help="the model (ModelConfig.variant)")
+    p.add_argument("--residual", action="store_true",
+                   help="the network a residual on the shipped filter: it starts as the identity (ModelConfig.zero_output, "
+                   "C = 0), the filter from its own prior (LossConfig.through_prior)")
     p.add_argument("--runs", type=Path, default=Path("runs"))
     p.add_argument("--out", type=Path, default=Path("reports/end_to_end"))
     p.add_argument("--data-dir", type=Path, default=None)
@@ -35,10 +38,10 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import data
     from lgc_jax.research import end_to_end
 
-    name = f"{data.spec_of(args.dataset).name}-{args.form}" + (f"-{args.variant}" if args.variant != "faithful" else "")
+    name = f"{data.spec_of(args.dataset).name}-{args.form}" + (f"-{args.variant}" if args.variant != "faithful" else "") + ("-residual" if args.residual else "")
     root = args.runs / f"e2e-{name}"
     if args.train:
-        end_to_end.train_seeds(end_to_end.recipe(args.dataset, args.form, args.epochs, args.variant), root, args.seeds, args.data_dir)
+        end_to_end.train_seeds(end_to_end.recipe(args.dataset, args.form, args.epochs, args.variant, args.residual), root, args.seeds, args.data_dir)
     result = end_to_end.scores(args.dataset, root, args.seeds, args.data_dir)
     validation = end_to_end.validation_scores(args.dataset, root, args.seeds, args.data_dir)
     args.out.mkdir(parents=True, exist_ok=True)

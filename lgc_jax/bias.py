@@ -802,13 +802,15 @@ class BiasEstimator:
         if self.prior_cov and np.linalg.eigvalsh(np.asarray(self.prior_cov)).min() < -1e-15:
             raise ValueError(f"prior_cov: not a covariance (negative eigenvalue): {self.prior_cov}")
 
-    def _prior(self, weight: float) -> tuple[np.ndarray, np.ndarray]:
-        return shrunk_prior(self.prior, self.prior_cov, weight)
+    def prior_for(self, config: OnlineConfig | OfflineConfig) -> tuple[np.ndarray, np.ndarray]:
+        """The prior mean and covariance that one of this estimator's forms starts from (``shrunk_prior`` by
+        its ``prior_weight``)."""
+        return shrunk_prior(self.prior, self.prior_cov, config.prior_weight)
 
     def online_rates(self, rates_Nx3, acc_Nx3, dt_N) -> np.ndarray:
         """``[N, 3]`` float64: ``rates - b_n``, the bias filtered from the past alone."""
         with jax.enable_x64(True):
-            return np.asarray(OnlineFilter(self.online).rates(rates_Nx3, acc_Nx3, dt_N, *self._prior(self.online.prior_weight)))
+            return np.asarray(OnlineFilter(self.online).rates(rates_Nx3, acc_Nx3, dt_N, *self.prior_for(self.online)))
 
     def offline_rates(self, rates_Nx3, acc_Np1x3, dt_N) -> np.ndarray:
         """``[N, 3]`` float64: ``rates - b``, one constant from the whole log."""
@@ -817,13 +819,13 @@ class BiasEstimator:
             size = 1 << (n - 1).bit_length()  # a power of two: one program for logs from half its length (~10 s a compile)
             rates, acc, dt = (integrate.padded(np.asarray(x, np.float64), size + extra) for x, extra in ((rates_Nx3, 0), (acc_Np1x3, 1), (dt_N, 0)))
             dt = np.where(np.arange(size) < n, dt, 0.0)  # padded periods turn nothing; numpy: no program per length
-            bias_3 = programs.call(_offline_jit, self.offline, rates, acc, dt, *self._prior(self.offline.prior_weight), n)[0]
+            bias_3 = programs.call(_offline_jit, self.offline, rates, acc, dt, *self.prior_for(self.offline), n)[0]
             return np.asarray(rates_Nx3, np.float64) - np.asarray(bias_3)
 
     def smoother_rates(self, rates_Nx3, acc_Nx3, dt_N) -> np.ndarray:
         """``[N, 3]`` float64: ``rates - b_n``, the bias of the ``smoother`` filter smoothed over the whole log."""
         with jax.enable_x64(True):
-            return np.asarray(OnlineFilter(self.smoother).smoothed_rates(rates_Nx3, acc_Nx3, dt_N, *self._prior(self.smoother.prior_weight)))
+            return np.asarray(OnlineFilter(self.smoother).smoothed_rates(rates_Nx3, acc_Nx3, dt_N, *self.prior_for(self.smoother)))
 
     def attitude_rates(self, rates_Nx3, acc_Nx3, dt_N, rot0_3x3=None) -> np.ndarray:
         """``[N, 3]`` float64: the steered filter's rates (``OnlineFilter(steer=self.steer)``, causal), which integrate
@@ -832,7 +834,7 @@ class BiasEstimator:
         if self.attitude is None:
             raise ValueError("this bias estimator has no attitude form (its YAML has no `attitude:` section)")
         with jax.enable_x64(True):
-            return np.mean([OnlineFilter(c, steer=self.steer).rates(rates_Nx3, acc_Nx3, dt_N, *self._prior(c.prior_weight), rot0_3x3=rot0_3x3)
+            return np.mean([OnlineFilter(c, steer=self.steer).rates(rates_Nx3, acc_Nx3, dt_N, *self.prior_for(c), rot0_3x3=rot0_3x3)
                             for c in self.attitude_bag or (self.attitude,)], axis=0)
 
     def composite_rates(self, rates_Nx3, acc_Np1x3, dt_N, rot0_3x3=None) -> np.ndarray:

@@ -41,6 +41,9 @@ class LossConfig:
     # steered ``attitude`` form or its ``online`` one, started at each window's first ground-truth attitude.
     through_filter: str = ""
     through_form: str = "attitude"
+    # The filter starts from that estimator's own prior (a network trained as a residual on the estimator as it is
+    # shipped), not from zero (a network that carries no known bias: it must learn the sensor's bias itself).
+    through_prior: bool = False
 
     def __post_init__(self):
         if self.through_form not in ("online", "attitude"):

@@ -67,6 +67,10 @@ class ModelConfig:
     gyro_std_deg: scale of the network output per gyro axis, deg/s (EuRoC (1, 2, 5); TUM-VI 0.2 each).
     dropout: rate after each DSC block (training only).
     c_init_std: ``C`` of ``A = I + C`` starts as ``c_init_std * N(0, 1)``.
+    zero_output: the output layer starts at zero, so that with ``c_init_std`` 0 the untrained network is the
+      identity (``w_tilde = w``): a residual that training moves only where the loss asks. Trained through the
+      filter with the weights kept on validation, the kept network is never worse there than the filter alone
+      (issue #29).
     precision: "float32" (the faithful recipe) or "bfloat16": the operands of the 1x1 products of the DSC
       blocks and the LKA (activations, kernels, and in the backward pass the cotangents) are rounded to
       bfloat16, the products accumulate in float32; everything else (depthwise sums, BatchNorm, GELU, the
@@ -78,6 +82,7 @@ class ModelConfig:
     gyro_std_deg: tuple[float, float, float] = (1.0, 2.0, 5.0)
     dropout: float = 0.1
     c_init_std: float = 0.05
+    zero_output: bool = False
     precision: str = "float32"
 
     def __post_init__(self):
@@ -486,6 +491,8 @@ class LGCNet(nnx.Module):
             else None
         )
         self.out = PointwiseConv(CHANNELS[-1], 3, use_bias=True, rngs=rngs)
+        if config.zero_output:
+            self.out.kernel[...], self.out.bias[...] = jnp.zeros_like(self.out.kernel[...]), jnp.zeros_like(self.out.bias[...])
         self.C = nnx.Param(config.c_init_std * jax.random.normal(rngs.params(), (3, 3), jnp.float32))
         self.gyro_std_rad = tuple(math.radians(s) for s in config.gyro_std_deg)
 

@@ -160,8 +160,9 @@ def train_step(cfg: ExperimentConfig, state: TrainState, batch: data.Batch, key:
 
 def through_filter(lc: losses.LossConfig, rates_BxTx3, imu_BxTx6, batch: data.Batch) -> jax.Array:
     """``[B, T, 3]`` float64: the network's rates after the causal filter of ``lc.through_filter`` (issue #29),
-    each window filtered on its own from a zero prior (the network's output carries no known bias) and its first
-    ground-truth attitude, gradients through the filter; the rates as they are when it is unset."""
+    each window filtered on its own from a zero prior (the network's output carries no known bias; with
+    ``lc.through_prior`` the estimator's own) and its first ground-truth attitude, gradients through the filter;
+    the rates as they are when it is unset."""
     if not lc.through_filter:
         return rates_BxTx3
     estimator = bias.load_estimator(lc.through_filter)
@@ -169,9 +170,10 @@ def through_filter(lc: losses.LossConfig, rates_BxTx3, imu_BxTx6, batch: data.Ba
     config = estimator.attitude if steer else estimator.online
     f64 = jnp.float64
     rot0 = so3.quat_to_matrix_wxyz(batch.q_gt_wxyz[:, 0].astype(f64))
+    prior_3, prior_cov_3x3 = estimator.prior_for(config) if lc.through_prior else (np.zeros(3), None)
 
     def one(rates_Tx3, acc_Tx3, dt_T, rot0_3x3):
-        return bias.filtered_rates(config, rates_Tx3, acc_Tx3, dt_T, jnp.zeros(3, f64), rot0_3x3=rot0_3x3, steer=steer)
+        return bias.filtered_rates(config, rates_Tx3, acc_Tx3, dt_T, jnp.asarray(prior_3, f64), prior_cov_3x3, rot0_3x3=rot0_3x3, steer=steer)
 
     return jax.vmap(one)(rates_BxTx3.astype(f64), imu_BxTx6[..., 3:].astype(f64), batch.dt.astype(f64), rot0)
 

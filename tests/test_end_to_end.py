@@ -81,12 +81,16 @@ def test_gradients_through_the_filter_match_finite_differences(log, loss_after_f
     assert np.abs(grad - plain).max() > 0.01 * np.abs(plain).max()
 
 
-def test_the_training_loss_sees_each_window_through_the_shipped_steered_filter(log, x64):
+@pytest.mark.parametrize("through_prior", [False, True])
+def test_the_training_loss_sees_each_window_through_the_shipped_steered_filter(log, x64, through_prior):
     """``train.through_filter`` (``LossConfig.through_filter``): every window filtered on its own, from a zero
-    prior and its first ground-truth attitude, as the shipped attitude form streams it."""
+    prior (``through_prior``: the estimator's own) and its first ground-truth attitude, as the shipped attitude
+    form streams it."""
     t, gyro, acc, _, q_gt = log
     estimator = bias.load_estimator("euroc")
-    lc = losses.LossConfig(through_filter="euroc", through_form="attitude")
+    lc = losses.LossConfig(through_filter="euroc", through_form="attitude", through_prior=through_prior)
+    prior = estimator.prior_for(estimator.attitude) if through_prior else (np.zeros(3), None)
+    assert not through_prior or abs(prior[0][2]) > 0.05  # EuRoC's z bias: a prior that changes the output
     starts, n = (0, 400), 650  # two windows, the second starting in motion; 50 samples after the last block
     imu = np.stack([np.concatenate([gyro[s : s + n], acc[s : s + n]], axis=1) for s in starts])
     batch = data.Batch(jnp.asarray(imu), jnp.asarray(np.stack([np.diff(t)[s : s + n] for s in starts])),
@@ -96,7 +100,7 @@ def test_the_training_loss_sees_each_window_through_the_shipped_steered_filter(l
     for row, s in enumerate(starts):
         rot0 = Rotation.from_quat(np.roll(q_gt[s], -1)).as_matrix()
         expected = bias.OnlineFilter(estimator.attitude, steer=estimator.steer).rates(gyro[s : s + n], acc[s : s + n], np.diff(t)[s : s + n],
-                                                                                       np.zeros(3), rot0_3x3=rot0)
+                                                                                       *prior, rot0_3x3=rot0)
         np.testing.assert_allclose(out[row], expected, rtol=0, atol=1e-9)
     assert train.through_filter(losses.LossConfig(), rates, batch.imu, batch) is rates  # unset: the rates as they are
 

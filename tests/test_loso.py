@@ -9,7 +9,7 @@ import jax
 import numpy as np
 import pytest
 
-from lgc_jax import bias, config, data, evaluate, model, runs
+from lgc_jax import bias, config, data, evaluate, losses, model, pretrained, runs
 from lgc_jax.checkpoint import Checkpoints
 from lgc_jax.research import loso, tuning
 
@@ -50,6 +50,19 @@ def test_no_fold_fits_anything_on_its_held_out_sequence(monkeypatch, data_dir, t
         (("room2",), 1, 7, "room2-seed1"), (("room5",), 1, 7, "room5-seed1")]  # seed by seed  # fmt: skip
     for c, _ in trained:  # trained and validated (the tails of its training sequences) on the others only
         assert c.data.train == tuple(n for n in data.split_names("tumvi", "all") if n != c.data.test[0])
+
+    # A network trained through a filter that starts from the estimator's prior: EuRoC's attitude form has one,
+    # fitted on sequences that folds hold out, so no fold is trained; TUM-VI's shrinks its prior to zero.
+    def through_prior(dataset):
+        loss = losses.LossConfig(through_filter=dataset, through_prior=True)
+        return dataclasses.replace(config.load(config.ExperimentConfig, f"experiments/configs/{dataset}.yaml"), loss=loss)
+
+    trained.clear()
+    with pytest.raises(ValueError, match="prior fitted on sequences that some folds hold out"):
+        loso.train_folds(through_prior("euroc"), tmp_path, seeds=[0], epochs=7, data_dir=data_dir)
+    assert trained == []
+    loso.train_folds(through_prior("tumvi"), tmp_path, seeds=[0], epochs=7, data_dir=data_dir, only=["room2"])
+    assert [f.name for _, f in trained] == ["room2-seed0"]
 
 
 def test_rescore_scores_again_only_the_rows_named(monkeypatch, data_dir):
@@ -92,13 +105,16 @@ def test_kept_runs_outlast_the_runs_folder_and_are_not_trained_again(monkeypatch
     shutil.rmtree(root)  # runs/ lost between sessions: the kept exports remain
     loso.train_folds(cfg, root, seeds=[0, 1], epochs=7, only=["room2", "room5"], keep=keep)
     assert trained[2:] == ["room2-seed1", "room5-seed1"]
-    kept_cfg, kept_weights = loso._trained(tmp_path / "elsewhere", keep, room5, 0)
+    kept_cfg, load_weights = loso._trained(tmp_path / "elsewhere", keep, room5, 0)
     assert kept_cfg == run_cfg
-    assert jax.tree.all(jax.tree.map(np.array_equal, kept_weights, run_weights))
+    assert jax.tree.all(jax.tree.map(np.array_equal, load_weights(), run_weights))
     assert loso._trained(tmp_path / "elsewhere", keep, room5, 2) is None
     (root / "room5-seed1" / runs.METRICS).write_text(json.dumps({"epoch": 3, "val_loss": 1.0}) + "\n")  # still training
     assert loso._trained(root, None, room5, 1) is None and loso._trained(root, None, room5, 0) is None
     assert loso._trained(root, None, next(f for f in loso.folds("tumvi") if f.held_out == "room2"), 1) is not None
+    (keep / "room2-seed0" / pretrained.WEIGHTS).unlink()  # an export with neither weights nor scores: trained again
+    loso.train_folds(cfg, root, seeds=[0], epochs=7, only=["room2"], keep=keep)
+    assert trained[-1] == "room2-seed0" and (keep / "room2-seed0" / pretrained.WEIGHTS).is_file()
 
 
 def test_a_kept_runs_scores_are_stored_and_read_back_while_its_estimator_is_the_same(monkeypatch, tmp_path, data_dir):
@@ -129,6 +145,8 @@ def test_a_kept_runs_scores_are_stored_and_read_back_while_its_estimator_is_the_
     changed = dataclasses.replace(bias.dataset_estimator("tumvi"), prior=(1e-3, 0.0, 0.0))
     monkeypatch.setattr(loso.bias, "dataset_estimator", lambda dataset: changed)
     assert scores() == {"lgc_net": {"room2": [2.0]}} and scored[-1] == ("room2", (1e-3, 0.0, 0.0))
+    assert scores() == {"lgc_net": {"room2": [2.0]}} and len(scored) == 2
+    (keep / "room2-seed0" / pretrained.WEIGHTS).unlink()  # the scores kept without the weights: still read back
     assert scores() == {"lgc_net": {"room2": [2.0]}} and len(scored) == 2
 
 

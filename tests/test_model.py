@@ -121,6 +121,17 @@ def test_calibration_variant_is_affine(x_BxTx6):
     np.testing.assert_allclose(w, expected, rtol=1e-6, atol=1e-7)
 
 
+def test_zero_output_starts_as_the_identity(faithful, x_BxTx6):
+    cfg = model.ModelConfig(zero_output=True, c_init_std=0.0)
+    params, state = model.init(cfg, jax.random.key(0), EUROC_MEAN, EUROC_STD)
+    w, _ = apply_jit(cfg, params, state, x_BxTx6, train=False)
+    np.testing.assert_array_equal(w, x_BxTx6[..., :3])
+    # the layers before the output are drawn as the default network's, from the same key
+    default = {k: v for k, v in faithful[0].items() if k not in ("out", "C")}
+    jax.tree.map(np.testing.assert_array_equal, default, {k: params[k] for k in default})
+    assert not np.any(params["out"]["kernel"]) and not np.any(params["out"]["bias"])
+
+
 # --- train / eval semantics ----------------------------------------------------------------------------------
 
 

@@ -18,25 +18,34 @@ from pathlib import Path
 
 import numpy as np
 
-from lgc_jax import bias, config, data, evaluate, runs, train
+from lgc_jax import bias, config, data, evaluate, losses, runs, train
 from lgc_jax.research import reproduce
 
 RECIPES = Path(__file__).resolve().parents[2] / "experiments" / "configs"
+# A residual's validation AOE is best within 50-70 epochs (TUM-VI) or untrained (EuRoC), session 27's screens
+# (docs/accuracy.md#trained-through-the-filter): a short schedule, validated often.
+RESIDUAL_EPOCHS, RESIDUAL_VAL_EVERY = 100, 10
 
 
-def recipe(dataset: str, form: str = "attitude", epochs: int | None = None, variant: str = "faithful") -> config.ExperimentConfig:
+def recipe(dataset: str, form: str = "attitude", epochs: int | None = None, variant: str = "faithful",
+           residual: bool = False) -> config.ExperimentConfig:
     """The ``beyond`` recipe of ``dataset`` (a folder's: ``experiments/configs/dataset.yaml``, through its
     ``bias.yaml``, else the generic estimator) with the loss after its estimator's ``form`` filter: no ``debias``
     (the filter removes the bias; a loss blind to it would not see the filter's errors), weights kept on the
     validation AOE after the filter; ``variant`` the model's (``calibration``: ``A w + b`` alone, 12 parameters,
-    what the filter cannot see of a constant calibration)."""
+    what the filter cannot see of a constant calibration); ``residual``: the network a residual on the estimator
+    as shipped, so that the untrained pipeline is that filter: it starts as the identity (``ModelConfig.zero_output``,
+    ``C`` zero) and the filter from its own prior (``LossConfig.through_prior``)."""
     if data.is_folder(dataset):  # a dataset folder: its recipe (the EuRoC one, windows fitted to its sequences)
         cfg = config.load(config.ExperimentConfig, RECIPES / "dataset.yaml", {"data": {"dataset": dataset}})
     else:
         cfg = config.load(config.ExperimentConfig, RECIPES / f"{dataset}_beyond.yaml")
     cfg = dataclasses.replace(cfg, model=dataclasses.replace(cfg.model, variant=variant))
-    loss = dataclasses.replace(cfg.loss, debias=False, through_filter=dataset, through_form=form)
-    train_cfg = dataclasses.replace(cfg.train, select_on="aoe", epochs=epochs or cfg.train.epochs)
+    if residual:
+        cfg = dataclasses.replace(cfg, model=dataclasses.replace(cfg.model, zero_output=True, c_init_std=0.0))
+    loss = dataclasses.replace(cfg.loss, debias=False, through_filter=dataset, through_form=form, through_prior=residual)
+    train_cfg = dataclasses.replace(cfg.train, select_on="aoe", epochs=epochs or (RESIDUAL_EPOCHS if residual else cfg.train.epochs),
+                                    val_every=RESIDUAL_VAL_EVERY if residual else cfg.train.val_every)  # fmt: skip
     optim = dataclasses.replace(cfg.optim, restart_period=train_cfg.epochs)  # one cosine over the run, as the recipe
     return dataclasses.replace(cfg, loss=loss, train=train_cfg, optim=optim)
 
@@ -54,9 +63,11 @@ def train_seeds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence
                         resume=folder.exists())  # fmt: skip
 
 
-def zero_prior(estimator: bias.BiasEstimator) -> bias.BiasEstimator:
-    """The estimator as the network was trained through it: a zero prior, one filter (no bag)."""
-    return dataclasses.replace(estimator, prior=(0.0, 0.0, 0.0), prior_cov=(), attitude_bag=())
+def trained_through(loss: losses.LossConfig) -> bias.BiasEstimator:
+    """The estimator as a network with this loss was trained through it: one filter (no bag), a zero prior
+    unless ``through_prior``."""
+    estimator = dataclasses.replace(bias.load_estimator(loss.through_filter), attitude_bag=())
+    return estimator if loss.through_prior else dataclasses.replace(estimator, prior=(0.0, 0.0, 0.0), prior_cov=())
 
 
 def _trained(root: Path, seeds: typing.Sequence[int]):
@@ -65,7 +76,7 @@ def _trained(root: Path, seeds: typing.Sequence[int]):
         folder = run_dir(root, seed)
         if (folder / runs.BEST).is_dir():
             cfg, weights = runs.load_best_weights(folder)
-            yield seed, evaluate.network(cfg.model, weights), zero_prior(bias.load_estimator(cfg.loss.through_filter))
+            yield seed, evaluate.network(cfg.model, weights), trained_through(cfg.loss)
 
 
 def _add(aoe: dict, scored: dict[str, float], name: str) -> None:

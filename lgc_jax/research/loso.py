@@ -109,6 +109,12 @@ def train_folds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence
     """A network per fold and seed under ``root`` (resumed where a run was interrupted; a finished run is kept);
     ``only``: these held-out sequences. With ``keep``, each finished run is also exported there (``keep_run``)
     and a fold and seed already exported there is not trained again."""
+    if cfg.loss.through_prior:
+        through = end_to_end.trained_through(cfg.loss)
+        form = through.attitude if cfg.loss.through_form == "attitude" else through.online
+        if np.any(through.prior_for(form)[0]):
+            raise ValueError(f"loss.through_prior: the {cfg.loss.through_filter} estimator's {cfg.loss.through_form} form starts "
+                             "from a prior fitted on sequences that some folds hold out (a prior refit per fold is not built)")
     out = []
     for seed in seeds:  # seed by seed: every fold has one run before any has two
         for fold in folds(cfg.data.dataset):
@@ -134,22 +140,24 @@ def keep_run(folder: Path, keep: Path) -> Path:
 
 
 def kept(keep: Path | None, fold: Fold, seed: int) -> Path | None:
-    """The fold and seed's export under ``keep`` (``keep_run``), None when it has none."""
+    """The fold and seed's export under ``keep`` (``keep_run``), None when it has none, or neither its weights nor
+    its scores (``SCORES``): such an export, e.g. from a checkout that did not keep ``weights.npz``, is trained again."""
     folder = run_dir(keep, fold, seed) if keep is not None else None
-    return folder if folder is not None and (folder / pretrained.INFO).is_file() else None
+    if folder is None or not (folder / pretrained.INFO).is_file():
+        return None
+    return folder if (folder / pretrained.WEIGHTS).is_file() or (folder / SCORES).is_file() else None
 
 
 def _trained(root: Path, keep: Path | None, fold: Fold, seed: int):
-    """(config, weights) of the fold's network: its export under ``keep``, else its finished run under ``root``;
-    None when neither has one (a run still training is not scored)."""
+    """(config, a function that loads its weights) of the fold's network: its export under ``keep``, else its
+    finished run under ``root``; None when neither has one (a run still training is not scored)."""
     export = kept(keep, fold, seed)
     if export is not None:
-        loaded = pretrained.load(export.name, keep)
-        return loaded.config, loaded.weights
+        return pretrained.load_config(export.name, keep), lambda: pretrained.load(export.name, keep).weights
     folder = run_dir(root, fold, seed)
     if not (folder / runs.CONFIG).is_file() or not reproduce.is_finished(folder, runs.read_config(folder).train.epochs):
         return None
-    return runs.load_best_weights(folder)
+    return runs.read_config(folder), lambda: runs.load_best_weights(folder)[1]
 
 
 SCORES = "loso_scores.json"  # beside a kept run: its scores and the estimator they were scored with
@@ -172,13 +180,13 @@ def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_d
             trained = _trained(Path(root), keep, fold, seed)
             if trained is None:
                 continue
-            cfg, weights = trained
-            # Trained through a filter: scored through it, from its zero prior; else the prior refit on its output.
-            start = end_to_end.zero_prior(bias.load_estimator(cfg.loss.through_filter)) if cfg.loss.through_filter else base
+            cfg, load_weights = trained
+            # Trained through a filter: scored through it as trained (its prior or zero); else the prior refit on its output.
+            start = end_to_end.trained_through(cfg.loss) if cfg.loss.through_filter else base
             export = kept(keep, fold, seed)
             scored = _stored_scores(export, start)
             if scored is None:
-                scored = _score_network(cfg, weights, start, fold, windows)
+                scored = _score_network(cfg, load_weights(), start, fold, windows)
                 if export is not None:
                     (export / SCORES).write_text(json.dumps({"estimator": _as_json(start), "aoe": scored}, indent=1))
             for row, value in scored.items():
@@ -208,10 +216,10 @@ def _score_network(cfg, weights, start: bias.BiasEstimator, fold: Fold, windows)
 
 
 def network_rows(cfg: config.ExperimentConfig) -> dict[str, str]:
-    what = f"the {cfg.model.variant} network, {cfg.train.epochs} epochs, trained on the other sequences"
+    what = f"the {cfg.model.variant} network{' (started as the identity)' if cfg.model.zero_output else ''}, {cfg.train.epochs} epochs, trained on the other sequences"
     if cfg.loss.through_filter:
         what += f", its loss after the {cfg.loss.through_filter} estimator's {cfg.loss.through_form} filter"
-        then = "that estimator, zero prior"
+        then = "that estimator, its own prior" if cfg.loss.through_prior else "that estimator, zero prior"
     else:
         then = "prior refit on its output"
     return {"lgc_net": what} | {f"lgc_net+{form}": f"{what}, followed by the estimator ({form}; {then})" for form in bias.FORMS}
