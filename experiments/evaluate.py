@@ -81,7 +81,7 @@ def reported(write, out: Path) -> int:
 
 
 def _evaluate(args) -> None:
-    from lgc_jax import baselines, bias, evaluate, pretrained, runs
+    from lgc_jax import baselines, bias, evaluate, pretrained, runs, train
     from lgc_jax.research import tuning
 
     priors: dict = {}
@@ -91,6 +91,9 @@ def _evaluate(args) -> None:
         if (args.run / pretrained.BIAS).is_file():  # tuned to its output: python -m experiments.tune_bias --run RUN
             priors["lgc_net"] = tuning.estimator_fields(bias.load_estimator(args.run / pretrained.BIAS))
             sources["lgc_net"] += f"; its estimator {args.run / pretrained.BIAS}"
+        elif cfg.loss.through_filter:  # trained through a filter (issue #29): followed by it as trained
+            priors["lgc_net"] = tuning.estimator_fields(train.through_estimator(cfg.loss))
+            sources["lgc_net"] += f"; the {cfg.loss.through_filter} estimator it was trained through"
     else:
         cfg, weights, _ = pretrained.load(args.weights)
         sources = {"lgc_net": f"shipped weights {args.weights!r} (lgc_jax/weights/{args.weights})"}

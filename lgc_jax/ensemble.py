@@ -23,16 +23,18 @@ class Ensemble(typing.NamedTuple):
     members: tuple[Weights, ...]
 
 
+def load_one(spec: str | Path):
+    """(ExperimentConfig, Weights) of a training run directory (its best weights) or of shipped weights."""
+    if Path(spec).is_dir():
+        return runs.load_best_weights(spec)
+    cfg, weights, _ = pretrained.load(str(spec))
+    return cfg, weights
+
+
 def load(specs: typing.Sequence[str | Path]) -> Ensemble:
     """Each spec a training run directory (its best weights) or the name of shipped weights; all members must
     share one model configuration."""
-    loaded = []
-    for spec in specs:
-        if Path(spec).is_dir():
-            cfg, weights = runs.load_best_weights(spec)
-        else:
-            cfg, weights, _ = pretrained.load(str(spec))
-        loaded.append((cfg.model, weights))
+    loaded = [(cfg.model, weights) for cfg, weights in map(load_one, specs)]
     configs = {cfg for cfg, _ in loaded}
     if not loaded or len(configs) > 1:
         raise ValueError(f"an ensemble needs members of one model configuration; got {len(configs)} from {list(specs)}")

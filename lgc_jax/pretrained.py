@@ -216,5 +216,7 @@ def export(
         info[f"aoe_deg_{form}"] = {k: float(v) for k, v in aoe.items()}
     if estimator is not None:
         bias.write_estimator(estimator, folder / BIAS, f"The bias estimator that follows the weights {name!r}.")
+        if cfg.loss.through_filter:  # trained through that form's filter (issue #29): followed by it by default
+            info["default_bias"] = cfg.loss.through_form
     (folder / INFO).write_text(json.dumps(info, indent=1))
     return folder

@@ -158,6 +158,13 @@ def train_step(cfg: ExperimentConfig, state: TrainState, batch: data.Batch, key:
     return new_state, metrics
 
 
+def through_estimator(lc: losses.LossConfig) -> bias.BiasEstimator:
+    """The estimator a network with this loss was trained through (``through_filter``), as it follows that
+    network: one filter (no bag), a zero prior unless ``lc.through_prior``."""
+    estimator = dataclasses.replace(bias.load_estimator(lc.through_filter), attitude_bag=())
+    return estimator if lc.through_prior else dataclasses.replace(estimator, prior=(0.0, 0.0, 0.0), prior_cov=())
+
+
 def through_filter(lc: losses.LossConfig, rates_BxTx3, imu_BxTx6, batch: data.Batch) -> jax.Array:
     """``[B, T, 3]`` float64: the network's rates after the causal filter of ``lc.through_filter`` (issue #29),
     each window filtered on its own from a zero prior (the network's output carries no known bias; with

@@ -25,11 +25,13 @@ from lgc_jax import (
     pretrained,
     runs,
     so3,
+    train,
     trajectory,
 )
 from lgc_jax import config as config_lib
 from lgc_jax.checkpoint import Checkpoints
 from lgc_jax.config import ExperimentConfig
+from lgc_jax.research import reproduce
 
 # SPEC.md section 5, with the tolerances of tests/test_integrate.py (room2 measures 2.758 against 2.70).
 RAW_AOE_DEG = {
@@ -114,9 +116,12 @@ def test_tum_writer_reads_back(tmp_path):
 @pytest.fixture(scope="module")
 def fake_run(tmp_path_factory):
     """A run directory as training writes it, holding a randomly initialised model as its best weights."""
-    run_dir = tmp_path_factory.mktemp("fake") / "run"
+    return _untrained_run(tmp_path_factory.mktemp("fake") / "run", ExperimentConfig())
+
+
+def _untrained_run(run_dir: Path, cfg: ExperimentConfig) -> Path:
+    """A run directory of ``cfg`` whose best weights (epoch 5) are the model as initialised."""
     run_dir.mkdir()
-    cfg = ExperimentConfig()
     config_lib.dump(cfg, run_dir / runs.CONFIG)
     runs.write_normalisation(run_dir, np.array(EUROC_MEAN), np.array(EUROC_STD))
     params, model_state = model.init(cfg.model, jax.random.PRNGKey(1), np.array(EUROC_MEAN), np.array(EUROC_STD))
@@ -173,6 +178,27 @@ def test_export_and_load_round_trip(fake_run, tmp_path, data_dir):
     assert_reproduces_recorded_aoe(loaded, data_dir)
     with pytest.raises(FileNotFoundError, match="available: euroc"):
         pretrained.load("tumvi", root=tmp_path)
+
+
+def test_a_network_trained_through_a_filter_is_chosen_and_shipped_with_that_filter(tmp_path, data_dir, monkeypatch):
+    """A residual on the tumvi attitude filter (issue #29) starts as the identity: followed by the filter it was
+    trained through, as the shipping choice follows it, it scores the raw gyro's figures in every form (a prior
+    refit on its output would not); exported with that filter, it applies its form by default."""
+    cfg = ExperimentConfig()
+    cfg = dataclasses.replace(cfg, data=dataclasses.replace(cfg.data, dataset="tumvi"),
+                              model=dataclasses.replace(cfg.model, zero_output=True, c_init_std=0.0),
+                              loss=dataclasses.replace(cfg.loss, through_filter="tumvi", through_prior=True))  # fmt: skip
+    run_dir = _untrained_run(tmp_path / "run", cfg)
+    load = data.load_sequences  # one training sequence, 2,000 samples of its validation tail: seconds, not minutes
+    monkeypatch.setattr(data, "load_sequences", lambda *a, **k: [s.slice(0, cfg.data.val_start + 2000) for s in load(*a, **k)[:1]])
+    scores = reproduce.selection_scores("tumvi", [str(run_dir)], data_dir)
+    assert set(scores[str(run_dir)]) == {"alone", *bias.load_estimator("tumvi").forms}
+    for row, aoe in scores["raw"].items():
+        assert scores[str(run_dir)][row] == pytest.approx(aoe, abs=1e-3), row
+    pretrained.export(run_dir, "residual", {}, root=tmp_path, estimator=train.through_estimator(cfg.loss))
+    assert pretrained.load_info("residual", tmp_path)["default_bias"] == "attitude"
+    shipped = pretrained.load_estimator("residual", tmp_path)
+    assert shipped == train.through_estimator(cfg.loss) and shipped.prior == bias.load_estimator("tumvi").prior
 
 
 @pytest.mark.parametrize("name", ["euroc-faithful", "tumvi-faithful"])

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lgc_jax import bias, config, data, evaluate, losses, runs, train
+from lgc_jax import bias, config, data, evaluate, runs, train
 from lgc_jax.research import reproduce
 
 RECIPES = Path(__file__).resolve().parents[2] / "experiments" / "configs"
@@ -63,20 +63,13 @@ def train_seeds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence
                         resume=folder.exists())  # fmt: skip
 
 
-def trained_through(loss: losses.LossConfig) -> bias.BiasEstimator:
-    """The estimator as a network with this loss was trained through it: one filter (no bag), a zero prior
-    unless ``through_prior``."""
-    estimator = dataclasses.replace(bias.load_estimator(loss.through_filter), attitude_bag=())
-    return estimator if loss.through_prior else dataclasses.replace(estimator, prior=(0.0, 0.0, 0.0), prior_cov=())
-
-
 def _trained(root: Path, seeds: typing.Sequence[int]):
     """``(seed, network, the estimator it was trained through with its zero prior)`` of each finished seed."""
     for seed in seeds:
         folder = run_dir(root, seed)
         if (folder / runs.BEST).is_dir():
             cfg, weights = runs.load_best_weights(folder)
-            yield seed, evaluate.network(cfg.model, weights), trained_through(cfg.loss)
+            yield seed, evaluate.network(cfg.model, weights), train.through_estimator(cfg.loss)
 
 
 def _add(aoe: dict, scored: dict[str, float], name: str) -> None:

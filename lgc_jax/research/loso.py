@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from lgc_jax import baselines, bias, config, data, evaluate, pretrained, runs, schema, train
-from lgc_jax.research import end_to_end, generic, reproduce, tuning
+from lgc_jax.research import generic, reproduce, tuning
 
 
 class Fold(typing.NamedTuple):
@@ -110,7 +110,7 @@ def train_folds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence
     ``only``: these held-out sequences. With ``keep``, each finished run is also exported there (``keep_run``)
     and a fold and seed already exported there is not trained again."""
     if cfg.loss.through_prior:
-        through = end_to_end.trained_through(cfg.loss)
+        through = train.through_estimator(cfg.loss)
         form = through.attitude if cfg.loss.through_form == "attitude" else through.online
         if np.any(through.prior_for(form)[0]):
             raise ValueError(f"loss.through_prior: the {cfg.loss.through_filter} estimator's {cfg.loss.through_form} form starts "
@@ -182,7 +182,7 @@ def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_d
                 continue
             cfg, load_weights = trained
             # Trained through a filter: scored through it as trained (its prior or zero); else the prior refit on its output.
-            start = end_to_end.trained_through(cfg.loss) if cfg.loss.through_filter else base
+            start = train.through_estimator(cfg.loss) if cfg.loss.through_filter else base
             export = kept(keep, fold, seed)
             scored = _stored_scores(export, start)
             if scored is None:

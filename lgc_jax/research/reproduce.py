@@ -338,8 +338,9 @@ def ablation_markdown(
 
 def selection_scores(dataset: str, candidates: typing.Sequence[str], data_dir=None) -> dict[str, dict[str, float]]:
     """Validation AOE (deg, mean over the tails of the training sequences) of the raw gyro and of each candidate
-    network, alone and followed by its bias estimator (the dataset's, its prior refit on the network's output) in
-    each form the dataset's estimator has: ``{input: {"alone": deg, form: deg}}``. Uses no test data."""
+    network, alone and followed by its bias estimator (the dataset's, its prior refit on the network's output; a
+    network trained through a filter, that estimator as trained: ``train.through_estimator``) in each form the
+    dataset's estimator has: ``{input: {"alone": deg, form: deg}}``. Uses no test data."""
     from lgc_jax import ensemble
     from lgc_jax.research import tuning
 
@@ -350,9 +351,10 @@ def selection_scores(dataset: str, candidates: typing.Sequence[str], data_dir=No
     base = bias.load_estimator(dataset)
     inputs = {"raw": (evaluate.raw_gyro, base)}
     for spec in candidates:
-        ens = ensemble.load([spec])
-        rates_of = evaluate.network(ens.config, ens.members[0])
-        inputs[str(spec)] = (rates_of, tuning.refit_prior(base, rates_of, windows))
+        cfg, weights = ensemble.load_one(spec)
+        rates_of = evaluate.network(cfg.model, weights)
+        followed = train.through_estimator(cfg.loss) if cfg.loss.through_filter else tuning.refit_prior(base, rates_of, windows)
+        inputs[str(spec)] = (rates_of, followed)
     scores = {}
     for name, (rates_of, est) in inputs.items():
         methods = {"alone": rates_of} | {form: evaluate.with_bias(rates_of, est, form) for form in base.forms}
