@@ -1,6 +1,6 @@
 """Evaluate a trained run (or the shipped weights) and the baselines on the test sequences (SPEC.md section 5).
 
-    python -m experiments.evaluate (--run RUN_DIR | --weights euroc-faithful|tumvi-faithful) [--dataset euroc|tumvi|DIR]
+    python -m experiments.evaluate (--run RUN_DIR | --weights euroc-faithful|tumvi-faithful|tumvi) [--dataset euroc|tumvi|DIR]
         [--data-dir D] --out DIR [--extra-run NAME=RUN_DIR ...] [--sequences S ...] [--export NAME]
         [--baselines fusion_offset,mahony_bias] [--estimator YAML]
 
@@ -20,7 +20,7 @@ def parser(prog: str = "python -m experiments.evaluate") -> argparse.ArgumentPar
     p = argparse.ArgumentParser(prog=prog, description=__doc__.splitlines()[0])
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument("--run", type=Path, help="a training run directory: its best weights are `lgc_net`")
-    src.add_argument("--weights", help="a network shipped in lgc_jax/weights: euroc-faithful, tumvi-faithful (euroc and tumvi are the raw gyro's estimators alone: their rows are raw+<form>)")
+    src.add_argument("--weights", help="a network shipped in lgc_jax/weights: euroc-faithful, tumvi-faithful, tumvi (euroc is the raw gyro's estimator alone: its rows are raw+<form>)")
     p.add_argument("--dataset", default=None, metavar="euroc|tumvi|DIR",
                    help="a shipped dataset or a dataset folder (its test sequences; default: the model's training set)")
     p.add_argument("--data-dir", type=Path, default=None, help="folder holding <dataset>/<sequence>.npz")
@@ -50,6 +50,9 @@ def parser(prog: str = "python -m experiments.evaluate") -> argparse.ArgumentPar
         "estimator, recording the AOE of the evaluated sequences",
     )  # fmt: skip
     p.add_argument("--selection", default=None, help="with --export: how the weights were chosen, for info.json")
+    p.add_argument("--default-bias", default=None, metavar="none|FORM",
+                   help="with --export: the form `correct` applies by default, as the selection chose (none: the network "
+                        "alone; default: online where there is an estimator)")
     return p
 
 
@@ -58,6 +61,8 @@ def main(argv: list[str] | None = None, prog: str = "python -m experiments.evalu
     args = parser(prog).parse_args(argv)
     if args.export and args.weights and not args.bias:
         parser(prog).error("--export of shipped weights needs --bias (it ships them again with their estimator)")
+    if args.default_bias is not None and not (args.export and args.run):
+        parser(prog).error("--default-bias goes with --export of a --run")
     from lgc_jax import runtime
 
     runtime.tune_malloc()  # before JAX allocates: see its docstring
@@ -125,9 +130,12 @@ def _evaluate(args) -> None:
         if args.bias:
             estimator = dataclasses.replace(bias.dataset_estimator(dataset), **priors["lgc_net"])
             with_bias = {form: aoe[f"lgc_net+{form}"] for form in estimator.forms}
+        forms = ("none", *(estimator.forms if estimator else ()))
+        if args.default_bias not in (None, *forms):
+            raise ValueError(f"--default-bias {args.default_bias}: not one of {', '.join(forms)}")
         if args.run:
             folder = pretrained.export(args.run, args.export, aoe["lgc_net"], estimator=estimator,
-                                       aoe_with_bias=with_bias, recipe=args.recipe, selection=args.selection)
+                                       aoe_with_bias=with_bias, recipe=args.recipe, selection=args.selection, default_bias=args.default_bias)
         else:
             note = args.selection or f"the shipped {args.weights!r} with its bias estimator"
             folder = pretrained.reship(args.weights, args.export, estimator, aoe["lgc_net"], with_bias, note)

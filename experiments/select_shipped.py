@@ -6,7 +6,8 @@ from ``data.val_start`` on, which no training window reached); the lowest causal
 
 ``--ship``: when the raw gyro's estimator wins, it ships alone as ``lgc_jax/weights/<dataset>`` (no network, the
 winning form by default, its test AOE per form in info.json). When a network wins, ship it with
-``python -m experiments.evaluate --run RUN --export <dataset>`` (its estimator refit on its output).
+``python -m experiments.evaluate --run RUN --bias --export <dataset> --default-bias FORM`` (FORM what won, ``none``
+alone; its estimator refit on its output, or the filter it was trained through).
 """
 
 from __future__ import annotations
@@ -37,8 +38,11 @@ def main(argv: list[str] | None = None) -> int:
     if args.ship:
         name, form = reproduce.online_choice(scores)
         if name != "raw":
-            print(f"error: {name} + {form} wins: ship it with python -m experiments.evaluate --run {name} "
-                  f"--export {args.dataset}", file=sys.stderr)
+            print(f"error: {name} ({form}) wins: ship it with python -m experiments.evaluate --run {name} --bias "
+                  f"--export {args.dataset} --default-bias {form}", file=sys.stderr)
+            return 2
+        if form == "none":
+            print("error: the raw gyro alone wins: no estimator helps on validation, nothing to ship", file=sys.stderr)
             return 2
         print(f"shipped {reproduce.ship_estimator(args.dataset, form, scores, out, args.data_dir)}")
     return 0

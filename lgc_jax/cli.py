@@ -184,8 +184,9 @@ def correct_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--weights", default=GENERIC, metavar="NAME|RUN_DIR",
         help="generic (the default: no network, the generic estimator for an IMU the project does not know, no "
-        "dataset prior, its noise measured from the log; --bias offline by default); shipped: euroc, tumvi (what won on "
-        "validation: no network, the raw gyro and the dataset's bias estimator, --bias attitude by default), "
+        "dataset prior, its noise measured from the log; --bias offline by default); shipped, what won on validation: "
+        "euroc (no network, the raw gyro and the dataset's bias estimator, --bias attitude by default), tumvi (the "
+        "network trained through the tumvi attitude filter as a residual, alone by default; --bias adds that filter), "
         "euroc-faithful, tumvi-faithful (the paper's networks, alone by default; --bias online|offline|smoother adds "
         "the estimator refit on their output); or a training run directory (its best weights). All but generic "
         "check first that the log is of the IMU they were fitted to",
@@ -228,14 +229,14 @@ def correct_parser() -> argparse.ArgumentParser:
         "steered to its own attitude: the rates integrated from --q0 give it, gravity holding the tilt (an "
         "estimator with an attitude: section, as the raw gyro's of euroc and tumvi); composite = offline, the "
         "smoother's heading with the attitude form's tilt, from --q0 too (an estimator with composite: true, as the "
-        "raw gyro's of tumvi) (default: a shipped name's own, attitude for euroc "
-        "and tumvi, none for the -faithful networks; with --no-network that of the dataset's estimator alone; "
-        "online for a run with a bias.yaml; none otherwise)",
+        "raw gyro's of tumvi) (default: a shipped name's own, attitude for euroc, "
+        "none for tumvi and the -faithful networks; with --no-network attitude where the dataset's estimator has "
+        "that form, else online; online for a run with a bias.yaml; none otherwise)",
     )  # fmt: skip
     p.add_argument(
         "--network", action=argparse.BooleanOptionalAction, default=True,
         help="--no-network: no network, the raw gyro followed by the bias estimator of the weights' dataset for the "
-        "raw gyro (lgc_jax/configs/bias_<dataset>.yaml), as --weights euroc|tumvi are",
+        "raw gyro (lgc_jax/configs/bias_<dataset>.yaml), as --weights euroc is",
     )  # fmt: skip
     p.add_argument(
         "--estimator", type=Path, default=None, metavar="YAML",
@@ -272,9 +273,10 @@ def parse_quaternion(text: str) -> tuple[float, float, float, float]:
 def _weights_source(spec: str, network: bool) -> tuple[str, bool, str]:
     """(dataset, with the network, the default --bias) of ``--weights`` (shipped or a run directory), from its
     files alone: a shipped estimator alone has no network; the default form is a shipped name's
-    ``default_bias``; without the network, that of the dataset's shipped estimator alone (else online); a network
-    with a bias.yaml, online; else none."""
-    from lgc_jax import pretrained, runs
+    ``default_bias``; without the network, attitude where the dataset's estimator has that form (the raw gyro's
+    best causal form on the validation tails of both shipped datasets: reports/*-selection.md), else online; a
+    network with a bias.yaml, online; else none."""
+    from lgc_jax import bias, pretrained, runs
 
     if Path(spec).is_dir():
         if not (Path(spec) / runs.CONFIG).is_file():
@@ -284,9 +286,9 @@ def _weights_source(spec: str, network: bool) -> tuple[str, bool, str]:
         info = pretrained.load_info(spec)
         dataset, network = info["dataset"], network and info.get("network", True)
         default = info.get("default_bias") or ("online" if (pretrained.WEIGHTS_ROOT / spec / pretrained.BIAS).is_file() else "none")
-    if not network:  # the raw gyro's estimator of the dataset: the form of its shipped estimator alone, if any
-        alone = pretrained.load_info(dataset) if dataset in pretrained.available() else {}
-        default = "online" if alone.get("network", True) else alone["default_bias"]
+    if not network:
+        path = bias.default_config_path(dataset)
+        default = "attitude" if path.is_file() and "attitude" in bias.load_estimator(path).forms else "online"
     return dataset, network, default
 
 

@@ -21,9 +21,11 @@ only: ``"network": false``, the dataset whose raw-gyro estimator it is (``lgc_ja
 not copied: that file is the one ``tune_bias --ship`` writes), the form ``correct`` applies by default
 (``"default_bias"``), and its test AOE per form.
 
-Shipped: ``euroc`` / ``tumvi``, what won on validation (today the raw gyro's estimator alone, attitude form:
-``reports/<dataset>-selection.md``); ``euroc-faithful`` / ``tumvi-faithful``, the paper's networks (each with
-the estimator refit on its output, applied on request: ``--bias online``).
+Shipped: ``euroc`` / ``tumvi``, what won on validation (``reports/<dataset>-selection.md``): for EuRoC the
+raw gyro's estimator alone, attitude form; for TUM-VI the network trained through its attitude filter as a
+residual (issue #29), alone by default, with that filter as its ``bias.yaml``; ``euroc-faithful`` /
+``tumvi-faithful``, the paper's networks (each with the estimator refit on its output, applied on request:
+``--bias online``).
 """
 
 from __future__ import annotations
@@ -176,11 +178,13 @@ def reship(source: str, name: str, estimator, aoe_deg: Mapping[str, float],
 def export(
     run_dir: str | Path, name: str, aoe_deg: Mapping[str, float], root: str | Path = WEIGHTS_ROOT,
     estimator=None, aoe_with_bias: Mapping[str, Mapping[str, float]] | None = None, recipe: str = "faithful",
-    selection: str | None = None,
+    selection: str | None = None, default_bias: str | None = None,
 ) -> Path:
     """Writes the best weights of ``run_dir`` as ``root/name`` with how they were trained and ``aoe_deg``
     (sequence -> AOE, the evaluation of these weights); with ``estimator`` also ``bias.yaml`` and
-    ``aoe_with_bias`` (``{"online": {...}, "offline": {...}}``) in info.json. Returns the folder."""
+    ``aoe_with_bias`` (``{"online": {...}, "offline": {...}}``) in info.json; ``default_bias``, the form
+    ``correct`` applies by default (``none``: the network alone; unset: online where there is an estimator).
+    Returns the folder."""
     run_dir = Path(run_dir).absolute()
     cfg, weights = runs.load_best_weights(run_dir)
     best = Checkpoints(run_dir / runs.BEST, keep=1)
@@ -212,11 +216,11 @@ def export(
         "selection": selection or "the run's best validation weights",
         "aoe_deg": {k: float(v) for k, v in aoe_deg.items()},
     }
+    if default_bias is not None:
+        info["default_bias"] = default_bias
     for form, aoe in (aoe_with_bias or {}).items():
         info[f"aoe_deg_{form}"] = {k: float(v) for k, v in aoe.items()}
     if estimator is not None:
         bias.write_estimator(estimator, folder / BIAS, f"The bias estimator that follows the weights {name!r}.")
-        if cfg.loss.through_filter:  # trained through that form's filter (issue #29): followed by it by default
-            info["default_bias"] = cfg.loss.through_form
     (folder / INFO).write_text(json.dumps(info, indent=1))
     return folder

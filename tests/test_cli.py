@@ -353,6 +353,17 @@ def test_shipped_estimator_alone_is_the_raw_gyro_and_its_attitude_filter(capsys,
     assert rc == 2 and "a bias estimator alone" in err and not (tmp_path / "n.csv").exists()
 
 
+def test_each_shipped_name_defaults_to_what_validation_chose():
+    """(dataset, network, default --bias) from the shipped files: euroc is its estimator alone, attitude form;
+    tumvi the network trained through its filter, alone; --no-network the raw gyro and the attitude form, which
+    both datasets' estimators have; the paper's networks alone."""
+    assert cli._weights_source("euroc", True) == ("euroc", False, "attitude")
+    assert cli._weights_source("tumvi", True) == ("tumvi", True, "none")
+    for name in ("euroc", "tumvi", "euroc-faithful"):
+        assert cli._weights_source(name, False)[1:] == (False, "attitude"), name
+    assert cli._weights_source("tumvi-faithful", True) == ("tumvi", True, "none")
+
+
 def test_no_network_is_the_raw_gyro_and_the_datasets_estimator(capsys, seq, asl_dir, tmp_path):
     from lgc_jax import bias
 

@@ -183,7 +183,7 @@ def test_export_and_load_round_trip(fake_run, tmp_path, data_dir):
 def test_a_network_trained_through_a_filter_is_chosen_and_shipped_with_that_filter(tmp_path, data_dir, monkeypatch):
     """A residual on the tumvi attitude filter (issue #29) starts as the identity: followed by the filter it was
     trained through, as the shipping choice follows it, it scores the raw gyro's figures in every form (a prior
-    refit on its output would not); exported with that filter, it applies its form by default."""
+    refit on its output would not); exported with that filter and the chosen form, it applies that form by default."""
     cfg = ExperimentConfig()
     cfg = dataclasses.replace(cfg, data=dataclasses.replace(cfg.data, dataset="tumvi"),
                               model=dataclasses.replace(cfg.model, zero_output=True, c_init_std=0.0),
@@ -192,21 +192,30 @@ def test_a_network_trained_through_a_filter_is_chosen_and_shipped_with_that_filt
     load = data.load_sequences  # one training sequence, 2,000 samples of its validation tail: seconds, not minutes
     monkeypatch.setattr(data, "load_sequences", lambda *a, **k: [s.slice(0, cfg.data.val_start + 2000) for s in load(*a, **k)[:1]])
     scores = reproduce.selection_scores("tumvi", [str(run_dir)], data_dir)
-    assert set(scores[str(run_dir)]) == {"alone", *bias.load_estimator("tumvi").forms}
+    assert set(scores[str(run_dir)]) == {"none", *bias.load_estimator("tumvi").forms}
     for row, aoe in scores["raw"].items():
         assert scores[str(run_dir)][row] == pytest.approx(aoe, abs=1e-3), row
-    pretrained.export(run_dir, "residual", {}, root=tmp_path, estimator=train.through_estimator(cfg.loss))
-    assert pretrained.load_info("residual", tmp_path)["default_bias"] == "attitude"
+    _, form = reproduce.online_choice(scores)
+    assert evaluate.mode(f"lgc_net+{form}") == "online"
+    pretrained.export(run_dir, "residual", {}, root=tmp_path, estimator=train.through_estimator(cfg.loss), default_bias=form)
+    assert pretrained.load_info("residual", tmp_path)["default_bias"] == form
     shipped = pretrained.load_estimator("residual", tmp_path)
     assert shipped == train.through_estimator(cfg.loss) and shipped.prior == bias.load_estimator("tumvi").prior
 
 
-@pytest.mark.parametrize("name", ["euroc-faithful", "tumvi-faithful"])
+@pytest.mark.parametrize("name", ["euroc-faithful", "tumvi-faithful", "tumvi"])
 def test_shipped_networks_reproduce_their_recorded_aoe(data_dir, name):
+    """The paper's networks carry the estimator refit on their output, applied on request; ``tumvi``, the network
+    trained through the tumvi attitude filter (what won on validation), carries that filter as trained and runs
+    alone by default, causally."""
     assert name in pretrained.available(), f"no weights {name!r} shipped in {pretrained.WEIGHTS_ROOT}"
-    estimator = pretrained.load_estimator(name)  # refit on the network's output, applied on request
+    estimator = pretrained.load_estimator(name)
     assert pretrained.has_network(name) and estimator is not None
-    assert_reproduces_recorded_aoe(pretrained.load(name), data_dir, estimator)
+    shipped = pretrained.load(name)
+    if name == "tumvi":
+        assert estimator == train.through_estimator(shipped.config.loss) and shipped.info["default_bias"] == "none"
+        assert evaluate.mode(f"lgc_net+{shipped.info['default_bias']}") == "online"
+    assert_reproduces_recorded_aoe(shipped, data_dir, estimator)
 
 
 # The no-network pipelines: the raw gyro and each form of lgc_jax/configs/bias_<dataset>.yaml, as scored on the
@@ -224,17 +233,20 @@ def test_shipped_estimators_reproduce_their_recorded_aoe(data_dir, dataset):
     methods = {form: evaluate.with_bias(evaluate.raw_gyro, estimator, form) for form in estimator.forms}
     seqs = data.load_sequences(dataset, "test", data_dir)
     assert sorted(s.name for s in seqs) == sorted(n for n in recorded["online"] if n != "average")
-    # Shipped under the dataset's name, alone (no network beat it on validation): its info.json records the same.
-    shipped = pretrained.load_info(dataset)
-    assert not pretrained.has_network(dataset) and pretrained.load_estimator(dataset) == estimator
-    assert evaluate.mode(f"raw+{shipped['default_bias']}") == "online"  # what a robot runs
-    with pytest.raises(ValueError, match="a bias estimator alone"):
-        pretrained.load(dataset)
+    # EuRoC ships it under the dataset's name, alone (no network beat it on validation): its info.json records
+    # the same. TUM-VI ships a network there (test_shipped_networks_reproduce_their_recorded_aoe).
+    shipped = pretrained.load_info(dataset) if dataset == "euroc" else None
+    if shipped is not None:
+        assert not pretrained.has_network(dataset) and pretrained.load_estimator(dataset) == estimator
+        assert evaluate.mode(f"raw+{shipped['default_bias']}") == "online"  # what a robot runs
+        with pytest.raises(ValueError, match="a bias estimator alone"):
+            pretrained.load(dataset)
     for r in evaluate.evaluate(methods, seqs):
         for form in methods:
             got = r.estimates[form].metrics["aoe_deg"]
             assert got == pytest.approx(recorded[form][r.window.name]["aoe_deg"], abs=0.01), (form, r.window.name)
-            assert got == pytest.approx(shipped[f"aoe_deg_{form}"][r.window.name], abs=0.01), (form, r.window.name)
+            if shipped is not None:
+                assert got == pytest.approx(shipped[f"aoe_deg_{form}"][r.window.name], abs=0.01), (form, r.window.name)
 
 
 def test_bias_rows_on_a_real_sequence(fake_run, tmp_path, data_dir, monkeypatch, capsys):

@@ -340,7 +340,8 @@ def selection_scores(dataset: str, candidates: typing.Sequence[str], data_dir=No
     """Validation AOE (deg, mean over the tails of the training sequences) of the raw gyro and of each candidate
     network, alone and followed by its bias estimator (the dataset's, its prior refit on the network's output; a
     network trained through a filter, that estimator as trained: ``train.through_estimator``) in each form the
-    dataset's estimator has: ``{input: {"alone": deg, form: deg}}``. Uses no test data."""
+    dataset's estimator has: ``{input: {"none": deg, form: deg}}`` (``none``: alone, as ``--bias none``). Uses no
+    test data."""
     from lgc_jax import ensemble
     from lgc_jax.research import tuning
 
@@ -357,14 +358,15 @@ def selection_scores(dataset: str, candidates: typing.Sequence[str], data_dir=No
         inputs[str(spec)] = (rates_of, followed)
     scores = {}
     for name, (rates_of, est) in inputs.items():
-        methods = {"alone": rates_of} | {form: evaluate.with_bias(rates_of, est, form) for form in base.forms}
+        methods = {"none": rates_of} | {form: evaluate.with_bias(rates_of, est, form) for form in base.forms}
         scores[name] = {row: tuning.mean_aoe(tails, [method(t) for t in tails]) for row, method in methods.items()}
     return scores
 
 
 def _causal(row: typing.Mapping[str, float]) -> dict[str, float]:
-    """The forms of one ``selection_scores`` row that are causal (``evaluate.mode``), with their AOE."""
-    return {form: aoe for form, aoe in row.items() if form != "alone" and evaluate.mode(f"raw+{form}") == "online"}
+    """The forms of one ``selection_scores`` row that are causal (``evaluate.mode``; ``none``, the input alone, is),
+    with their AOE."""
+    return {form: aoe for form, aoe in row.items() if evaluate.mode(f"raw+{form}") == "online"}
 
 
 def online_choice(scores: typing.Mapping[str, typing.Mapping[str, float]]) -> tuple[str, str]:
@@ -377,13 +379,14 @@ def online_choice(scores: typing.Mapping[str, typing.Mapping[str, float]]) -> tu
 def selection_markdown(dataset: str, scores: typing.Mapping[str, typing.Mapping[str, float]]) -> str:
     """``selection_scores`` as the report ``experiments.select_shipped`` writes, with the online choice."""
     start = ExperimentConfig().data.val_start
-    forms = [f for f in next(iter(scores.values())) if f != "alone"]
+    forms = [f for f in next(iter(scores.values())) if f != "none"]
     name, form = online_choice(scores)
     lines = [f"# Choosing the shipped `{dataset}` model on validation", "",
              f"AOE (deg), mean over the validation tails (samples {start} on) of the {dataset} training sequences.", "",
              "| input | alone | " + " | ".join(f"+ {f}" for f in forms) + " |", "| --- " * (len(forms) + 2) + "|"]
-    lines += [f"| `{n}` | " + " | ".join(f"{row[f]:.2f}" for f in ("alone", *forms)) + " |" for n, row in scores.items()]
-    return "\n".join(lines + ["", f"Lowest among the online (causal) pipelines: `{name}` + {form}, {scores[name][form]:.2f}.", ""])
+    lines += [f"| `{n}` | " + " | ".join(f"{row[f]:.2f}" for f in ("none", *forms)) + " |" for n, row in scores.items()]
+    pipeline = f"`{name}` " + ("alone" if form == "none" else f"+ {form}")
+    return "\n".join(lines + ["", f"Lowest among the online (causal) pipelines: {pipeline}, {scores[name][form]:.2f}.", ""])
 
 
 def ship_estimator(dataset: str, form: str, scores: typing.Mapping[str, typing.Mapping[str, float]], report: Path,
@@ -397,7 +400,7 @@ def ship_estimator(dataset: str, form: str, scores: typing.Mapping[str, typing.M
     results = evaluate.evaluate(methods, data.load_sequences(dataset, "test", data_dir))
     aoe = {f: {r.window.name: r.estimates[f].metrics["aoe_deg"] for r in results} for f in methods}
     networks = {n: min(_causal(row).values()) for n, row in scores.items() if n != "raw"}
-    beaten = "; ".join(f"`{n}` + its estimator {v:.2f}" for n, v in networks.items()) or "no network was a candidate"
+    beaten = "; ".join(f"`{n}` at best {v:.2f}" for n, v in networks.items()) or "no network was a candidate"
     note = (f"no network: the raw gyro followed by the {dataset} estimator ({bias.default_config_path(dataset).name}, {form} "
             f"form by default), the lowest validation AOE among the online pipelines ({report}: {scores['raw'][form]:.2f}; "
             f"{beaten})")
