@@ -1,9 +1,9 @@
 """LGC-Net trained through the shipped steered filter (issue #29; ``lgc_jax.research.end_to_end``).
 
     python -m experiments.end_to_end --dataset euroc|tumvi|DIR [--seeds 0 1 2] [--epochs E] [--form attitude|online]
-        [--variant faithful|calibration] [--residual] [--runs runs] [--out reports/end_to_end] [--no-train]
+        [--variant faithful|calibration] [--residual] [--no-filter-in-loss] [--runs runs] [--out reports/end_to_end] [--no-train]
 
-Trains one run per seed under RUNS/e2e-<name> (<dataset>-<form>[-<variant>][-residual]; resumable: run it again after an
+Trains one run per seed under RUNS/e2e-<name> (<dataset>-<form>[-<variant>][-residual][-control]; resumable: run it again after an
 interruption), then scores the test split and the validation tails and writes OUT/<name>.md / .json. Two processes with different --seeds use
 both cores; --no-train scores what is there.
 """
@@ -27,6 +27,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--residual", action="store_true",
                    help="the network a residual on the shipped filter: it starts as the identity (ModelConfig.zero_output, "
                    "C = 0), the filter from its own prior (LossConfig.through_prior)")
+    p.add_argument("--filter-in-loss", action=argparse.BooleanOptionalAction, default=True,
+                   help="--no-filter-in-loss: the control, all the same but the loss, on the network's own output; scored "
+                   "after the dataset's single filter, its prior the shipped one")
     p.add_argument("--runs", type=Path, default=Path("runs"))
     p.add_argument("--out", type=Path, default=Path("reports/end_to_end"))
     p.add_argument("--data-dir", type=Path, default=None)
@@ -38,17 +41,17 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import data
     from lgc_jax.research import end_to_end
 
-    name = f"{data.spec_of(args.dataset).name}-{args.form}" + (f"-{args.variant}" if args.variant != "faithful" else "") + ("-residual" if args.residual else "")
+    name = f"{data.spec_of(args.dataset).name}-{args.form}" + (f"-{args.variant}" if args.variant != "faithful" else "") + ("-residual" if args.residual else "") + ("" if args.filter_in_loss else "-control")
     root = args.runs / f"e2e-{name}"
     if args.train:
-        end_to_end.train_seeds(end_to_end.recipe(args.dataset, args.form, args.epochs, args.variant, args.residual), root, args.seeds, args.data_dir)
+        end_to_end.train_seeds(end_to_end.recipe(args.dataset, args.form, args.epochs, args.variant, args.residual, args.filter_in_loss), root, args.seeds, args.data_dir)
     result = end_to_end.scores(args.dataset, root, args.seeds, args.data_dir)
     validation = end_to_end.validation_scores(args.dataset, root, args.seeds, args.data_dir)
     args.out.mkdir(parents=True, exist_ok=True)
     stem = args.out / name
     stem.with_suffix(".json").write_text(json.dumps({"test": result, "validation": validation}, indent=1))
     how = "python -m experiments.end_to_end " + " ".join(argv if argv is not None else sys.argv[1:])
-    stem.with_suffix(".md").write_text(end_to_end.markdown(result, validation, how))
+    stem.with_suffix(".md").write_text(end_to_end.markdown(result, validation, how, args.filter_in_loss))
     print(stem.with_suffix(".md").read_text())
     return 0
 

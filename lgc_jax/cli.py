@@ -186,7 +186,8 @@ def correct_parser() -> argparse.ArgumentParser:
         help="generic (the default: no network, the generic estimator for an IMU the project does not know, no "
         "dataset prior, its noise measured from the log; --bias offline by default); shipped, what won on validation: "
         "euroc (no network, the raw gyro and the dataset's bias estimator, --bias attitude by default), tumvi (the "
-        "network trained through the tumvi attitude filter as a residual, alone by default; --bias adds that filter), "
+        "network started as the identity and trained 100 epochs, alone by default; --bias adds the estimator refit on "
+        "its output), "
         "euroc-faithful, tumvi-faithful (the paper's networks, alone by default; --bias online|offline|smoother adds "
         "the estimator refit on their output); or a training run directory (its best weights). All but generic "
         "check first that the log is of the IMU they were fitted to",

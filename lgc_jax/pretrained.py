@@ -22,8 +22,8 @@ not copied: that file is the one ``tune_bias --ship`` writes), the form ``correc
 (``"default_bias"``), and its test AOE per form.
 
 Shipped: ``euroc`` / ``tumvi``, what won on validation (``reports/<dataset>-selection.md``): for EuRoC the
-raw gyro's estimator alone, attitude form; for TUM-VI the network trained through its attitude filter as a
-residual (issue #29), alone by default, with that filter as its ``bias.yaml``; ``euroc-faithful`` /
+raw gyro's estimator alone, attitude form; for TUM-VI the network started as the identity and trained 100 epochs
+(issue #29's residual control), alone by default, its ``bias.yaml`` refit on its output; ``euroc-faithful`` /
 ``tumvi-faithful``, the paper's networks (each with the estimator refit on its output, applied on request:
 ``--bias online``).
 """

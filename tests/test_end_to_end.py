@@ -118,3 +118,14 @@ def test_the_recipe_on_a_dataset_folder_goes_through_its_own_estimator(tmp_path)
     tuned = dataclasses.replace(bias.load_estimator("euroc"), prior=(0.01, 0.0, 0.0), prior_cov=())
     bias.write_estimator(tuned, folder / "bias.yaml", "a test estimator")
     assert bias.load_estimator(cfg.loss.through_filter) == tuned
+
+
+def test_the_residuals_control_differs_from_it_by_the_loss_alone():
+    """``--residual --no-filter-in-loss``: the same recipe (model, schedule, selection) with no filter in the
+    loss, so that a gain of the residual is the filter's in the loss, not the identity start's."""
+    from lgc_jax.research import end_to_end
+
+    residual, control = (end_to_end.recipe("tumvi", residual=True, filter_in_loss=f) for f in (True, False))
+    assert residual.loss.through_filter == "tumvi" and residual.loss.through_prior and residual.model.zero_output
+    assert control.loss.through_filter == "" and not control.loss.through_prior
+    assert dataclasses.replace(control, loss=residual.loss) == residual

@@ -205,15 +205,14 @@ def test_a_network_trained_through_a_filter_is_chosen_and_shipped_with_that_filt
 
 @pytest.mark.parametrize("name", ["euroc-faithful", "tumvi-faithful", "tumvi"])
 def test_shipped_networks_reproduce_their_recorded_aoe(data_dir, name):
-    """The paper's networks carry the estimator refit on their output, applied on request; ``tumvi``, the network
-    trained through the tumvi attitude filter (what won on validation), carries that filter as trained and runs
-    alone by default, causally."""
+    """Each carries the estimator refit on its output, applied on request; ``tumvi``, what won on validation (the
+    network started as the identity, 100 epochs: issue #29's control), runs alone by default, causally."""
     assert name in pretrained.available(), f"no weights {name!r} shipped in {pretrained.WEIGHTS_ROOT}"
     estimator = pretrained.load_estimator(name)
     assert pretrained.has_network(name) and estimator is not None
     shipped = pretrained.load(name)
     if name == "tumvi":
-        assert estimator == train.through_estimator(shipped.config.loss) and shipped.info["default_bias"] == "none"
+        assert shipped.config.model.zero_output and shipped.info["default_bias"] == "none"
         assert evaluate.mode(f"lgc_net+{shipped.info['default_bias']}") == "online"
     assert_reproduces_recorded_aoe(shipped, data_dir, estimator)
 

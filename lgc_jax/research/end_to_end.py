@@ -28,14 +28,16 @@ RESIDUAL_EPOCHS, RESIDUAL_VAL_EVERY = 100, 10
 
 
 def recipe(dataset: str, form: str = "attitude", epochs: int | None = None, variant: str = "faithful",
-           residual: bool = False) -> config.ExperimentConfig:
+           residual: bool = False, filter_in_loss: bool = True) -> config.ExperimentConfig:
     """The ``beyond`` recipe of ``dataset`` (a folder's: ``experiments/configs/dataset.yaml``, through its
     ``bias.yaml``, else the generic estimator) with the loss after its estimator's ``form`` filter: no ``debias``
     (the filter removes the bias; a loss blind to it would not see the filter's errors), weights kept on the
     validation AOE after the filter; ``variant`` the model's (``calibration``: ``A w + b`` alone, 12 parameters,
     what the filter cannot see of a constant calibration); ``residual``: the network a residual on the estimator
     as shipped, so that the untrained pipeline is that filter: it starts as the identity (``ModelConfig.zero_output``,
-    ``C`` zero) and the filter from its own prior (``LossConfig.through_prior``)."""
+    ``C`` zero) and the filter from its own prior (``LossConfig.through_prior``); ``filter_in_loss`` off, the
+    control: all the same but the loss, on the network's own output (``scores`` puts the dataset's single filter
+    after it, its prior the shipped one)."""
     if data.is_folder(dataset):  # a dataset folder: its recipe (the EuRoC one, windows fitted to its sequences)
         cfg = config.load(config.ExperimentConfig, RECIPES / "dataset.yaml", {"data": {"dataset": dataset}})
     else:
@@ -43,7 +45,8 @@ def recipe(dataset: str, form: str = "attitude", epochs: int | None = None, vari
     cfg = dataclasses.replace(cfg, model=dataclasses.replace(cfg.model, variant=variant))
     if residual:
         cfg = dataclasses.replace(cfg, model=dataclasses.replace(cfg.model, zero_output=True, c_init_std=0.0))
-    loss = dataclasses.replace(cfg.loss, debias=False, through_filter=dataset, through_form=form, through_prior=residual)
+    loss = dataclasses.replace(cfg.loss, debias=False, through_filter=dataset if filter_in_loss else "", through_form=form,
+                               through_prior=residual and filter_in_loss)
     train_cfg = dataclasses.replace(cfg.train, select_on="aoe", epochs=epochs or (RESIDUAL_EPOCHS if residual else cfg.train.epochs),
                                     val_every=RESIDUAL_VAL_EVERY if residual else cfg.train.val_every)  # fmt: skip
     optim = dataclasses.replace(cfg.optim, restart_period=train_cfg.epochs)  # one cosine over the run, as the recipe
@@ -63,13 +66,16 @@ def train_seeds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence
                         resume=folder.exists())  # fmt: skip
 
 
-def _trained(root: Path, seeds: typing.Sequence[int]):
-    """``(seed, network, the estimator it was trained through with its zero prior)`` of each finished seed."""
+def _trained(dataset: str, root: Path, seeds: typing.Sequence[int]):
+    """``(seed, network, the estimator it was trained through, as it follows it)`` of each finished seed; a
+    network trained with no filter in its loss (the control), the dataset's single filter, its prior shipped."""
     for seed in seeds:
         folder = run_dir(root, seed)
         if (folder / runs.BEST).is_dir():
             cfg, weights = runs.load_best_weights(folder)
-            yield seed, evaluate.network(cfg.model, weights), train.through_estimator(cfg.loss)
+            through = (train.through_estimator(cfg.loss) if cfg.loss.through_filter
+                       else dataclasses.replace(bias.dataset_estimator(dataset), attitude_bag=()))
+            yield seed, evaluate.network(cfg.model, weights), through
 
 
 def _add(aoe: dict, scored: dict[str, float], name: str) -> None:
@@ -92,7 +98,7 @@ def scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None,
     aoe: dict[str, dict[str, list[float]]] = {}
     for w in windows:
         _add(aoe, evaluate.aoe_of(fixed, w), w.name)
-    for seed, net, through in _trained(root, seeds):
+    for seed, net, through in _trained(dataset, root, seeds):
         methods = {"e2e": net, **{f"e2e+{form}": evaluate.with_bias(net, through, form) for form in ("attitude", "online", "offline")}}
         for w in windows:
             _add(aoe, evaluate.aoe_of(methods, w), w.name)
@@ -110,7 +116,7 @@ def validation_scores(dataset: str, root: Path, seeds: typing.Sequence[int], dat
     aoe: dict[str, dict[str, list[float]]] = {}
     for w in tails:
         _add(aoe, evaluate.aoe_of(raw, w), w.name)
-    for _, net, through in _trained(root, seeds):
+    for _, net, through in _trained(dataset, root, seeds):
         for w in tails:
             _add(aoe, evaluate.aoe_of({"e2e+attitude": evaluate.with_bias(net, through, "attitude")}, w), w.name)
     return {"dataset": dataset, "aoe": aoe}
@@ -129,9 +135,10 @@ def table(result: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def markdown(test: dict, validation: dict, how: str) -> str:
+def markdown(test: dict, validation: dict, how: str, filter_in_loss: bool = True) -> str:
     """The report: the test table, then the validation tails' (what chooses)."""
-    return "\n".join([f"# Trained through the filter: {test['dataset']}", "", f"Test AOE (deg). Made by `{how}`.", "", table(test),
+    title = "Trained through the filter" if filter_in_loss else "The control: no filter in the loss (rows e2e: the network)"
+    return "\n".join([f"# {title}: {test['dataset']}", "", f"Test AOE (deg). Made by `{how}`.", "", table(test),
                       "## Validation (the training sequences' tails: what chooses)", "", table(validation)])
 
 

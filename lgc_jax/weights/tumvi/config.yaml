@@ -26,9 +26,9 @@ loss:
   - 2048
   long_weight: 0.5
   debias: false
-  through_filter: tumvi
+  through_filter: ''
   through_form: attitude
-  through_prior: true
+  through_prior: false
 augment:
   gyro_noise_std: 8.0e-05
   acc_noise_std: 0.001
