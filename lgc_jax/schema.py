@@ -140,7 +140,11 @@ def to_dict(config) -> dict:
 
 
 def dump(config, path: str | Path, header: str = "") -> None:
-    """``config`` as YAML at ``path`` (its folder made), ``header`` (its provenance) as comment lines above it."""
+    """``config`` as YAML at ``path`` (its folder made), ``header`` (its provenance) as comment lines above it.
+    A config that would not load back (a value of the wrong type, e.g. None for a string) is a ConfigError
+    naming the field, and nothing is written: a run fails at its start, not when it is read."""
+    plain = to_dict(config)
+    from_dict(type(config), plain, where=f"{path} (not written)")
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     comments = "".join(f"# {line}\n" for line in header.splitlines())
-    Path(path).write_text(comments + yaml.safe_dump(to_dict(config), sort_keys=False))
+    Path(path).write_text(comments + yaml.safe_dump(plain, sort_keys=False))

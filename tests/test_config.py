@@ -29,6 +29,17 @@ def test_round_trip_through_yaml(tmp_path):
     assert config.load(config.ExperimentConfig, tmp_path / "c.yaml") == cfg
 
 
+def test_a_config_that_would_not_load_back_is_not_written(tmp_path):
+    """None where the field is a string (unset is ""): written, it would fail only when a run is read back."""
+    import dataclasses
+
+    cfg = config.ExperimentConfig()
+    bad = dataclasses.replace(cfg, loss=dataclasses.replace(cfg.loss, through_filter=None))
+    with pytest.raises(config.ConfigError, match=r"c.yaml \(not written\).loss.through_filter: expected a string"):
+        config.dump(bad, tmp_path / "c.yaml")
+    assert not (tmp_path / "c.yaml").exists()
+
+
 @pytest.mark.parametrize(
     ("text", "message"),
     [
