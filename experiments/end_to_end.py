@@ -1,9 +1,9 @@
 """LGC-Net trained through the shipped steered filter (issue #29; ``lgc_jax.research.end_to_end``).
 
     python -m experiments.end_to_end --dataset euroc|tumvi|DIR [--seeds 0 1 2] [--epochs E] [--form attitude|online]
-        [--variant faithful|calibration] [--residual] [--no-filter-in-loss] [--runs runs] [--out reports/end_to_end] [--no-train]
+        [--variant faithful|calibration] [--residual [--start-at-prior]] [--no-filter-in-loss] [--runs runs] [--out reports/end_to_end] [--no-train]
 
-Trains one run per seed under RUNS/e2e-<name> (<dataset>-<form>[-<variant>][-residual][-control]; resumable: run it again after an
+Trains one run per seed under RUNS/e2e-<name> (<dataset>-<form>[-<variant>][-residual][-prior][-control]; resumable: run it again after an
 interruption), then scores the test split and the validation tails and writes OUT/<name>.md / .json. Two processes with different --seeds use
 both cores; --no-train scores what is there.
 """
@@ -27,6 +27,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--residual", action="store_true",
                    help="the network a residual on the shipped filter: it starts as the identity (ModelConfig.zero_output, "
                    "C = 0), the filter from its own prior (LossConfig.through_prior)")
+    p.add_argument("--start-at-prior", action="store_true",
+                   help="with --residual: it starts as the gyro less the dataset estimator's prior (ModelConfig.start_bias_rad_s)")
     p.add_argument("--filter-in-loss", action=argparse.BooleanOptionalAction, default=True,
                    help="--no-filter-in-loss: the control, all the same but the loss, on the network's own output; scored "
                    "after the dataset's single filter, its prior the shipped one")
@@ -35,16 +37,18 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--data-dir", type=Path, default=None)
     p.add_argument("--train", action=argparse.BooleanOptionalAction, default=True)
     args = p.parse_args(argv)
+    if args.start_at_prior and not args.residual:
+        p.error("--start-at-prior goes with --residual")
     from lgc_jax import runtime
 
     runtime.configure(devices=1, x64=True, compilation_cache=True)
     from lgc_jax import data
     from lgc_jax.research import end_to_end
 
-    name = f"{data.spec_of(args.dataset).name}-{args.form}" + (f"-{args.variant}" if args.variant != "faithful" else "") + ("-residual" if args.residual else "") + ("" if args.filter_in_loss else "-control")
+    name = f"{data.spec_of(args.dataset).name}-{args.form}" + (f"-{args.variant}" if args.variant != "faithful" else "") + ("-residual" if args.residual else "") + ("-prior" if args.start_at_prior else "") + ("" if args.filter_in_loss else "-control")
     root = args.runs / f"e2e-{name}"
     if args.train:
-        end_to_end.train_seeds(end_to_end.recipe(args.dataset, args.form, args.epochs, args.variant, args.residual, args.filter_in_loss), root, args.seeds, args.data_dir)
+        end_to_end.train_seeds(end_to_end.recipe(args.dataset, args.form, args.epochs, args.variant, args.residual, args.filter_in_loss, args.start_at_prior), root, args.seeds, args.data_dir)
     result = end_to_end.scores(args.dataset, root, args.seeds, args.data_dir)
     validation = end_to_end.validation_scores(args.dataset, root, args.seeds, args.data_dir)
     args.out.mkdir(parents=True, exist_ok=True)

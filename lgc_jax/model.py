@@ -71,6 +71,9 @@ class ModelConfig:
       identity (``w_tilde = w``): a residual that training moves only where the loss asks. Trained through the
       filter with the weights kept on validation, the kept network is never worse there than the filter alone
       (issue #29).
+    start_bias_rad_s: with ``zero_output``, a bias the untrained network already takes out (``w_tilde = w - b``,
+      the output layer's bias set so): a dataset estimator's prior, so that a short schedule need not learn
+      EuRoC's 0.08 rad/s from zero (Adam moves a weight by about the learning rate a step).
     precision: "float32" (the faithful recipe) or "bfloat16": the operands of the 1x1 products of the DSC
       blocks and the LKA (activations, kernels, and in the backward pass the cotangents) are rounded to
       bfloat16, the products accumulate in float32; everything else (depthwise sums, BatchNorm, GELU, the
@@ -83,6 +86,7 @@ class ModelConfig:
     dropout: float = 0.1
     c_init_std: float = 0.05
     zero_output: bool = False
+    start_bias_rad_s: tuple[float, float, float] = (0.0, 0.0, 0.0)
     precision: str = "float32"
 
     def __post_init__(self):
@@ -94,7 +98,10 @@ class ModelConfig:
             raise ValueError(f"gyro_std_deg needs 3 values, got {self.gyro_std_deg!r}")
         if not 0.0 <= self.dropout < 1.0:
             raise ValueError(f"dropout must be in [0, 1), got {self.dropout}")
+        if len(self.start_bias_rad_s) != 3 or (any(self.start_bias_rad_s) and not self.zero_output):
+            raise ValueError(f"start_bias_rad_s needs 3 values and zero_output, got {self.start_bias_rad_s!r}")
         object.__setattr__(self, "gyro_std_deg", tuple(float(s) for s in self.gyro_std_deg))
+        object.__setattr__(self, "start_bias_rad_s", tuple(float(b) for b in self.start_bias_rad_s))
 
 
 def receptive_field(config: ModelConfig) -> tuple[int, int]:
@@ -491,10 +498,11 @@ class LGCNet(nnx.Module):
             else None
         )
         self.out = PointwiseConv(CHANNELS[-1], 3, use_bias=True, rngs=rngs)
-        if config.zero_output:
-            self.out.kernel[...], self.out.bias[...] = jnp.zeros_like(self.out.kernel[...]), jnp.zeros_like(self.out.bias[...])
-        self.C = nnx.Param(config.c_init_std * jax.random.normal(rngs.params(), (3, 3), jnp.float32))
         self.gyro_std_rad = tuple(math.radians(s) for s in config.gyro_std_deg)
+        if config.zero_output:  # delta = out(h) * gyro_std (below): the bias that makes it -start_bias
+            start = -jnp.asarray(config.start_bias_rad_s, jnp.float32) / jnp.asarray(self.gyro_std_rad, jnp.float32)
+            self.out.kernel[...], self.out.bias[...] = jnp.zeros_like(self.out.kernel[...]), start.reshape(self.out.bias[...].shape)
+        self.C = nnx.Param(config.c_init_std * jax.random.normal(rngs.params(), (3, 3), jnp.float32))
 
     def __call__(self, imu_BxTx6, *, train: bool, rng):
         x = (imu_BxTx6 - self.imu_mean[...]) / self.imu_std[...]

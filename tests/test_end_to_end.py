@@ -129,3 +129,5 @@ def test_the_residuals_control_differs_from_it_by_the_loss_alone():
     assert residual.loss.through_filter == "tumvi" and residual.loss.through_prior and residual.model.zero_output
     assert control.loss.through_filter == "" and not control.loss.through_prior
     assert dataclasses.replace(control, loss=residual.loss) == residual
+    at_prior = end_to_end.recipe("euroc", residual=True, filter_in_loss=False, start_at_prior=True)  # the gyro less the prior
+    assert at_prior.model.start_bias_rad_s == bias.dataset_estimator("euroc").prior and at_prior.model.zero_output

@@ -130,6 +130,13 @@ def test_zero_output_starts_as_the_identity(faithful, x_BxTx6):
     default = {k: v for k, v in faithful[0].items() if k not in ("out", "C")}
     jax.tree.map(np.testing.assert_array_equal, default, {k: params[k] for k in default})
     assert not np.any(params["out"]["kernel"]) and not np.any(params["out"]["bias"])
+    # start_bias_rad_s: the untrained network takes that bias out, and only with zero_output
+    start = model.ModelConfig(zero_output=True, c_init_std=0.0, start_bias_rad_s=(-0.002, 0.02, 0.078))
+    params, state = model.init(start, jax.random.key(0), EUROC_MEAN, EUROC_STD)
+    w, _ = apply_jit(start, params, state, x_BxTx6, train=False)
+    np.testing.assert_allclose(w, x_BxTx6[..., :3] - np.array([-0.002, 0.02, 0.078]), rtol=0, atol=1e-6)
+    with pytest.raises(ValueError, match="start_bias_rad_s"):
+        model.ModelConfig(start_bias_rad_s=(0.0, 0.0, 0.078))
 
 
 # --- train / eval semantics ----------------------------------------------------------------------------------
