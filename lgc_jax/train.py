@@ -165,6 +165,15 @@ def through_estimator(lc: losses.LossConfig) -> bias.BiasEstimator:
     return estimator if lc.through_prior else dataclasses.replace(estimator, prior=(0.0, 0.0, 0.0), prior_cov=())
 
 
+def loss_filter(lc: losses.LossConfig) -> tuple[bias.OnlineConfig, str | None, tuple[np.ndarray, np.ndarray]]:
+    """The causal filter the loss runs (``lc.through_form`` of ``through_estimator``): its config, its steering
+    (None: the online form) and the prior mean and covariance it starts from."""
+    estimator = through_estimator(lc)
+    steer = estimator.steer if lc.through_form == "attitude" else None
+    config = estimator.attitude if steer else estimator.online
+    return config, steer, estimator.prior_for(config)
+
+
 def through_filter(lc: losses.LossConfig, rates_BxTx3, imu_BxTx6, batch: data.Batch) -> jax.Array:
     """``[B, T, 3]`` float64: the network's rates after the causal filter of ``lc.through_filter`` (issue #29),
     each window filtered on its own from a zero prior (the network's output carries no known bias; with
@@ -172,12 +181,9 @@ def through_filter(lc: losses.LossConfig, rates_BxTx3, imu_BxTx6, batch: data.Ba
     the rates as they are when it is unset."""
     if not lc.through_filter:
         return rates_BxTx3
-    estimator = bias.load_estimator(lc.through_filter)
-    steer = estimator.steer if lc.through_form == "attitude" else None
-    config = estimator.attitude if steer else estimator.online
+    config, steer, (prior_3, prior_cov_3x3) = loss_filter(lc)
     f64 = jnp.float64
     rot0 = so3.quat_to_matrix_wxyz(batch.q_gt_wxyz[:, 0].astype(f64))
-    prior_3, prior_cov_3x3 = estimator.prior_for(config) if lc.through_prior else (np.zeros(3), None)
 
     def one(rates_Tx3, acc_Tx3, dt_T, rot0_3x3):
         return bias.filtered_rates(config, rates_Tx3, acc_Tx3, dt_T, jnp.asarray(prior_3, f64), prior_cov_3x3, rot0_3x3=rot0_3x3, steer=steer)

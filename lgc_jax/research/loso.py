@@ -110,9 +110,8 @@ def train_folds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence
     ``only``: these held-out sequences. With ``keep``, each finished run is also exported there (``keep_run``)
     and a fold and seed already exported there is not trained again."""
     if cfg.loss.through_prior:
-        through = train.through_estimator(cfg.loss)
-        form = through.attitude if cfg.loss.through_form == "attitude" else through.online
-        if np.any(through.prior_for(form)[0]):
+        _, _, (prior_3, _) = train.loss_filter(cfg.loss)
+        if np.any(prior_3):
             raise ValueError(f"loss.through_prior: the {cfg.loss.through_filter} estimator's {cfg.loss.through_form} form starts "
                              "from a prior fitted on sequences that some folds hold out (a prior refit per fold is not built)")
     out = []
