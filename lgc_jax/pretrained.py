@@ -21,9 +21,10 @@ only: ``"network": false``, the dataset whose raw-gyro estimator it is (``lgc_ja
 not copied: that file is the one ``tune_bias --ship`` writes), the form ``correct`` applies by default
 (``"default_bias"``), and its test AOE per form.
 
-Shipped: ``euroc`` / ``tumvi``, what won on validation (``reports/<dataset>-selection.md``): for EuRoC the
-raw gyro's estimator alone, attitude form; for TUM-VI the network started as the identity and trained 100 epochs
-(issue #29's residual control), alone by default, its ``bias.yaml`` refit on its output; ``euroc-faithful`` /
+Shipped: ``euroc`` / ``tumvi``, what won on held-out training sequences (``reports/<dataset>-selection.md``):
+the raw gyro's estimator alone, attitude form; ``tumvi-control``, the network started as the identity and trained
+100 epochs (issue #29's residual control, which the tails chose and held-out training rooms did not), alone by
+default, its ``bias.yaml`` refit on its output; ``euroc-faithful`` /
 ``tumvi-faithful``, the paper's networks (each with the estimator refit on its output, applied on request:
 ``--bias online``).
 """

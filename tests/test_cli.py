@@ -248,7 +248,7 @@ def test_unknown_weights_are_refused_before_the_log_is_read(capsys, seq, tmp_pat
     log = plain()(seq, tmp_path)
     rc, _, err = correct(capsys, log, "--weights", "tumvi-best", "--out", tmp_path / "rates.csv")
     assert rc == 2 and err.startswith("error: --weights tumvi-best: neither generic") and len(err.splitlines()) == 1
-    assert "euroc, euroc-faithful, tumvi, tumvi-faithful" in err and not (tmp_path / "rates.csv").exists()
+    assert "euroc, euroc-faithful, tumvi, tumvi-control, tumvi-faithful" in err and not (tmp_path / "rates.csv").exists()
 
 
 @pytest.mark.parametrize(
@@ -354,12 +354,14 @@ def test_shipped_estimator_alone_is_the_raw_gyro_and_its_attitude_filter(capsys,
 
 
 def test_each_shipped_name_defaults_to_what_validation_chose():
-    """(dataset, network, default --bias) from the shipped files: euroc is its estimator alone, attitude form;
-    tumvi the network trained through its filter, alone; --no-network the raw gyro and the attitude form, which
-    both datasets' estimators have; the paper's networks alone."""
-    assert cli._weights_source("euroc", True) == ("euroc", False, "attitude")
-    assert cli._weights_source("tumvi", True) == ("tumvi", True, "none")
-    for name in ("euroc", "tumvi", "euroc-faithful"):
+    """(dataset, network, default --bias) from the shipped files: euroc and tumvi are their estimators alone,
+    attitude form (what won on held-out training sequences); tumvi-control the network started as the identity,
+    alone; --no-network the raw gyro and the attitude form, which both datasets' estimators have; the paper's
+    networks alone."""
+    for dataset in ("euroc", "tumvi"):
+        assert cli._weights_source(dataset, True) == (dataset, False, "attitude")
+    assert cli._weights_source("tumvi-control", True) == ("tumvi", True, "none")
+    for name in ("euroc", "tumvi", "tumvi-control", "euroc-faithful"):
         assert cli._weights_source(name, False)[1:] == (False, "attitude"), name
     assert cli._weights_source("tumvi-faithful", True) == ("tumvi", True, "none")
 

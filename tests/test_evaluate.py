@@ -203,15 +203,16 @@ def test_a_network_trained_through_a_filter_is_chosen_and_shipped_with_that_filt
     assert shipped == train.through_estimator(cfg.loss) and shipped.prior == bias.load_estimator("tumvi").prior
 
 
-@pytest.mark.parametrize("name", ["euroc-faithful", "tumvi-faithful", "tumvi"])
+@pytest.mark.parametrize("name", ["euroc-faithful", "tumvi-faithful", "tumvi-control"])
 def test_shipped_networks_reproduce_their_recorded_aoe(data_dir, name):
-    """Each carries the estimator refit on its output, applied on request; ``tumvi``, what won on validation (the
-    network started as the identity, 100 epochs: issue #29's control), runs alone by default, causally."""
+    """Each carries the estimator refit on its output, applied on request; ``tumvi-control`` (the network started
+    as the identity, 100 epochs: issue #29's control; the tails chose it, held-out training rooms did not) runs
+    alone by default, causally."""
     assert name in pretrained.available(), f"no weights {name!r} shipped in {pretrained.WEIGHTS_ROOT}"
     estimator = pretrained.load_estimator(name)
     assert pretrained.has_network(name) and estimator is not None
     shipped = pretrained.load(name)
-    if name == "tumvi":
+    if name == "tumvi-control":
         assert shipped.config.model.zero_output and shipped.info["default_bias"] == "none"
         assert evaluate.mode(f"lgc_net+{shipped.info['default_bias']}") == "online"
     assert_reproduces_recorded_aoe(shipped, data_dir, estimator)
@@ -232,20 +233,18 @@ def test_shipped_estimators_reproduce_their_recorded_aoe(data_dir, dataset):
     methods = {form: evaluate.with_bias(evaluate.raw_gyro, estimator, form) for form in estimator.forms}
     seqs = data.load_sequences(dataset, "test", data_dir)
     assert sorted(s.name for s in seqs) == sorted(n for n in recorded["online"] if n != "average")
-    # EuRoC ships it under the dataset's name, alone (no network beat it on validation): its info.json records
-    # the same. TUM-VI ships a network there (test_shipped_networks_reproduce_their_recorded_aoe).
-    shipped = pretrained.load_info(dataset) if dataset == "euroc" else None
-    if shipped is not None:
-        assert not pretrained.has_network(dataset) and pretrained.load_estimator(dataset) == estimator
-        assert evaluate.mode(f"raw+{shipped['default_bias']}") == "online"  # what a robot runs
-        with pytest.raises(ValueError, match="a bias estimator alone"):
-            pretrained.load(dataset)
+    # Shipped under the dataset's name, alone (no network beat it on held-out training sequences): its info.json
+    # records the same figures.
+    shipped = pretrained.load_info(dataset)
+    assert not pretrained.has_network(dataset) and pretrained.load_estimator(dataset) == estimator
+    assert evaluate.mode(f"raw+{shipped['default_bias']}") == "online"  # what a robot runs
+    with pytest.raises(ValueError, match="a bias estimator alone"):
+        pretrained.load(dataset)
     for r in evaluate.evaluate(methods, seqs):
         for form in methods:
             got = r.estimates[form].metrics["aoe_deg"]
             assert got == pytest.approx(recorded[form][r.window.name]["aoe_deg"], abs=0.01), (form, r.window.name)
-            if shipped is not None:
-                assert got == pytest.approx(shipped[f"aoe_deg_{form}"][r.window.name], abs=0.01), (form, r.window.name)
+            assert got == pytest.approx(shipped[f"aoe_deg_{form}"][r.window.name], abs=0.01), (form, r.window.name)
 
 
 def test_bias_rows_on_a_real_sequence(fake_run, tmp_path, data_dir, monkeypatch, capsys):

@@ -11,7 +11,7 @@ import pytest
 
 from lgc_jax import bias, config, data, evaluate, losses, model, pretrained, runs
 from lgc_jax.checkpoint import Checkpoints
-from lgc_jax.research import loso, tuning
+from lgc_jax.research import end_to_end, loso, tuning
 
 
 def test_every_sequence_is_held_out_once():
@@ -63,6 +63,44 @@ def test_no_fold_fits_anything_on_its_held_out_sequence(monkeypatch, data_dir, t
     assert trained == []
     loso.train_folds(through_prior("tumvi"), tmp_path, seeds=[0], epochs=7, data_dir=data_dir, only=["room2"])
     assert [f.name for _, f in trained] == ["room2-seed0"]
+
+
+def test_training_split_folds_never_read_a_test_sequence_and_start_at_their_own_prior(monkeypatch, data_dir, tmp_path):
+    """The shipping rule's protocol (``split="train"``): only training sequences are held out or trained on, and a
+    network started at the prior starts at the raw gyro's mean ground-truth fit over its fold's own sequences."""
+    train_names = data.split_names("tumvi", "train")
+    fold_list = loso.folds("tumvi", "train")
+    assert [f.held_out for f in fold_list] == train_names and all(set(f.others) < set(train_names) for f in fold_list)
+    read, trained = [], []
+    load = data.load_sequences
+    monkeypatch.setattr(loso.data, "load_sequences", lambda dataset, names, data_dir=None: read.extend(names) or load(dataset, names, data_dir))
+    monkeypatch.setattr(loso.train, "train", lambda cfg, folder, data_dir=None, resume=False: trained.append(cfg))
+    cfg = end_to_end.recipe("tumvi", residual=True, filter_in_loss=False, start_at_prior=True)
+    loso.train_folds(cfg, tmp_path, seeds=[0], epochs=7, data_dir=data_dir, split="train")
+    assert set(read) == set(train_names)
+    fits = {s.name: evaluate.fitted_bias(w, evaluate.raw_gyro(w)) for s in load("tumvi", train_names, data_dir) for w in [evaluate.evaluation_window(s)]}
+    for c, fold in zip(trained, fold_list, strict=True):
+        assert c.data.train == fold.others and c.data.test == (fold.held_out,)
+        np.testing.assert_allclose(c.model.start_bias_rad_s, np.mean([fits[n] for n in fold.others], axis=0), rtol=1e-9)
+    assert cfg.model.start_bias_rad_s != trained[0].model.start_bias_rad_s  # the recipe's, fitted on all three, is not used
+
+
+def test_the_choice_on_held_out_sequences_is_the_lowest_complete_causal_row():
+    result = {"aoe": {"raw": {"a": 9.0, "b": 9.0}, "tuned+attitude": {"a": 2.0, "b": 3.0}, "tuned+offline": {"a": 1.0, "b": 1.0},
+                      "first_rest": {"a": 0.5, "b": 0.5}},
+              "networks": {"lgc_net": {"a": [1.0, 3.0], "b": [3.0, 3.0]}, "lgc_net+online": {"a": [0.1]}}}  # fmt: skip
+    # offline forms, rows that could not ship under the dataset's name, a network row missing a fold: not candidates
+    assert loso.online_choice(result) == ("tuned+attitude", 2.5)
+    result["networks"]["lgc_net"]["b"] = [1.0, 2.0]
+    assert loso.online_choice(result) == ("lgc_net", 1.75)
+    # Over several recipes' reports (the same estimator rows): the lowest of them all, and which report it is in
+    other = dict(result, networks={"lgc_net+attitude": {"a": [1.0], "b": [1.0]}})
+    assert loso.held_out_choice({"r1": result, "r2": other}) == ("r2", "lgc_net+attitude", 1.0)
+    result["networks"]["lgc_net"]["b"] = [9.0, 9.0]
+    assert loso.held_out_choice({"r1": result})[1:] == ("tuned+attitude", 2.5)
+    text = loso.held_out_markdown("x", {"r1": result})
+    assert "| `tuned+attitude` | - | 2.50 +- 0.71 (2 sequences) |" in text and "`tuned+offline`" not in text
+    assert text.rstrip().endswith("Lowest among the online (causal) pipelines: `tuned+attitude`, 2.50.")
 
 
 def test_rescore_scores_again_only_the_rows_named(monkeypatch, data_dir):

@@ -28,9 +28,11 @@ class Fold(typing.NamedTuple):
     others: tuple[str, ...]
 
 
-def folds(dataset: str) -> list[Fold]:
-    """One fold per sequence of the dataset (its validation sequences, if any, are never held out)."""
-    names = [n for n in data.split_names(dataset, "all") if data.spec_of(dataset).sequences[n].role != "validation"]
+def folds(dataset: str, split: str = "all") -> list[Fold]:
+    """One fold per sequence of the dataset's ``split`` (its validation sequences, if any, are never held out).
+    ``split="train"``: the training sequences alone, the test split never read: what a choice (what ships) may
+    be measured on, each training sequence held out from what is fitted as a test sequence will be."""
+    names = [n for n in data.split_names(dataset, split) if data.spec_of(dataset).sequences[n].role != "validation"]
     return [Fold(n, tuple(o for o in names if o != n)) for n in names]
 
 
@@ -52,10 +54,11 @@ def fixed_rows() -> dict[str, tuple[evaluate.Method, str]]:
     return rows
 
 
-def estimator_scores(dataset: str, data_dir=None, log=print) -> dict:
-    """AOE of every held-out sequence: the rows that fit nothing, the dataset's estimator with its prior refit on
-    the other sequences (``tuning.refit_prior``: its settings as shipped), and the oracle bound."""
-    fold_list = folds(dataset)
+def estimator_scores(dataset: str, data_dir=None, log=print, split: str = "all") -> dict:
+    """AOE of every held-out sequence (``folds(dataset, split)``): the rows that fit nothing, the dataset's
+    estimator with its prior refit on the other sequences (``tuning.refit_prior``: its settings as shipped), and
+    the oracle bound."""
+    fold_list = folds(dataset, split)
     windows = {s.name: evaluate.evaluation_window(s) for s in data.load_sequences(dataset, [f.held_out for f in fold_list], data_dir)}
     base = bias.dataset_estimator(dataset)
     fixed = fixed_rows()
@@ -94,10 +97,22 @@ def rescore(result: dict, dataset: str, names: typing.Collection[str], data_dir=
 # --- networks -------------------------------------------------------------------------------------------------
 
 
-def fold_config(cfg: config.ExperimentConfig, fold: Fold, seed: int, epochs: int) -> config.ExperimentConfig:
-    """``cfg`` trained on the fold's other sequences only (validated on their tails), for ``epochs``."""
-    return dataclasses.replace(cfg, data=dataclasses.replace(cfg.data, train=fold.others, test=(fold.held_out,)),
+def fold_config(cfg: config.ExperimentConfig, fold: Fold, seed: int, epochs: int,
+                start_bias_rad_s: tuple[float, float, float] | None = None) -> config.ExperimentConfig:
+    """``cfg`` trained on the fold's other sequences only (validated on their tails), for ``epochs``;
+    ``start_bias_rad_s``, the bias its untrained network takes out (``ModelConfig.start_bias_rad_s``), when given."""
+    model = cfg.model if start_bias_rad_s is None else dataclasses.replace(cfg.model, start_bias_rad_s=start_bias_rad_s)
+    return dataclasses.replace(cfg, model=model, data=dataclasses.replace(cfg.data, train=fold.others, test=(fold.held_out,)),
                                train=dataclasses.replace(cfg.train, seed=seed, epochs=epochs))  # fmt: skip
+
+
+def fold_priors(dataset: str, fold_list: typing.Sequence[Fold], data_dir=None) -> dict[str, tuple[float, float, float]]:
+    """Per held-out sequence, the raw gyro's bias prior fitted on the fold's other sequences (the mean of their
+    ground-truth fits, ``tuning.prior_from``, as the dataset estimator's prior is fitted on its training split)."""
+    names = sorted({n for f in fold_list for n in (f.held_out, *f.others)})
+    windows = [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, names, data_dir)]
+    fits = dict(zip(names, tuning.training_fits(evaluate.raw_gyro, windows)))
+    return {f.held_out: tuning.prior_from(np.array([fits[n] for n in f.others]), False)["prior"] for f in fold_list}
 
 
 def run_dir(root: Path, fold: Fold, seed: int) -> Path:
@@ -105,25 +120,29 @@ def run_dir(root: Path, fold: Fold, seed: int) -> Path:
 
 
 def train_folds(cfg: config.ExperimentConfig, root: Path, seeds: typing.Sequence[int], epochs: int, data_dir=None,
-                only: typing.Collection[str] = (), keep: Path | None = None) -> list[Path]:
-    """A network per fold and seed under ``root`` (resumed where a run was interrupted; a finished run is kept);
-    ``only``: these held-out sequences. With ``keep``, each finished run is also exported there (``keep_run``)
-    and a fold and seed already exported there is not trained again."""
+                only: typing.Collection[str] = (), keep: Path | None = None, split: str = "all") -> list[Path]:
+    """A network per fold (``folds(dataset, split)``) and seed under ``root`` (resumed where a run was
+    interrupted; a finished run is kept); ``only``: these held-out sequences. With ``keep``, each finished run is
+    also exported there (``keep_run``) and a fold and seed already exported there is not trained again.
+    A network started at a bias (``ModelConfig.start_bias_rad_s``, e.g. ``end_to_end.recipe(start_at_prior=True)``:
+    the dataset's prior, fitted on sequences that folds hold out) starts at the raw gyro's prior fitted on its
+    fold's own training sequences instead (``fold_priors``)."""
     if cfg.loss.through_prior:
         _, _, (prior_3, _) = train.loss_filter(cfg.loss)
         if np.any(prior_3):
             raise ValueError(f"loss.through_prior: the {cfg.loss.through_filter} estimator's {cfg.loss.through_form} form starts "
                              "from a prior fitted on sequences that some folds hold out (a prior refit per fold is not built)")
+    fold_list = [f for f in folds(cfg.data.dataset, split) if not only or f.held_out in only]
+    priors = fold_priors(cfg.data.dataset, fold_list, data_dir) if any(cfg.model.start_bias_rad_s) else {}
     out = []
     for seed in seeds:  # seed by seed: every fold has one run before any has two
-        for fold in folds(cfg.data.dataset):
-            if only and fold.held_out not in only:
-                continue
+        for fold in fold_list:
             if kept(keep, fold, seed) is not None:
                 continue
             folder = run_dir(root, fold, seed)
             if not reproduce.is_finished(folder, epochs):
-                train.train(fold_config(cfg, fold, seed, epochs), folder, data_dir=data_dir, resume=folder.exists())
+                fold_cfg = fold_config(cfg, fold, seed, epochs, priors.get(fold.held_out))
+                train.train(fold_cfg, folder, data_dir=data_dir, resume=folder.exists())
             if keep is not None:
                 keep_run(folder, keep)
             out.append(folder)
@@ -163,14 +182,15 @@ SCORES = "loso_scores.json"  # beside a kept run: its scores and the estimator t
 
 
 def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None, log=print,
-                   keep: Path | None = None) -> dict:
+                   keep: Path | None = None, split: str = "all") -> dict:
     """AOE of each held-out sequence by the networks trained without it (``train_folds``; those exported under
     ``keep`` read from there), alone and followed by the dataset's estimator with its prior refit on the
     network's output on the other sequences (a network trained through a filter, ``LossConfig.through_filter``:
     that estimator with the zero prior); seeds apart (``row -> sequence -> [deg per seed]``). Folds with no
     finished run are left out. A kept run's scores are stored beside it (``SCORES``) with the estimator they
-    started from, and read back while that estimator is the same (each costs minutes: 33 runs, ~1.5 h)."""
-    fold_list = folds(dataset)
+    started from, and read back while that estimator is the same (each costs minutes: 33 runs, ~1.5 h).
+    ``split``: the folds' (``folds``)."""
+    fold_list = folds(dataset, split)
     windows = {s.name: evaluate.evaluation_window(s) for s in data.load_sequences(dataset, [f.held_out for f in fold_list], data_dir)}
     base = bias.dataset_estimator(dataset)
     aoe: dict[str, dict[str, list[float]]] = {}
@@ -215,7 +235,8 @@ def _score_network(cfg, weights, start: bias.BiasEstimator, fold: Fold, windows)
 
 
 def network_rows(cfg: config.ExperimentConfig) -> dict[str, str]:
-    what = f"the {cfg.model.variant} network{' (started as the identity)' if cfg.model.zero_output else ''}, {cfg.train.epochs} epochs, trained on the other sequences"
+    start = " (started as the gyro less the prior fitted on its fold)" if any(cfg.model.start_bias_rad_s) else " (started as the identity)"
+    what = f"the {cfg.model.variant} network{start if cfg.model.zero_output else ''}, {cfg.train.epochs} epochs, trained on the other sequences"
     if cfg.loss.through_filter:
         what += f", its loss after the {cfg.loss.through_filter} estimator's {cfg.loss.through_form} filter"
         then = "that estimator, its own prior" if cfg.loss.through_prior else "that estimator, zero prior"
@@ -225,6 +246,49 @@ def network_rows(cfg: config.ExperimentConfig) -> dict[str, str]:
 
 
 # --- report ---------------------------------------------------------------------------------------------------
+
+
+def online_choice(result: dict) -> tuple[str, float]:
+    """``(row, mean AOE over the held-out sequences)`` of the causal pipeline (``evaluate.mode``) with the lowest
+    mean among those that could ship under the dataset's name: the raw gyro, alone or followed by the dataset's
+    estimator (``tuned+FORM``), and the networks, alone or followed by it (``lgc_net[+FORM]``, mean over seeds).
+    With ``split="train"`` folds it is the shipping rule on held-out training sequences. A network row that lacks
+    a fold (its runs still training) is not a candidate."""
+    held_out = len(result["aoe"]["raw"])
+    rows = {r: by for r, by in result["aoe"].items() if r == "raw" or r.startswith("tuned+")}
+    rows |= {r: by for r, by in result.get("networks", {}).items() if len(by) == held_out}
+    means = {r: float(np.mean([np.mean(v) for v in by.values()])) for r, by in rows.items()}
+    row = min((r for r in means if evaluate.mode(r) == "online"), key=means.get)
+    return row, means[row]
+
+
+def held_out_choice(results: typing.Mapping[str, dict]) -> tuple[str, str, float]:
+    """``(report, row, mean AOE)``: the lowest causal pipeline (``online_choice``) over leave-one-training-
+    sequence-out reports (``experiments.end_to_end --protocol loso-train``, ``{report: its JSON}``), each a recipe
+    against the same raw gyro and estimator rows: the shipping rule on sequences held out from what is fitted."""
+    return min(((name, *online_choice(result)) for name, result in results.items()), key=lambda c: c[2])
+
+
+def held_out_markdown(dataset: str, results: typing.Mapping[str, dict]) -> str:
+    """``held_out_choice``'s candidates: each causal row's mean +- std over the held-out training sequences."""
+    lines = [f"## Held-out training sequences: {dataset}", "",
+             "AOE (deg) of each training sequence held out in turn (everything fitted, an estimator's prior or a network, "
+             "fitted on the other training sequences; the test split not read), mean +- std over them; networks: mean over seeds. "
+             "**These choose what ships**: the tails above flatter a network (they are the later part of the sequences it "
+             "learned) and choose only among the seeds of a network recipe that wins here.", "",
+             "| pipeline | report | mean +- std |", "| --- | --- | --- |"]  # fmt: skip
+    shown = set()
+    for name, result in results.items():
+        for row, by in {**result["aoe"], **result.get("networks", {})}.items():
+            candidate = (row == "raw" or row.startswith(("tuned+", "lgc_net"))) and len(by) == len(result["aoe"]["raw"])
+            if (row in shown and row in result["aoe"]) or evaluate.mode(row) != "online" or not candidate:
+                continue  # as online_choice: causal rows that could ship, a network with every fold
+            shown.add(row)
+            values = np.array([np.mean(v) for v in by.values()])
+            lines.append(f"| `{row}` | {name if row.startswith('lgc_net') else '-'} | {values.mean():.2f} +- {values.std(ddof=1):.2f} ({len(values)} sequences) |")
+    report, row, aoe = held_out_choice(results)
+    return "\n".join(lines + ["", f"Lowest among the online (causal) pipelines: `{row}`" + (f" of {report}" if row.startswith("lgc_net") else "")
+                              + f", {aoe:.2f}.", ""])  # fmt: skip
 
 
 def markdown(result: dict, how: str) -> str:

@@ -389,19 +389,23 @@ def selection_markdown(dataset: str, scores: typing.Mapping[str, typing.Mapping[
     return "\n".join(lines + ["", f"Lowest among the online (causal) pipelines: {pipeline}, {scores[name][form]:.2f}.", ""])
 
 
-def ship_estimator(dataset: str, form: str, scores: typing.Mapping[str, typing.Mapping[str, float]], report: Path,
-                   data_dir=None) -> Path:
+def ship_estimator(dataset: str, form: str, why: str, data_dir=None) -> Path:
     """Ships the raw gyro's estimator of ``dataset`` alone under the dataset's name (``pretrained.ship_estimator``),
-    ``form`` by default, after ``selection_scores`` chose it; its test AOE per form measured here. Returns the folder."""
+    ``form`` by default, after the shipping rule chose it (``why``: its scores); its test AOE per form measured
+    here. Returns the folder."""
     from lgc_jax import pretrained
 
     estimator = bias.load_estimator(dataset)
     methods = {f: evaluate.with_bias(evaluate.raw_gyro, estimator, f) for f in estimator.forms}
     results = evaluate.evaluate(methods, data.load_sequences(dataset, "test", data_dir))
     aoe = {f: {r.window.name: r.estimates[f].metrics["aoe_deg"] for r in results} for f in methods}
+    note = (f"no network: the raw gyro followed by the {dataset} estimator ({bias.default_config_path(dataset).name}, {form} "
+            f"form by default), the lowest AOE among the online pipelines ({why})")
+    return pretrained.ship_estimator(dataset, dataset, form, aoe, note)
+
+
+def tails_note(form: str, scores: typing.Mapping[str, typing.Mapping[str, float]], report: Path) -> str:
+    """Why the tails chose the raw gyro's estimator in ``form``: its score and each network's best."""
     networks = {n: min(_causal(row).values()) for n, row in scores.items() if n != "raw"}
     beaten = "; ".join(f"`{n}` at best {v:.2f}" for n, v in networks.items()) or "no network was a candidate"
-    note = (f"no network: the raw gyro followed by the {dataset} estimator ({bias.default_config_path(dataset).name}, {form} "
-            f"form by default), the lowest validation AOE among the online pipelines ({report}: {scores['raw'][form]:.2f}; "
-            f"{beaten})")
-    return pretrained.ship_estimator(dataset, dataset, form, aoe, note)
+    return f"the validation tails, {report}: {scores['raw'][form]:.2f}; {beaten}"
