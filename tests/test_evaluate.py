@@ -145,14 +145,14 @@ def test_flatten_round_trip():
 
 def assert_reproduces_recorded_aoe(shipped: pretrained.Pretrained, data_dir, estimator=None):
     """The issue's check of shipped weights: evaluated again, they give the AOE recorded at export (0.01 deg),
-    alone and, where they carry a bias estimator, followed by it in each form recorded."""
+    alone and, where they carry a bias estimator, followed by it online and offline (every form is checked on
+    the raw gyro, ``test_shipped_estimators_reproduce_their_recorded_aoe``; all of them here cost CI ~30 s)."""
     seqs = data.load_sequences(shipped.info["dataset"], list(shipped.info["aoe_deg"]), data_dir)
     net = evaluate.network(shipped.config.model, shipped.weights)
     methods, recorded = {"lgc_net": net}, {"lgc_net": shipped.info["aoe_deg"]}
     if estimator is not None:
-        recorded |= {form: shipped.info[f"aoe_deg_{form}"] for form in bias.FORMS if f"aoe_deg_{form}" in shipped.info}
-        assert {"online", "offline"} <= set(recorded)
-        methods |= {form: evaluate.with_bias(net, estimator, form) for form in bias.FORMS if form in recorded}
+        recorded |= {form: shipped.info[f"aoe_deg_{form}"] for form in ("online", "offline")}
+        methods |= {form: evaluate.with_bias(net, estimator, form) for form in ("online", "offline")}
     for r in evaluate.evaluate(methods, seqs):
         for name in methods:
             got = r.estimates[name].metrics["aoe_deg"]
