@@ -87,8 +87,9 @@ def _loso(args, cfg, name: str, how: str) -> int:
         loso.train_folds(cfg, root, args.seeds, cfg.train.epochs, args.data_dir, args.only,
                          keep, split)
     result = json.loads(args.rows_from.read_text()) if args.rows_from else loso.estimator_scores(args.dataset, args.data_dir, split=split)
-    if args.rows_from and {n for by in result["aoe"].values() for n in by} != {f.held_out for f in loso.folds(args.dataset, split)}:
-        raise SystemExit(f"error: {args.rows_from} holds other sequences than the {args.protocol} folds of {args.dataset}")
+    mismatch = loso.fold_mismatch(result, args.dataset, split) if args.rows_from else None
+    if mismatch:
+        raise SystemExit(f"error: --rows-from {args.rows_from}: {mismatch}")
     result |= loso.network_scores(args.dataset, root, args.seeds, args.data_dir, keep=keep, split=split)
     result["rows"] |= loso.network_rows(cfg)
     args.out.mkdir(parents=True, exist_ok=True)

@@ -43,11 +43,10 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out or Path("reports") / f"{args.dataset}-selection.md"
     out.parent.mkdir(parents=True, exist_ok=True)
     held_out = {str(path): json.loads(path.read_text()) for path in args.held_out}
-    training = {f.held_out for f in loso.folds(args.dataset, "train")}
     for path, result in held_out.items():  # a report that held out a test sequence would let the test split choose
-        if result["dataset"] != args.dataset or set(result["aoe"]["raw"]) != training:
-            p.error(f"--held-out {path}: not a {args.dataset} report holding out each training sequence ({', '.join(sorted(training))}): "
-                    f"its sequences are {result['dataset']} {', '.join(result['aoe']['raw'])}")
+        mismatch = loso.fold_mismatch(result, args.dataset, "train")
+        if mismatch:
+            p.error(f"--held-out {path}: {mismatch}")
     scores = reproduce.selection_scores(args.dataset, args.candidates, args.data_dir)
     out.write_text(reproduce.selection_markdown(args.dataset, scores) + (f"\n{loso.held_out_markdown(args.dataset, held_out)}" if held_out else ""))
     print(out.read_text())

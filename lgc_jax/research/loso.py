@@ -248,18 +248,34 @@ def network_rows(cfg: config.ExperimentConfig) -> dict[str, str]:
 # --- report ---------------------------------------------------------------------------------------------------
 
 
-def online_choice(result: dict) -> tuple[str, float]:
-    """``(row, mean AOE over the held-out sequences)`` of the causal pipeline (``evaluate.mode``) with the lowest
-    mean among those that could ship under the dataset's name: the raw gyro, alone or followed by the dataset's
-    estimator (``tuned+FORM``), and the networks, alone or followed by it (``lgc_net[+FORM]``, mean over seeds).
-    With ``split="train"`` folds it is the shipping rule on held-out training sequences. A network row that lacks
-    a fold (its runs still training) is not a candidate."""
+def shippable_rows(result: dict) -> dict[str, np.ndarray]:
+    """The causal rows (``evaluate.mode``) that could ship under the dataset's name, each with its AOE per held-out
+    sequence: the raw gyro, alone or followed by the dataset's estimator (``tuned+FORM``), and the networks, alone
+    or followed by it (``lgc_net[+FORM]``, mean over seeds). A network row that lacks a fold (its runs still
+    training) is not one."""
     held_out = len(result["aoe"]["raw"])
     rows = {r: by for r, by in result["aoe"].items() if r == "raw" or r.startswith("tuned+")}
     rows |= {r: by for r, by in result.get("networks", {}).items() if len(by) == held_out}
-    means = {r: float(np.mean([np.mean(v) for v in by.values()])) for r, by in rows.items()}
-    row = min((r for r in means if evaluate.mode(r) == "online"), key=means.get)
+    return {r: np.array([np.mean(v) for v in by.values()]) for r, by in rows.items() if evaluate.mode(r) == "online"}
+
+
+def online_choice(result: dict) -> tuple[str, float]:
+    """``(row, mean AOE over the held-out sequences)`` of the ``shippable_rows`` with the lowest mean. With
+    ``split="train"`` folds it is the shipping rule on held-out training sequences."""
+    means = {row: float(values.mean()) for row, values in shippable_rows(result).items()}
+    row = min(means, key=means.get)
     return row, means[row]
+
+
+def fold_mismatch(result: dict, dataset: str, split: str) -> str | None:
+    """Why the LOSO report ``result`` is not one of ``dataset``'s ``split`` folds (another dataset, other
+    sequences held out), None when it is."""
+    expected = [f.held_out for f in folds(dataset, split)]
+    held_out = sorted({n for by in result["aoe"].values() for n in by})
+    if result["dataset"] == dataset and held_out == sorted(expected):
+        return None
+    return (f"not a {dataset} report holding out each of its {split} sequences ({', '.join(expected)}): it is "
+            f"{result['dataset']}'s, holding out {', '.join(held_out)}")
 
 
 def held_out_choice(results: typing.Mapping[str, dict]) -> tuple[str, str, float]:
@@ -279,12 +295,10 @@ def held_out_markdown(dataset: str, results: typing.Mapping[str, dict]) -> str:
              "| pipeline | report | mean +- std |", "| --- | --- | --- |"]  # fmt: skip
     shown = set()
     for name, result in results.items():
-        for row, by in {**result["aoe"], **result.get("networks", {})}.items():
-            candidate = (row == "raw" or row.startswith(("tuned+", "lgc_net"))) and len(by) == len(result["aoe"]["raw"])
-            if (row in shown and row in result["aoe"]) or evaluate.mode(row) != "online" or not candidate:
-                continue  # as online_choice: causal rows that could ship, a network with every fold
+        for row, values in shippable_rows(result).items():
+            if row in shown and not row.startswith("lgc_net"):  # the estimator rows, the same in every report
+                continue
             shown.add(row)
-            values = np.array([np.mean(v) for v in by.values()])
             lines.append(f"| `{row}` | {name if row.startswith('lgc_net') else '-'} | {values.mean():.2f} +- {values.std(ddof=1):.2f} ({len(values)} sequences) |")
     report, row, aoe = held_out_choice(results)
     return "\n".join(lines + ["", f"Lowest among the online (causal) pipelines: `{row}`" + (f" of {report}" if row.startswith("lgc_net") else "")
