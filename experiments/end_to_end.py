@@ -91,7 +91,7 @@ def _loso(args, cfg, name: str, how: str) -> int:
     if mismatch:
         raise SystemExit(f"error: --rows-from {args.rows_from}: {mismatch}")
     result |= loso.network_scores(args.dataset, root, args.seeds, args.data_dir, keep=keep, split=split)
-    result["rows"] |= loso.network_rows(cfg)
+    result["rows"] |= loso.network_rows(cfg, args.dataset)
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / f"{label}.json").write_text(json.dumps(result, indent=1))
     row, aoe = loso.online_choice(result)

@@ -111,7 +111,7 @@ def _loso(args, cfg, argv, recipe: str) -> int:
         if args.train:
             loso.train_folds(cfg, root, seeds, cfg.train.epochs, args.data_dir, args.only, args.keep)
         result |= loso.network_scores(args.dataset, root, seeds, args.data_dir, keep=args.keep)
-        result["rows"] |= loso.network_rows(cfg)
+        result["rows"] |= loso.network_rows(cfg, args.dataset)
     how = "python -m experiments.reproduce " + " ".join(argv if argv is not None else sys.argv[1:])
     (out / f"{label}.json").write_text(json.dumps(result, indent=1))
     (out / f"{label}.md").write_text(loso.markdown(result, how))

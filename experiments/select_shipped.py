@@ -12,9 +12,10 @@ it learned (on EuRoC a network they chose scored 4.00 on test against the filter
 wins, the tails of its runs on the whole training split (the candidates) choose among its seeds.
 
 ``--ship``: when the raw gyro's estimator wins, it ships alone as ``lgc_jax/weights/<dataset>`` (no network, the
-winning form by default, its test AOE per form in info.json). When a network wins, ship it with
-``python -m experiments.evaluate --run RUN --bias --export <dataset> --default-bias FORM`` (FORM what won, ``none``
-alone; its estimator refit on its output, or the filter it was trained through).
+winning form by default, its test AOE per form in info.json). When a network recipe wins on held-out sequences, the
+candidate run of that recipe (the same configuration but for the sequences, the starting prior and the seed) that
+the tails choose ships, with ``experiments.evaluate --export`` (the winning form by default; its estimator refit on
+its output, or the filter it was trained through). Without ``--held-out`` a winning network is named, not shipped.
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=None)
     p.add_argument("--held-out", nargs="+", type=Path, default=(), metavar="JSON",
                    help="leave-one-training-sequence-out reports (experiments.end_to_end --protocol loso-train): they choose the recipe")
-    p.add_argument("--ship", action="store_true", help="ship the winner when it is the raw gyro's estimator alone")
+    p.add_argument("--ship", action="store_true", help="ship the winner: the raw gyro's estimator alone, or (with --held-out) the network run the tails choose")
     args = p.parse_args(argv)
     from lgc_jax import runtime
 
@@ -54,11 +55,10 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     if held_out:  # the rule on held-out sequences chooses the recipe; a network recipe's seed, the tails among its runs
         report, row, aoe = loso.held_out_choice(held_out)
-        if row.startswith("lgc_net"):
-            print(f"error: the recipe of {report} wins ({row}): ship the seed that the tails choose among its runs", file=sys.stderr)
-            return 2
-        form = "none" if row == "raw" else row.removeprefix("tuned+")
         why = f"held-out training sequences, {out}: {aoe:.2f}"
+        if row.startswith("lgc_net"):
+            return _ship_network(args, scores, report, row, f"{why} ({row} of {report})", out)
+        form = "none" if row == "raw" else row.removeprefix("tuned+")
     else:
         name, form = reproduce.online_choice(scores)
         if name != "raw":
@@ -71,6 +71,27 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     print(f"shipped {reproduce.ship_estimator(args.dataset, form, why, args.data_dir)}")
     return 0
+
+
+def _ship_network(args, scores, report: str, row: str, why: str, out: Path) -> int:
+    """A network recipe won on held-out training sequences: its run on the whole training split (a candidate) that
+    the validation tails choose, exported with ``experiments.evaluate`` (its test AOE measured there)."""
+    from lgc_jax import ensemble
+    from lgc_jax.research import loso
+
+    form = row.partition("+")[2] or "none"
+    configs = {spec: ensemble.load_one(spec)[0] for spec in args.candidates if Path(spec).is_dir()}
+    run = loso.seed_choice(loso.recipe_of(Path(report)), configs, {spec: scores[spec][form] for spec in configs})
+    if run is None:
+        print(f"error: the recipe of {report} wins ({row}), but no candidate run directory is one of its runs: train it on "
+              f"the whole training split (seeds 0-2) and pass those runs", file=sys.stderr)
+        return 2
+    from experiments import evaluate
+
+    why += f"; of its runs, the validation tails chose {run} ({scores[run][form]:.2f})"
+    return evaluate.main(["--run", run, "--bias", "--export", args.dataset, "--default-bias", form, "--selection", why,
+                          "--recipe", row, "--out", str(out.parent / f"{args.dataset}-shipped")]
+                         + (["--data-dir", str(args.data_dir)] if args.data_dir else []))
 
 
 if __name__ == "__main__":

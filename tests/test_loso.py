@@ -103,6 +103,43 @@ def test_the_choice_on_held_out_sequences_is_the_lowest_complete_causal_row():
     assert text.rstrip().endswith("Lowest among the online (causal) pipelines: `tuned+attitude`, 2.50.")
 
 
+def test_a_winning_network_recipe_ships_the_run_of_it_that_the_tails_choose(monkeypatch, tmp_path):
+    """``select_shipped --held-out ... --ship``: the recipe is the configuration of a run kept beside the report
+    (one fold's: its training sequences, its prior and its seed are not the recipe); among the candidate runs of
+    that recipe on the whole training split, the lowest tails in the winning form ships, through
+    ``experiments.evaluate --export``. A run of another recipe (other epochs, no prior start) is not a candidate."""
+    from types import SimpleNamespace
+
+    from experiments import evaluate as evaluate_cli
+    from experiments import select_shipped
+    from tests.fixtures_runs import write_run
+
+    base = config.load(config.ExperimentConfig, "experiments/configs/tumvi.yaml")
+    recipe = dataclasses.replace(base, model=dataclasses.replace(base.model, zero_output=True, start_bias_rad_s=(1e-3, -2e-3, 3e-3)))
+    fold = loso.folds("tumvi", "train")[0]
+    report = tmp_path / "loso-train-x.json"
+    config.dump(loso.fold_config(recipe, fold, 2, recipe.train.epochs, (4e-3, 5e-3, 6e-3)), report.with_suffix("") / f"{fold.held_out}-seed2" / pretrained.CONFIG)
+    assert loso.recipe_of(report) != recipe  # a fold's configuration ...
+    imu = np.random.default_rng(0).normal(size=(64, 6)).astype(np.float32)
+    weights = runs.Weights(*model.init(base.model, jax.random.PRNGKey(0), imu.mean(0), imu.std(0)))
+    other_epochs = dataclasses.replace(recipe, train=dataclasses.replace(recipe.train, epochs=7))
+    candidates = {f"seed{k}": dataclasses.replace(recipe, train=dataclasses.replace(recipe.train, seed=k)) for k in range(3)}
+    candidates |= {"epochs": other_epochs, "identity_start": dataclasses.replace(base, train=recipe.train)}
+    specs = [str(write_run(tmp_path / name, cfg, weights, imu)) for name, cfg in candidates.items()]
+    tails = dict(zip(specs, [3.0, 2.0, 2.5, 1.0, 1.5]))
+    assert loso.seed_choice(loso.recipe_of(report), {s: runs.read_config(s) for s in specs}, tails) == specs[1]  # ... of seed1's recipe
+    exported = []
+    monkeypatch.setattr(evaluate_cli, "main", lambda argv: exported.append(argv) or 0)
+    scores = {s: {"attitude": aoe, "none": 9.0} for s, aoe in tails.items()}
+    args = SimpleNamespace(candidates=specs, dataset="tumvi", data_dir=None)
+    assert select_shipped._ship_network(args, scores, str(report), "lgc_net+attitude", "why", tmp_path / "sel.md") == 0
+    argv = exported[0]
+    assert argv[:7] == ["--run", specs[1], "--bias", "--export", "tumvi", "--default-bias", "attitude"]
+    assert argv[argv.index("--out") + 1] == str(tmp_path / "tumvi-shipped") and "chose " + specs[1] in argv[argv.index("--selection") + 1]
+    args.candidates = specs[3:]  # no run of the recipe: nothing ships
+    assert select_shipped._ship_network(args, scores, str(report), "lgc_net+attitude", "why", tmp_path / "sel.md") == 2 and len(exported) == 1
+
+
 def test_rescore_scores_again_only_the_rows_named(monkeypatch, data_dir):
     monkeypatch.setattr(loso.evaluate, "aoe_of", lambda methods, window: dict.fromkeys(methods, 9.0))
     earlier = {"dataset": "tumvi", "aoe": {"raw": {"room1": 1.0}, "generic+offline": {"room1": 2.0}},
@@ -186,6 +223,15 @@ def test_a_kept_runs_scores_are_stored_and_read_back_while_its_estimator_is_the_
     assert scores() == {"lgc_net": {"room2": [2.0]}} and len(scored) == 2
     (keep / "room2-seed0" / pretrained.WEIGHTS).unlink()  # the scores kept without the weights: still read back
     assert scores() == {"lgc_net": {"room2": [2.0]}} and len(scored) == 2
+
+
+@pytest.mark.parametrize("dataset", ["euroc", "tumvi"])
+def test_the_network_rows_described_are_those_of_the_estimator_that_follows_it(dataset):
+    """EuRoC's estimator has no composite form: its report describes no ``lgc_net+composite`` row."""
+    cfg = config.load(config.ExperimentConfig, f"experiments/configs/{dataset}.yaml")
+    forms = bias.dataset_estimator(dataset).forms
+    assert list(loso.network_rows(cfg, dataset)) == ["lgc_net", *(f"lgc_net+{form}" for form in forms)]
+    assert ("composite" in forms) == (dataset == "tumvi")
 
 
 def test_the_report_gives_mean_and_spread_over_sequences_and_seeds():

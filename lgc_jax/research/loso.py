@@ -192,7 +192,6 @@ def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_d
     ``split``: the folds' (``folds``)."""
     fold_list = folds(dataset, split)
     windows = {s.name: evaluate.evaluation_window(s) for s in data.load_sequences(dataset, [f.held_out for f in fold_list], data_dir)}
-    base = bias.dataset_estimator(dataset)
     aoe: dict[str, dict[str, list[float]]] = {}
     for fold in fold_list:
         for seed in seeds:
@@ -200,8 +199,7 @@ def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_d
             if trained is None:
                 continue
             cfg, load_weights = trained
-            # Trained through a filter: scored through it as trained (its prior or zero); else the prior refit on its output.
-            start = train.through_estimator(cfg.loss) if cfg.loss.through_filter else base
+            start = scoring_estimator(cfg, dataset)
             export = kept(keep, fold, seed)
             scored = _stored_scores(export, start)
             if scored is None:
@@ -212,6 +210,12 @@ def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_d
                 aoe.setdefault(row, {}).setdefault(fold.held_out, []).append(value)
             log(f"{dataset} {fold.held_out} seed {seed}: " + ", ".join(f"{r} {v:.2f}" for r, v in scored.items()))
     return {"networks": aoe}
+
+
+def scoring_estimator(cfg: config.ExperimentConfig, dataset: str) -> bias.BiasEstimator:
+    """The estimator a network trained with ``cfg`` is followed by: the one it was trained through, as trained
+    (its prior or zero); else the dataset's, whose prior ``_score_network`` refits on the network's output."""
+    return train.through_estimator(cfg.loss) if cfg.loss.through_filter else bias.dataset_estimator(dataset)
 
 
 def _as_json(estimator: bias.BiasEstimator):
@@ -234,7 +238,8 @@ def _score_network(cfg, weights, start: bias.BiasEstimator, fold: Fold, windows)
     return evaluate.aoe_of({"lgc_net": net} | rows, windows[fold.held_out])
 
 
-def network_rows(cfg: config.ExperimentConfig) -> dict[str, str]:
+def network_rows(cfg: config.ExperimentConfig, dataset: str) -> dict[str, str]:
+    """The network rows ``network_scores`` writes (the forms of its ``scoring_estimator``), described."""
     start = " (started as the gyro less the prior fitted on its fold)" if any(cfg.model.start_bias_rad_s) else " (started as the identity)"
     what = f"the {cfg.model.variant} network{start if cfg.model.zero_output else ''}, {cfg.train.epochs} epochs, trained on the other sequences"
     if cfg.loss.through_filter:
@@ -242,7 +247,7 @@ def network_rows(cfg: config.ExperimentConfig) -> dict[str, str]:
         then = "that estimator, its own prior" if cfg.loss.through_prior else "that estimator, zero prior"
     else:
         then = "prior refit on its output"
-    return {"lgc_net": what} | {f"lgc_net+{form}": f"{what}, followed by the estimator ({form}; {then})" for form in bias.FORMS}
+    return {"lgc_net": what} | {f"lgc_net+{form}": f"{what}, followed by the estimator ({form}; {then})" for form in scoring_estimator(cfg, dataset).forms}
 
 
 # --- report ---------------------------------------------------------------------------------------------------
@@ -303,6 +308,31 @@ def held_out_markdown(dataset: str, results: typing.Mapping[str, dict]) -> str:
     report, row, aoe = held_out_choice(results)
     return "\n".join(lines + ["", f"Lowest among the online (causal) pipelines: `{row}`" + (f" of {report}" if row.startswith("lgc_net") else "")
                               + f", {aoe:.2f}.", ""])  # fmt: skip
+
+
+def _recipe(cfg: config.ExperimentConfig) -> config.ExperimentConfig:
+    # What a fold or a seed sets (fold_config) taken out; whether the network starts at a prior is the recipe's.
+    start = tuple(float(bool(b)) for b in cfg.model.start_bias_rad_s)
+    return dataclasses.replace(cfg, model=dataclasses.replace(cfg.model, start_bias_rad_s=start),
+                               data=dataclasses.replace(cfg.data, train=(), test=()), train=dataclasses.replace(cfg.train, seed=0))  # fmt: skip
+
+
+def recipe_of(report: Path) -> config.ExperimentConfig:
+    """The configuration the networks of a LOSO report (``report.json``) were trained with: that of a run kept
+    beside it (``report/<sequence>-seed<k>``, ``keep_run``)."""
+    kept_configs = sorted(Path(report).with_suffix("").glob(f"*-seed*/{pretrained.CONFIG}"))
+    if not kept_configs:
+        raise FileNotFoundError(f"{report}: no run kept beside it ({Path(report).with_suffix('')}/<sequence>-seed<k>/{pretrained.CONFIG})")
+    return config.load(config.ExperimentConfig, kept_configs[0])
+
+
+def seed_choice(recipe: config.ExperimentConfig, candidates: typing.Mapping[str, config.ExperimentConfig],
+                tails_aoe: typing.Mapping[str, float]) -> str | None:
+    """The candidate (a run on the whole training split) of ``recipe`` (``recipe_of``: the same configuration but
+    for the training sequences, the prior it starts at and the seed) with the lowest AOE on the validation tails
+    (``tails_aoe``, in the form that won); None when no candidate is one of its runs."""
+    same = [name for name, cfg in candidates.items() if _recipe(cfg) == _recipe(recipe)]
+    return min(same, key=tails_aoe.__getitem__) if same else None
 
 
 def markdown(result: dict, how: str) -> str:
