@@ -76,11 +76,11 @@ def main(argv: list[str] | None = None) -> int:
 def _ship_network(args, scores, report: str, row: str, why: str, out: Path) -> int:
     """A network recipe won on held-out training sequences: its run on the whole training split (a candidate) that
     the validation tails choose, exported with ``experiments.evaluate`` (its test AOE measured there)."""
-    from lgc_jax import ensemble
+    from lgc_jax import runs
     from lgc_jax.research import loso
 
     form = row.partition("+")[2] or "none"
-    configs = {spec: ensemble.load_one(spec)[0] for spec in args.candidates if Path(spec).is_dir()}
+    configs = {spec: runs.read_config(spec) for spec in args.candidates if Path(spec).is_dir()}
     run = loso.seed_choice(loso.recipe_of(Path(report)), configs, {spec: scores[spec][form] for spec in configs})
     if run is None:
         print(f"error: the recipe of {report} wins ({row}), but no candidate run directory is one of its runs: train it on "
