@@ -90,7 +90,7 @@ def _loso(args, cfg, name: str, how: str) -> int:
     mismatch = loso.fold_mismatch(result, args.dataset, split) if args.rows_from else None
     if mismatch:
         raise SystemExit(f"error: --rows-from {args.rows_from}: {mismatch}")
-    result |= loso.network_scores(args.dataset, root, args.seeds, args.data_dir, keep=keep, split=split)
+    result |= loso.network_scores(args.dataset, root, args.seeds, args.data_dir, keep=keep, split=split, first=args.only)
     result["rows"] |= loso.network_rows(cfg, args.dataset)
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / f"{label}.json").write_text(json.dumps(result, indent=1))

@@ -225,6 +225,20 @@ def test_a_kept_runs_scores_are_stored_and_read_back_while_its_estimator_is_the_
     assert scores() == {"lgc_net": {"room2": [2.0]}} and len(scored) == 2
 
 
+def test_a_process_that_trained_some_folds_scores_them_first_and_reports_in_fold_order(monkeypatch, tmp_path, data_dir):
+    """Two ``--only`` processes ending together each score their own runs before the other's (by then stored)."""
+    monkeypatch.setattr(loso.train, "train", _fake_training([]))
+    cfg = config.load(config.ExperimentConfig, "experiments/configs/tumvi.yaml")
+    root, keep = tmp_path / "runs", tmp_path / "kept"
+    order = [f.held_out for f in loso.folds("tumvi")]
+    mine, theirs = order[-1], order[0]
+    loso.train_folds(cfg, root, seeds=[0], epochs=7, only=[mine, theirs], keep=keep)
+    scored = []
+    monkeypatch.setattr(loso, "_score_network", lambda cfg, weights, start, fold, windows: scored.append(fold.held_out) or {"lgc_net": 1.0})
+    result = loso.network_scores("tumvi", root, [0], data_dir, log=lambda _: None, keep=keep, first=[mine])["networks"]
+    assert scored == [mine, theirs] and list(result["lgc_net"]) == [theirs, mine]
+
+
 @pytest.mark.parametrize("dataset", ["euroc", "tumvi"])
 def test_the_network_rows_described_are_those_of_the_estimator_that_follows_it(dataset):
     """EuRoC's estimator has no composite form: its report describes no ``lgc_net+composite`` row."""

@@ -182,24 +182,25 @@ SCORES = "loso_scores.json"  # beside a kept run: its scores and the estimator t
 
 
 def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None, log=print,
-                   keep: Path | None = None, split: str = "all") -> dict:
+                   keep: Path | None = None, split: str = "all", first: typing.Collection[str] = ()) -> dict:
     """AOE of each held-out sequence by the networks trained without it (``train_folds``; those exported under
     ``keep`` read from there), alone and followed by the dataset's estimator with its prior refit on the
     network's output on the other sequences (a network trained through a filter, ``LossConfig.through_filter``:
     that estimator with the zero prior); seeds apart (``row -> sequence -> [deg per seed]``). Folds with no
     finished run are left out. A kept run's scores are stored beside it (``SCORES``) with the estimator they
     started from, and read back while that estimator is the same (each costs minutes: 33 runs, ~1.5 h).
-    ``split``: the folds' (``folds``)."""
+    ``split``: the folds' (``folds``). ``first``: held-out sequences scored before the others (a process that
+    trained ``--only`` them scores its own runs first: two processes ending together then score each run once)."""
     fold_list = folds(dataset, split)
     windows = {s.name: evaluate.evaluation_window(s) for s in data.load_sequences(dataset, [f.held_out for f in fold_list], data_dir)}
     aoe: dict[str, dict[str, list[float]]] = {}
-    for fold in fold_list:
+    for fold in sorted(fold_list, key=lambda f: f.held_out not in first):
         for seed in seeds:
             trained = _trained(Path(root), keep, fold, seed)
             if trained is None:
                 continue
             cfg, load_weights = trained
-            start = scoring_estimator(cfg, dataset)
+            start = tuning.network_estimator(cfg.loss, dataset)
             export = kept(keep, fold, seed)
             scored = _stored_scores(export, start)
             if scored is None:
@@ -209,13 +210,8 @@ def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_d
             for row, value in scored.items():
                 aoe.setdefault(row, {}).setdefault(fold.held_out, []).append(value)
             log(f"{dataset} {fold.held_out} seed {seed}: " + ", ".join(f"{r} {v:.2f}" for r, v in scored.items()))
-    return {"networks": aoe}
-
-
-def scoring_estimator(cfg: config.ExperimentConfig, dataset: str) -> bias.BiasEstimator:
-    """The estimator a network trained with ``cfg`` is followed by: the one it was trained through, as trained
-    (its prior or zero); else the dataset's, whose prior ``_score_network`` refits on the network's output."""
-    return train.through_estimator(cfg.loss) if cfg.loss.through_filter else bias.dataset_estimator(dataset)
+    order = [f.held_out for f in fold_list]
+    return {"networks": {row: {n: by_seq[n] for n in order if n in by_seq} for row, by_seq in aoe.items()}}
 
 
 def _as_json(estimator: bias.BiasEstimator):
@@ -232,14 +228,14 @@ def _stored_scores(export: Path | None, start: bias.BiasEstimator) -> dict[str, 
 
 def _score_network(cfg, weights, start: bias.BiasEstimator, fold: Fold, windows) -> dict[str, float]:
     net = evaluate.network(cfg.model, weights)
-    tuned = start if cfg.loss.through_filter else tuning.refit_prior(start, net, [windows[n] for n in fold.others])
+    tuned = tuning.fitted_to_network(cfg.loss, start, net, [windows[n] for n in fold.others])
     rows, _ = evaluate.bias_rows({"lgc_net": (net, tuned)})
     rows.pop("oracle_bias")
     return evaluate.aoe_of({"lgc_net": net} | rows, windows[fold.held_out])
 
 
 def network_rows(cfg: config.ExperimentConfig, dataset: str) -> dict[str, str]:
-    """The network rows ``network_scores`` writes (the forms of its ``scoring_estimator``), described."""
+    """The network rows ``network_scores`` writes (the forms of ``tuning.network_estimator``), described."""
     start = " (started as the gyro less the prior fitted on its fold)" if any(cfg.model.start_bias_rad_s) else " (started as the identity)"
     what = f"the {cfg.model.variant} network{start if cfg.model.zero_output else ''}, {cfg.train.epochs} epochs, trained on the other sequences"
     if cfg.loss.through_filter:
@@ -247,7 +243,7 @@ def network_rows(cfg: config.ExperimentConfig, dataset: str) -> dict[str, str]:
         then = "that estimator, its own prior" if cfg.loss.through_prior else "that estimator, zero prior"
     else:
         then = "prior refit on its output"
-    return {"lgc_net": what} | {f"lgc_net+{form}": f"{what}, followed by the estimator ({form}; {then})" for form in scoring_estimator(cfg, dataset).forms}
+    return {"lgc_net": what} | {f"lgc_net+{form}": f"{what}, followed by the estimator ({form}; {then})" for form in tuning.network_estimator(cfg.loss, dataset).forms}
 
 
 # --- report ---------------------------------------------------------------------------------------------------

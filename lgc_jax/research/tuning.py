@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lgc_jax import bias, data, evaluate, model, pretrained, runs
+from lgc_jax import bias, data, evaluate, losses, model, pretrained, runs, train
 from lgc_jax import config as config_lib
 from lgc_jax.data import Sequence
 from lgc_jax.runs import Weights
@@ -166,6 +166,19 @@ def refit_prior(base: bias.BiasEstimator, rates_of: RatesOf, windows: typing.Seq
     chosen = {form: measured_rest_offset(cfg, inputs, windows, fits) if any(cfg.rest.offset) else cfg
               for form, cfg in chosen.items()}
     return with_forms(dataclasses.replace(base, **prior_from(fits, covariance)), chosen)
+
+
+def network_estimator(loss: losses.LossConfig, dataset: str) -> bias.BiasEstimator:
+    """The estimator that follows a network trained with ``loss``, before ``fitted_to_network``: the one it was
+    trained through (``train.through_estimator``), else the dataset's."""
+    return train.through_estimator(loss) if loss.through_filter else bias.dataset_estimator(dataset)
+
+
+def fitted_to_network(loss: losses.LossConfig, estimator: bias.BiasEstimator, rates_of: RatesOf,
+                      windows: typing.Sequence[Sequence]) -> bias.BiasEstimator:
+    """``network_estimator(loss, ...)`` as it follows the network ``rates_of``: as trained when the network was
+    trained through it, else its prior refit on the network's output on ``windows`` (``refit_prior``)."""
+    return estimator if loss.through_filter else refit_prior(estimator, rates_of, windows)
 
 
 def rest_offsets(config, inputs: typing.Sequence[np.ndarray], windows: typing.Sequence[Sequence],
