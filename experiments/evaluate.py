@@ -120,7 +120,7 @@ def _evaluate(args) -> None:
     sequences = args.sequences or (cfg.data.test if dataset == cfg.data.dataset else None)
     extra = baselines.methods([name for name in args.baselines.split(",") if name])
     if args.bias:  # measured once here: the export records the prior the rows used
-        priors = tuning.model_priors(models, dataset, args.data_dir, priors)
+        priors = tuning.model_priors(models, dataset, args.data_dir, priors, cfg.data.val_start)
     table = evaluate.evaluate_to_dir(
         args.out, dataset, models, sources, sequences, args.data_dir, priors=priors, with_bias=args.bias, extra=extra
     )

@@ -185,9 +185,9 @@ def correct_parser() -> argparse.ArgumentParser:
         "--weights", default=GENERIC, metavar="NAME|RUN_DIR",
         help="generic (the default: no network, the generic estimator for an IMU the project does not know, no "
         "dataset prior, its noise measured from the log; --bias offline by default); shipped, what won on validation: "
-        "euroc, tumvi (no network, the raw gyro and the dataset's bias estimator, --bias attitude by default); "
-        "tumvi-control (a network started as the identity and trained 100 epochs, alone by default; --bias adds the "
-        "estimator refit on its output), "
+        "euroc (no network, the raw gyro and the dataset's bias estimator, --bias attitude by default); tumvi (a "
+        "network started as the identity and trained 100 epochs, followed by the attitude filter refit to it); "
+        "tumvi-control (the same network, alone by default; --bias adds the estimator refit on its output), "
         "euroc-faithful, tumvi-faithful (the paper's networks, alone by default; --bias online|offline|smoother adds "
         "the estimator refit on their output); or a training run directory (its best weights). All but generic "
         "check first that the log is of the IMU they were fitted to",
@@ -228,7 +228,7 @@ def correct_parser() -> argparse.ArgumentParser:
         "what a robot would run; offline = one constant bias fitted on the whole log; smoother = the online "
         "filter's bias smoothed over the whole log (time-varying, not causal); attitude = causal, the filter "
         "steered to its own attitude: the rates integrated from --q0 give it, gravity holding the tilt (an "
-        "estimator with an attitude: section, as the raw gyro's of euroc and tumvi); composite = offline, the "
+        "estimator with an attitude: section, as the raw gyro's of euroc and tumvi, and the tumvi network's); composite = offline, the "
         "smoother's heading with the attitude form's tilt, from --q0 too (an estimator with composite: true, as the "
         "raw gyro's of tumvi) (default: a shipped name's own, attitude for euroc and tumvi, "
         "none for tumvi-control and the -faithful networks; with --no-network attitude where the dataset's estimator has "

@@ -22,9 +22,9 @@ not copied: that file is the one ``tune_bias --ship`` writes), the form ``correc
 (``"default_bias"``), and its test AOE per form.
 
 Shipped: ``euroc`` / ``tumvi``, what won on held-out training sequences (``reports/<dataset>-selection.md``):
-the raw gyro's estimator alone, attitude form; ``tumvi-control``, the network started as the identity and trained
-100 epochs (issue #29's residual control, which the tails chose and held-out training rooms did not), alone by
-default, its ``bias.yaml`` refit on its output; ``euroc-faithful`` /
+``euroc`` the raw gyro's estimator alone, attitude form; ``tumvi`` the network started as the identity and
+trained 100 epochs (issue #29's residual control), followed by the attitude form of its ``bias.yaml``, refit on
+its output (session 33); ``tumvi-control``, the same network alone by default; ``euroc-faithful`` /
 ``tumvi-faithful``, the paper's networks (each with the estimator refit on its output, applied on request:
 ``--bias online``).
 """

@@ -354,12 +354,12 @@ def test_shipped_estimator_alone_is_the_raw_gyro_and_its_attitude_filter(capsys,
 
 
 def test_each_shipped_name_defaults_to_what_validation_chose():
-    """(dataset, network, default --bias) from the shipped files: euroc and tumvi are their estimators alone,
-    attitude form (what won on held-out training sequences); tumvi-control the network started as the identity,
-    alone; --no-network the raw gyro and the attitude form, which both datasets' estimators have; the paper's
-    networks alone."""
-    for dataset in ("euroc", "tumvi"):
-        assert cli._weights_source(dataset, True) == (dataset, False, "attitude")
+    """(dataset, network, default --bias) from the shipped files (what won on held-out training sequences):
+    euroc its estimator alone, attitude form; tumvi the network started as the identity followed by the attitude
+    filter refit to it (session 33); tumvi-control that network alone; --no-network the raw gyro and the attitude
+    form, which both datasets' estimators have; the paper's networks alone."""
+    assert cli._weights_source("euroc", True) == ("euroc", False, "attitude")
+    assert cli._weights_source("tumvi", True) == ("tumvi", True, "attitude")
     assert cli._weights_source("tumvi-control", True) == ("tumvi", True, "none")
     for name in ("euroc", "tumvi", "tumvi-control", "euroc-faithful"):
         assert cli._weights_source(name, False)[1:] == (False, "attitude"), name

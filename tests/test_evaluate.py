@@ -150,9 +150,10 @@ def assert_reproduces_recorded_aoe(shipped: pretrained.Pretrained, data_dir, est
     seqs = data.load_sequences(shipped.info["dataset"], list(shipped.info["aoe_deg"]), data_dir)
     net = evaluate.network(shipped.config.model, shipped.weights)
     methods, recorded = {"lgc_net": net}, {"lgc_net": shipped.info["aoe_deg"]}
-    if estimator is not None:
-        recorded |= {form: shipped.info[f"aoe_deg_{form}"] for form in ("online", "offline")}
-        methods |= {form: evaluate.with_bias(net, estimator, form) for form in ("online", "offline")}
+    if estimator is not None:  # the default form too (the shipped tumvi's attitude filter)
+        forms = {"online", "offline", shipped.info.get("default_bias", "none")} - {"none"}
+        recorded |= {form: shipped.info[f"aoe_deg_{form}"] for form in forms}
+        methods |= {form: evaluate.with_bias(net, estimator, form) for form in forms}
     for r in evaluate.evaluate(methods, seqs):
         for name in methods:
             got = r.estimates[name].metrics["aoe_deg"]
@@ -203,17 +204,18 @@ def test_a_network_trained_through_a_filter_is_chosen_and_shipped_with_that_filt
     assert shipped == train.through_estimator(cfg.loss) and shipped.prior == bias.load_estimator("tumvi").prior
 
 
-@pytest.mark.parametrize("name", ["euroc-faithful", "tumvi-faithful", "tumvi-control"])
+@pytest.mark.parametrize("name", ["euroc-faithful", "tumvi-faithful", "tumvi-control", "tumvi"])
 def test_shipped_networks_reproduce_their_recorded_aoe(data_dir, name):
     """Each carries the estimator refit on its output, applied on request; ``tumvi-control`` (the network started
-    as the identity, 100 epochs: issue #29's control; the tails chose it, held-out training rooms did not) runs
-    alone by default, causally."""
+    as the identity, 100 epochs: issue #29's control) runs alone by default, causally; ``tumvi`` is that network
+    followed by the attitude filter refit to it, its velocity trust chosen on the validation tails (what won on
+    held-out training rooms, session 33)."""
     assert name in pretrained.available(), f"no weights {name!r} shipped in {pretrained.WEIGHTS_ROOT}"
     estimator = pretrained.load_estimator(name)
     assert pretrained.has_network(name) and estimator is not None
     shipped = pretrained.load(name)
-    if name == "tumvi-control":
-        assert shipped.config.model.zero_output and shipped.info["default_bias"] == "none"
+    if name in ("tumvi-control", "tumvi"):
+        assert shipped.config.model.zero_output and shipped.info["default_bias"] == ("none" if name == "tumvi-control" else "attitude")
         assert evaluate.mode(f"lgc_net+{shipped.info['default_bias']}") == "online"
     assert_reproduces_recorded_aoe(shipped, data_dir, estimator)
 
@@ -233,18 +235,20 @@ def test_shipped_estimators_reproduce_their_recorded_aoe(data_dir, dataset):
     methods = {form: evaluate.with_bias(evaluate.raw_gyro, estimator, form) for form in estimator.forms}
     seqs = data.load_sequences(dataset, "test", data_dir)
     assert sorted(s.name for s in seqs) == sorted(n for n in recorded["online"] if n != "average")
-    # Shipped under the dataset's name, alone (no network beat it on held-out training sequences): its info.json
-    # records the same figures.
+    # Where no network beat it on held-out training sequences (euroc) it ships under the dataset's name alone, its
+    # info.json recording the same figures; where one did (tumvi), that network ships with its own estimator.
+    alone = not pretrained.has_network(dataset)
+    assert alone == (dataset == "euroc") and (pretrained.load_estimator(dataset) == estimator) == alone
     shipped = pretrained.load_info(dataset)
-    assert not pretrained.has_network(dataset) and pretrained.load_estimator(dataset) == estimator
-    assert evaluate.mode(f"raw+{shipped['default_bias']}") == "online"  # what a robot runs
-    with pytest.raises(ValueError, match="a bias estimator alone"):
-        pretrained.load(dataset)
+    if alone:
+        assert evaluate.mode(f"raw+{shipped['default_bias']}") == "online"  # what a robot runs
+        with pytest.raises(ValueError, match="a bias estimator alone"):
+            pretrained.load(dataset)
     for r in evaluate.evaluate(methods, seqs):
         for form in methods:
             got = r.estimates[form].metrics["aoe_deg"]
             assert got == pytest.approx(recorded[form][r.window.name]["aoe_deg"], abs=0.01), (form, r.window.name)
-            assert got == pytest.approx(shipped[f"aoe_deg_{form}"][r.window.name], abs=0.01), (form, r.window.name)
+            assert not alone or got == pytest.approx(shipped[f"aoe_deg_{form}"][r.window.name], abs=0.01), (form, r.window.name)
 
 
 def test_bias_rows_on_a_real_sequence(fake_run, tmp_path, data_dir, monkeypatch, capsys):

@@ -65,6 +65,52 @@ def test_no_fold_fits_anything_on_its_held_out_sequence(monkeypatch, data_dir, t
     assert [f.name for _, f in trained] == ["room2-seed0"]
 
 
+@pytest.mark.parametrize("dataset", ["tumvi", "euroc"])
+def test_a_filter_after_a_network_takes_the_velocity_trust_its_tails_score_best(monkeypatch, data_dir, dataset):
+    """Each form with a velocity update gets the ``VELOCITY_TRUST`` factor with the lowest mean AOE over the tails
+    (scored here by a stand-in that prefers a velocity_std of 4 m/s); a form without one (EuRoC's online) is left."""
+    scores = []
+
+    def fake_with_bias(method, estimator, form):
+        return lambda window: getattr(estimator, form).velocity_std
+
+    def fake_mean_aoe(windows, rates):
+        scores.append(rates)
+        return abs(rates[0] - 4.0)
+
+    monkeypatch.setattr(tuning.evaluate, "with_bias", fake_with_bias)
+    monkeypatch.setattr(tuning, "mean_aoe", fake_mean_aoe)
+    base = bias.dataset_estimator(dataset)
+    tail = data.load_sequences(dataset, "train", data_dir)[0].slice(20_000, 21_001)
+    chosen = tuning.velocity_trust(base, evaluate.raw_gyro, [tail])
+    moving = [form for form in base.forms if getattr(getattr(base, form, None), "velocity_std", 0.0)]
+    assert moving and len(scores) == len(moving) * len(tuning.VELOCITY_TRUST)
+    for form in moving:
+        factors = [f for f in tuning.VELOCITY_TRUST if f]
+        best = min(factors, key=lambda f: abs(getattr(base, form).velocity_std * f - 4.0))
+        assert getattr(chosen, form).velocity_std == pytest.approx(getattr(base, form).velocity_std * best)
+    assert chosen.offline == base.offline and (dataset != "euroc" or chosen.online == base.online)
+    assert tuning.velocity_trust(base, evaluate.raw_gyro, []) is base
+
+
+def test_a_network_s_filter_is_chosen_on_the_tails_it_did_not_train_on(monkeypatch, data_dir):
+    """``fitted_to_network``: the prior refit on the whole sequences, the velocity trust on their tails from
+    ``val_start`` (the network trained on the samples before); a network trained through the filter keeps it."""
+    seen = {}
+    monkeypatch.setattr(tuning, "refit_prior", lambda base, rates_of, windows: seen.setdefault("refit", windows) and base)
+    monkeypatch.setattr(tuning, "velocity_trust", lambda est, rates_of, tails: seen.setdefault("tails", tails) and est)
+    cfg = config.load(config.ExperimentConfig, "experiments/configs/tumvi.yaml")
+    windows = [evaluate.evaluation_window(s) for s in data.load_sequences("tumvi", "train", data_dir)]
+    base = bias.dataset_estimator("tumvi")
+    assert tuning.fitted_to_network(cfg, base, evaluate.raw_gyro, windows) is base
+    assert seen["refit"] is windows and len(seen["tails"]) == len(windows)
+    for window, tail in zip(windows, seen["tails"]):
+        assert tail.t[0] == window.t[cfg.data.val_start] and tail.t[-1] <= window.t[-1]
+    seen.clear()
+    through = dataclasses.replace(cfg, loss=losses.LossConfig(through_filter="tumvi"))
+    assert tuning.fitted_to_network(through, base, evaluate.raw_gyro, windows) is base and not seen
+
+
 def test_training_split_folds_never_read_a_test_sequence_and_start_at_their_own_prior(monkeypatch, data_dir, tmp_path):
     """The shipping rule's protocol (``split="train"``): only training sequences are held out or trained on, and a
     network started at the prior starts at the raw gyro's mean ground-truth fit over its fold's own sequences."""

@@ -1,11 +1,11 @@
 """Streaming inference equals the batch model: exactly aligned for the causal variant, 11 samples late for the
-faithful one (and flush gives the rest), whatever the chunk sizes; the state never grows."""
+faithful one (and flush gives the rest), whatever the chunk sizes; the state never grows. The shipped tumvi pipeline (network, then its filter) streams too."""
 
 import numpy as np
 import pytest
 from fixtures_runs import random_weights
 
-from lgc_jax import data, model, stream
+from lgc_jax import bias, data, evaluate, model, pretrained, stream
 
 SAMPLES = 1200  # 6 s of MH_04: more than the 532-sample history, and quick to compile
 TOL = 1e-5  # rad/s
@@ -93,3 +93,29 @@ def test_bad_chunks_are_refused(models):
     for shape in [(0, 6), (4, 3), (6,), ()]:
         with pytest.raises(ValueError, match="chunk"):
             streamer.step(streamer.init(), np.zeros(shape, np.float32))
+
+
+def test_the_shipped_tumvi_pipeline_streams_its_batch_output(x64, data_dir):
+    """``--weights tumvi``, what a robot runs: the network streamed chunk by chunk (11 samples late), each output
+    fed on to the steered attitude filter refit to it, equals the batch pipeline (network, then filter)."""
+    shipped, estimator = pretrained.load("tumvi"), pretrained.load_estimator("tumvi")
+    assert shipped.info["default_bias"] == "attitude" and not estimator.attitude_bag
+    seq = data.load_npz(data_dir / "tumvi" / "room2.npz").slice(0, SAMPLES + 1)
+    imu, acc, dt = seq.imu[:-1], seq.acc[:-1].astype(np.float64), np.diff(seq.t)
+    rot0 = evaluate.start_attitude(seq)
+    net = np.asarray(stream.batch_rates(shipped.config.model, shipped.weights.params, shipped.weights.model_state, imu), np.float64)
+    batch = estimator.attitude_rates(net, acc, dt, rot0)
+    streamer = stream.Streamer(shipped.config.model, shipped.weights.params, shipped.weights.model_state)
+    filt = bias.OnlineFilter(estimator.attitude, steer=estimator.steer)
+    rates_state, filter_state = streamer.init(), filt.init(*estimator.prior_for(estimator.attitude), rot0_3x3=rot0)
+    out, done = [], 0
+    for start in range(0, SAMPLES, 300):
+        rates_state, rates = streamer.step(rates_state, imu[start : start + 300])
+        rates = np.asarray(rates, np.float64)[np.isfinite(np.asarray(rates)).all(axis=1)]  # the first 11: not yet
+        filter_state, corrected = filt.step(filter_state, rates, acc[done : done + len(rates)], dt[done : done + len(rates)])
+        out.append(np.asarray(corrected))
+        done += len(rates)
+    rates = np.asarray(streamer.flush(rates_state), np.float64)
+    filter_state, corrected = filt.step(filter_state, rates, acc[done:], dt[done:])
+    out.append(np.asarray(corrected))
+    np.testing.assert_allclose(np.concatenate(out), batch, rtol=0, atol=TOL)

@@ -184,11 +184,11 @@ SCORES = "loso_scores.json"  # beside a kept run: its scores and the estimator t
 def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_dir=None, log=print,
                    keep: Path | None = None, split: str = "all", first: typing.Collection[str] = ()) -> dict:
     """AOE of each held-out sequence by the networks trained without it (``train_folds``; those exported under
-    ``keep`` read from there), alone and followed by the dataset's estimator with its prior refit on the
-    network's output on the other sequences (a network trained through a filter, ``LossConfig.through_filter``:
-    that estimator with the zero prior); seeds apart (``row -> sequence -> [deg per seed]``). Folds with no
+    ``keep`` read from there), alone and followed by the dataset's estimator fitted to the network's output on
+    the other sequences (``tuning.fitted_to_network``; a network trained through a filter: that filter as trained); seeds apart (``row -> sequence -> [deg per seed]``). Folds with no
     finished run are left out. A kept run's scores are stored beside it (``SCORES``) with the estimator they
-    started from, and read back while that estimator is the same (each costs minutes: 33 runs, ~1.5 h).
+    started from and the factors ``tuning.velocity_trust`` chose among, and read back while both are the same
+    (each costs minutes: 33 runs, ~1.5 h).
     ``split``: the folds' (``folds``). ``first``: held-out sequences scored before the others (a process that
     trained ``--only`` them scores its own runs first: two processes ending together then score each run once)."""
     fold_list = folds(dataset, split)
@@ -206,7 +206,7 @@ def network_scores(dataset: str, root: Path, seeds: typing.Sequence[int], data_d
             if scored is None:
                 scored = _score_network(cfg, load_weights(), start, fold, windows)
                 if export is not None:
-                    (export / SCORES).write_text(json.dumps({"estimator": _as_json(start), "aoe": scored}, indent=1))
+                    (export / SCORES).write_text(json.dumps({"estimator": _as_json(start), "velocity_trust": list(tuning.VELOCITY_TRUST), "aoe": scored}, indent=1))
             for row, value in scored.items():
                 aoe.setdefault(row, {}).setdefault(fold.held_out, []).append(value)
             log(f"{dataset} {fold.held_out} seed {seed}: " + ", ".join(f"{r} {v:.2f}" for r, v in scored.items()))
@@ -223,12 +223,13 @@ def _stored_scores(export: Path | None, start: bias.BiasEstimator) -> dict[str, 
         return None
     stored = json.loads((export / SCORES).read_text())
     # Read as an estimator: a setting added since, absent from the file, takes its default, which is the old behaviour.
-    return stored["aoe"] if _as_json(schema.from_dict(bias.BiasEstimator, stored["estimator"])) == _as_json(start) else None
+    same = _as_json(schema.from_dict(bias.BiasEstimator, stored["estimator"])) == _as_json(start)
+    return stored["aoe"] if same and stored.get("velocity_trust") == list(tuning.VELOCITY_TRUST) else None
 
 
 def _score_network(cfg, weights, start: bias.BiasEstimator, fold: Fold, windows) -> dict[str, float]:
     net = evaluate.network(cfg.model, weights)
-    tuned = tuning.fitted_to_network(cfg.loss, start, net, [windows[n] for n in fold.others])
+    tuned = tuning.fitted_to_network(cfg, start, net, [windows[n] for n in fold.others])
     rows, _ = evaluate.bias_rows({"lgc_net": (net, tuned)})
     rows.pop("oracle_bias")
     return evaluate.aoe_of({"lgc_net": net} | rows, windows[fold.held_out])

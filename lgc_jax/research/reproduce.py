@@ -354,7 +354,7 @@ def selection_scores(dataset: str, candidates: typing.Sequence[str], data_dir=No
     for spec in candidates:
         cfg, weights = ensemble.load_one(spec)
         rates_of = evaluate.network(cfg.model, weights)
-        followed = tuning.fitted_to_network(cfg.loss, tuning.network_estimator(cfg.loss, dataset), rates_of, windows)
+        followed = tuning.fitted_to_network(cfg, tuning.network_estimator(cfg.loss, dataset), rates_of, windows)
         inputs[str(spec)] = (rates_of, followed)
     scores = {}
     for name, (rates_of, est) in inputs.items():

@@ -174,11 +174,46 @@ def network_estimator(loss: losses.LossConfig, dataset: str) -> bias.BiasEstimat
     return train.through_estimator(loss) if loss.through_filter else bias.dataset_estimator(dataset)
 
 
-def fitted_to_network(loss: losses.LossConfig, estimator: bias.BiasEstimator, rates_of: RatesOf,
+def fitted_to_network(cfg: config_lib.ExperimentConfig, estimator: bias.BiasEstimator, rates_of: RatesOf,
                       windows: typing.Sequence[Sequence]) -> bias.BiasEstimator:
-    """``network_estimator(loss, ...)`` as it follows the network ``rates_of``: as trained when the network was
-    trained through it, else its prior refit on the network's output on ``windows`` (``refit_prior``)."""
-    return estimator if loss.through_filter else refit_prior(estimator, rates_of, windows)
+    """``network_estimator(cfg.loss, ...)`` as it follows the network ``rates_of`` trained with ``cfg`` on
+    ``windows``' sequences: as trained when the network was trained through it; else its prior refit on the
+    network's output on ``windows`` (``refit_prior``) and its velocity updates' trust chosen on their validation
+    tails, which the network did not train on (``velocity_trust``)."""
+    return estimator if cfg.loss.through_filter else refit_to_network(estimator, rates_of, windows, cfg.data.val_start)
+
+
+def refit_to_network(base: bias.BiasEstimator, rates_of: RatesOf, windows: typing.Sequence[Sequence],
+                     val_start: int) -> bias.BiasEstimator:
+    """``base`` refit to a network's output ``rates_of``: its prior on ``windows`` (``refit_prior``), its velocity
+    updates' trust on their tails from sample ``val_start`` on (``velocity_trust``), which no training window reached."""
+    tails = [evaluate.evaluation_window(w.slice(val_start, w.n)) for w in windows if w.n > val_start + evaluate.MULTIPLE]
+    return velocity_trust(refit_prior(base, rates_of, windows), rates_of, tails)
+
+
+# Factors on a filter's velocity_std (0: no velocity update) tried after a network: the velocity model's heading
+# and bias corrections were tuned against the raw gyro's drift, and undo a network that already takes most of it
+# out (session 33, reports/end_to_end/network-filter-trust.py: TUM-VI's rooms 1 and 6, 1.96 / 2.07 -> 0.88 / 0.67).
+VELOCITY_TRUST = (1.0, 2.0, 4.0, 8.0, 0.0)
+
+
+def velocity_trust(estimator: bias.BiasEstimator, rates_of: RatesOf, tails: typing.Sequence[Sequence]) -> bias.BiasEstimator:
+    """``estimator`` with each form that has a velocity update (``velocity_std > 0``) given the factor of
+    ``VELOCITY_TRUST`` on its ``velocity_std`` whose mean AOE over ``tails`` (of ``rates_of``'s output) is lowest;
+    unchanged without tails."""
+    if not tails:
+        return estimator
+    inputs = lookup(tails, [np.asarray(rates_of(t), np.float64) for t in tails])
+    chosen = {}
+    for form in estimator.forms:
+        config = getattr(estimator, form, None)
+        if not getattr(config, "velocity_std", 0.0):
+            continue
+        trials = [dataclasses.replace(config, velocity_std=config.velocity_std * factor) for factor in VELOCITY_TRUST]
+        scores = [mean_aoe(tails, [evaluate.with_bias(inputs, with_forms(estimator, {form: trial}), form)(t) for t in tails])
+                  for trial in trials]
+        chosen[form] = trials[int(np.argmin(scores))]
+    return with_forms(estimator, chosen) if chosen else estimator
 
 
 def rest_offsets(config, inputs: typing.Sequence[np.ndarray], windows: typing.Sequence[Sequence],
@@ -461,9 +496,11 @@ def estimator_fields(estimator: bias.BiasEstimator) -> dict:
     return {f.name: getattr(estimator, f.name) for f in dataclasses.fields(estimator)}
 
 
-def model_priors(models: Mapping[str, tuple[model.ModelConfig, Weights]], dataset: str, data_dir=None, given=None) -> dict:
+def model_priors(models: Mapping[str, tuple[model.ModelConfig, Weights]], dataset: str, data_dir=None, given=None,
+                 val_start: int = config_lib.DataConfig().val_start) -> dict:
     """name -> the estimator fields of each model's output (``estimator_fields``): ``given[name]``, else measured
-    on the training sequences of ``dataset`` (``refit_prior`` of the dataset's estimator)."""
+    on the training sequences of ``dataset`` (``refit_to_network`` of the dataset's estimator; ``val_start``: where
+    the models' validation tails begin)."""
     given, out, windows = dict(given or {}), {}, None
     base = bias.dataset_estimator(dataset)
     for name, (cfg, weights) in models.items():
@@ -471,7 +508,7 @@ def model_priors(models: Mapping[str, tuple[model.ModelConfig, Weights]], datase
             out[name] = dict(given[name])
             continue
         windows = windows or [evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "train", data_dir)]
-        out[name] = estimator_fields(refit_prior(base, evaluate.network(cfg, weights), windows))
+        out[name] = estimator_fields(refit_to_network(base, evaluate.network(cfg, weights), windows, val_start))
     return out
 
 
