@@ -187,7 +187,7 @@ def refit_to_network(base: bias.BiasEstimator, rates_of: RatesOf, windows: typin
                      val_start: int) -> bias.BiasEstimator:
     """``base`` refit to a network's output ``rates_of``: its prior on ``windows`` (``refit_prior``), its velocity
     updates' trust on their tails from sample ``val_start`` on (``velocity_trust``), which no training window reached."""
-    tails = [evaluate.evaluation_window(w.slice(val_start, w.n)) for w in windows if w.n > val_start + evaluate.MULTIPLE]
+    tails = tails_of([w for w in windows if w.n > val_start + evaluate.MULTIPLE], val_start)
     return velocity_trust(refit_prior(base, rates_of, windows), rates_of, tails)
 
 
