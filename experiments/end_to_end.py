@@ -1,10 +1,10 @@
 """LGC-Net trained through the shipped steered filter (issue #29; ``lgc_jax.research.end_to_end``).
 
     python -m experiments.end_to_end --dataset euroc|tumvi|DIR [--seeds 0 1 2] [--epochs E] [--form attitude|online]
-        [--variant faithful|calibration] [--residual [--start-at-prior]] [--no-filter-in-loss] [--runs runs] [--out reports/end_to_end] [--no-train]
+        [--variant faithful|calibration] [--residual [--start-at-prior]] [--no-filter-in-loss [--debias]] [--runs runs] [--out reports/end_to_end] [--no-train]
         [--protocol split|loso|loso-train [--only SEQ ...] [--rows-from JSON]]
 
-Trains one run per seed under RUNS/e2e-<name> (<dataset>-<form>[-<variant>][-residual][-prior][-control]; resumable: run it again after an
+Trains one run per seed under RUNS/e2e-<name> (<dataset>-<form>[-<variant>][-residual][-prior][-control][-debiased]; resumable: run it again after an
 interruption), then scores the test split and the validation tails and writes OUT/<name>.md / .json. Two processes with different --seeds use
 both cores; --no-train scores what is there.
 
@@ -40,6 +40,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--filter-in-loss", action=argparse.BooleanOptionalAction, default=True,
                    help="--no-filter-in-loss: the control, all the same but the loss, on the network's own output; scored "
                    "after the dataset's single filter, its prior the shipped one")
+    p.add_argument("--debias", action="store_true",
+                   help="with --no-filter-in-loss: the loss blind to each window's constant (loss.debias), the weights kept on the "
+                   "validation AOE without it: the network cannot learn the bias, the estimator after it estimates it")
     p.add_argument("--runs", type=Path, default=Path("runs"))
     p.add_argument("--out", type=Path, default=Path("reports/end_to_end"))
     p.add_argument("--data-dir", type=Path, default=None)
@@ -51,6 +54,8 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     if args.start_at_prior and not args.residual:
         p.error("--start-at-prior goes with --residual")
+    if args.debias and args.filter_in_loss:
+        p.error("--debias goes with --no-filter-in-loss")
     if (args.only or args.rows_from) and args.protocol == "split":
         p.error("--only and --rows-from go with --protocol loso or loso-train")
     from lgc_jax import runtime
@@ -59,8 +64,9 @@ def main(argv: list[str] | None = None) -> int:
     from lgc_jax import data
     from lgc_jax.research import end_to_end
 
-    name = f"{data.spec_of(args.dataset).name}-{args.form}" + (f"-{args.variant}" if args.variant != "faithful" else "") + ("-residual" if args.residual else "") + ("-prior" if args.start_at_prior else "") + ("" if args.filter_in_loss else "-control")
-    cfg = end_to_end.recipe(args.dataset, args.form, args.epochs, args.variant, args.residual, args.filter_in_loss, args.start_at_prior)
+    name = f"{data.spec_of(args.dataset).name}-{args.form}" + (f"-{args.variant}" if args.variant != "faithful" else "") + ("-residual" if args.residual else "") + ("-prior" if args.start_at_prior else "") + ("" if args.filter_in_loss else "-control") + ("-debiased" if args.debias else "")
+    cfg = end_to_end.recipe(args.dataset, args.form, args.epochs, args.variant, args.residual, args.filter_in_loss, args.start_at_prior,
+                            args.debias)
     how = "python -m experiments.end_to_end " + " ".join(argv if argv is not None else sys.argv[1:])
     if args.protocol != "split":
         return _loso(args, cfg, name, how)
@@ -90,8 +96,8 @@ def _loso(args, cfg, name: str, how: str) -> int:
     mismatch = loso.fold_mismatch(result, args.dataset, split) if args.rows_from else None
     if mismatch:
         raise SystemExit(f"error: --rows-from {args.rows_from}: {mismatch}")
-    result |= loso.network_scores(args.dataset, root, args.seeds, args.data_dir, keep=keep, split=split, first=args.only)
-    result["rows"] |= loso.network_rows(cfg, args.dataset)
+    scored = loso.network_scores(args.dataset, root, args.seeds, args.data_dir, keep=keep, split=split, first=args.only)
+    result = loso.with_networks(result, scored, cfg, args.dataset)
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / f"{label}.json").write_text(json.dumps(result, indent=1))
     row, aoe = loso.online_choice(result)

@@ -105,13 +105,11 @@ def _loso(args, cfg, argv, recipe: str) -> int:
     if args.rescore:
         loso.rescore(result, args.dataset, args.rescore, args.data_dir)
     if args.networks:
-        result.pop("networks", None)
         root = args.runs / (f"loso-{label}" if recipe == "faithful" else f"loso-{label}-{recipe}")
         seeds = list(range(args.seeds))
         if args.train:
             loso.train_folds(cfg, root, seeds, cfg.train.epochs, args.data_dir, args.only, args.keep)
-        result |= loso.network_scores(args.dataset, root, seeds, args.data_dir, keep=args.keep)
-        result["rows"] |= loso.network_rows(cfg, args.dataset)
+        result = loso.with_networks(result, loso.network_scores(args.dataset, root, seeds, args.data_dir, keep=args.keep), cfg, args.dataset)
     how = "python -m experiments.reproduce " + " ".join(argv if argv is not None else sys.argv[1:])
     (out / f"{label}.json").write_text(json.dumps(result, indent=1))
     (out / f"{label}.md").write_text(loso.markdown(result, how))

@@ -131,3 +131,16 @@ def test_the_residuals_control_differs_from_it_by_the_loss_alone():
     assert dataclasses.replace(control, loss=residual.loss) == residual
     at_prior = end_to_end.recipe("euroc", residual=True, filter_in_loss=False, start_at_prior=True)  # the gyro less the prior
     assert at_prior.model.start_bias_rad_s == bias.dataset_estimator("euroc").prior and at_prior.model.zero_output
+
+
+def test_the_debiased_control_differs_from_the_control_by_its_blindness_to_a_constant():
+    """``--no-filter-in-loss --debias``: the control's recipe with a loss blind to each window's constant and the
+    weights kept on the validation AOE with that constant taken out; refused with the filter in the loss."""
+    from lgc_jax.research import end_to_end
+
+    control, debiased = (end_to_end.recipe("euroc", residual=True, filter_in_loss=False, debias=d) for d in (False, True))
+    assert debiased.loss.debias and debiased.train.select_on == "aoe_debiased"
+    assert not control.loss.debias and control.train.select_on == "aoe"
+    assert dataclasses.replace(debiased, loss=control.loss, train=control.train) == control
+    with pytest.raises(ValueError, match="debias goes with no filter in the loss"):
+        end_to_end.recipe("euroc", residual=True, debias=True)

@@ -294,6 +294,17 @@ def test_the_network_rows_described_are_those_of_the_estimator_that_follows_it(d
     assert ("composite" in forms) == (dataset == "tumvi")
 
 
+def test_an_earlier_reports_network_rows_give_way_to_the_new_networks():
+    """``--rows-from`` an earlier report: its estimator rows kept, its network rows (a TUM-VI-like composite that
+    the new EuRoC network has not) and their descriptions replaced."""
+    cfg = config.load(config.ExperimentConfig, "experiments/configs/euroc.yaml")
+    earlier = {"dataset": "euroc", "aoe": {"raw": {"a": 1.0}}, "rows": {"raw": "the raw gyro", "lgc_net+composite": "old"},
+               "networks": {"lgc_net+composite": {"a": [1.0]}}}  # fmt: skip
+    result = loso.with_networks(earlier, {"networks": {"lgc_net": {"a": [2.0]}}}, cfg, "euroc")
+    assert result["networks"] == {"lgc_net": {"a": [2.0]}} and result["aoe"] == earlier["aoe"]
+    assert list(result["rows"]) == ["raw", *loso.network_rows(cfg, "euroc")] and "lgc_net+composite" not in result["rows"]
+
+
 def test_the_report_gives_mean_and_spread_over_sequences_and_seeds():
     result = {"dataset": "x", "rows": {"raw": "the raw gyro"},
               "aoe": {"raw": {"a": 1.0, "b": 2.0, "c": 6.0}},

@@ -28,7 +28,8 @@ RESIDUAL_EPOCHS, RESIDUAL_VAL_EVERY = 100, 10
 
 
 def recipe(dataset: str, form: str = "attitude", epochs: int | None = None, variant: str = "faithful",
-           residual: bool = False, filter_in_loss: bool = True, start_at_prior: bool = False) -> config.ExperimentConfig:
+           residual: bool = False, filter_in_loss: bool = True, start_at_prior: bool = False,
+           debias: bool = False) -> config.ExperimentConfig:
     """The ``beyond`` recipe of ``dataset`` (a folder's: ``experiments/configs/dataset.yaml``, through its
     ``bias.yaml``, else the generic estimator) with the loss after its estimator's ``form`` filter: no ``debias``
     (the filter removes the bias; a loss blind to it would not see the filter's errors), weights kept on the
@@ -38,7 +39,12 @@ def recipe(dataset: str, form: str = "attitude", epochs: int | None = None, vari
     ``C`` zero) and the filter from its own prior (``LossConfig.through_prior``); ``filter_in_loss`` off, the
     control: all the same but the loss, on the network's own output (``scores`` puts the dataset's single filter
     after it, its prior the shipped one); ``start_at_prior``, the residual starts as the gyro less the dataset
-    estimator's prior (``ModelConfig.start_bias_rad_s``)."""
+    estimator's prior (``ModelConfig.start_bias_rad_s``); ``debias``, with no filter in the loss: a loss blind to
+    each window's constant (``LossConfig.debias``) and the weights kept on the validation AOE with that constant
+    taken out (``aoe_debiased``), so that the network cannot learn the training sequences' bias and leaves it to
+    the estimator after it."""
+    if debias and filter_in_loss:
+        raise ValueError("debias goes with no filter in the loss (filter_in_loss=False): the filter's errors are a bias's")
     if data.is_folder(dataset):  # a dataset folder: its recipe (the EuRoC one, windows fitted to its sequences)
         cfg = config.load(config.ExperimentConfig, RECIPES / "dataset.yaml", {"data": {"dataset": dataset}})
     else:
@@ -47,9 +53,9 @@ def recipe(dataset: str, form: str = "attitude", epochs: int | None = None, vari
     if residual:
         start = bias.dataset_estimator(dataset).prior if start_at_prior else (0.0, 0.0, 0.0)
         cfg = dataclasses.replace(cfg, model=dataclasses.replace(cfg.model, zero_output=True, c_init_std=0.0, start_bias_rad_s=start))
-    loss = dataclasses.replace(cfg.loss, debias=False, through_filter=dataset if filter_in_loss else "", through_form=form,
+    loss = dataclasses.replace(cfg.loss, debias=debias, through_filter=dataset if filter_in_loss else "", through_form=form,
                                through_prior=residual and filter_in_loss)
-    train_cfg = dataclasses.replace(cfg.train, select_on="aoe", epochs=epochs or (RESIDUAL_EPOCHS if residual else cfg.train.epochs),
+    train_cfg = dataclasses.replace(cfg.train, select_on="aoe_debiased" if debias else "aoe", epochs=epochs or (RESIDUAL_EPOCHS if residual else cfg.train.epochs),
                                     val_every=RESIDUAL_VAL_EVERY if residual else cfg.train.val_every)  # fmt: skip
     optim = dataclasses.replace(cfg.optim, restart_period=train_cfg.epochs)  # one cosine over the run, as the recipe
     return dataclasses.replace(cfg, loss=loss, train=train_cfg, optim=optim)

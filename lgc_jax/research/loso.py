@@ -247,6 +247,14 @@ def network_rows(cfg: config.ExperimentConfig, dataset: str) -> dict[str, str]:
     return {"lgc_net": what} | {f"lgc_net+{form}": f"{what}, followed by the estimator ({form}; {then})" for form in tuning.network_estimator(cfg.loss, dataset).forms}
 
 
+def with_networks(result: dict, scored: dict, cfg: config.ExperimentConfig, dataset: str) -> dict:
+    """``result`` (``estimator_scores``', perhaps an earlier report's) with the network rows ``scored``
+    (``network_scores``') of the recipe ``cfg`` and their descriptions in place of any it had (an earlier report's
+    network may have had other rows)."""
+    rows = {row: what for row, what in result["rows"].items() if not row.startswith("lgc_net")}
+    return result | scored | {"rows": rows | network_rows(cfg, dataset)}
+
+
 # --- report ---------------------------------------------------------------------------------------------------
 
 
