@@ -161,12 +161,9 @@ def fitted_bias(seq: Sequence, rates_Nx3) -> np.ndarray:
     """``[3]`` the constant that, removed from ``rates_Nx3``, best fits ``seq``'s own ground truth
     (``bias.best_constant_bias``): the prior from training sequences, the bound on test ones."""
     ref = reference(seq)
-    n = len(rates_Nx3)
-    size = integrate.bucket(n)  # the padding's samples are not valid: they change no residual
-    rates, dt = (integrate.padded(np.asarray(x, np.float64), size) for x in (rates_Nx3, np.diff(seq.t)))
-    valid = np.arange(size + 1) < n + 1
     with jax.enable_x64(True):
-        return np.asarray(_best_bias(rates, dt, integrate.padded(ref.rots, size + 1), valid & integrate.padded(ref.valid, size + 1)))
+        args = jnp.asarray(rates_Nx3, jnp.float64), jnp.asarray(np.diff(seq.t)), jnp.asarray(ref.rots), ref.valid
+        return np.asarray(_best_bias(*args))
 
 
 _best_bias = jax.jit(bias.best_constant_bias)
@@ -309,14 +306,10 @@ def error_budget_markdown(dataset: str, estimator: bias.BiasEstimator, data_dir=
 
 def attitude(seq: Sequence, rates_Nx3) -> np.ndarray:
     """``[N + 1, 3, 3]`` float64 ``R_{n+1} = R_n exp(w_n dt_n)`` from the ground truth at sample 0, with the
-    real periods ``dt_n = t_{n+1} - t_n`` (SPEC.md section 1); integrated padded to the ``integrate.bucket`` of
-    ``N`` (periods of 0 s), so that sequences of any length share a few compiled programs."""
-    n = len(rates_Nx3)
-    size = integrate.bucket(n)
-    rates = integrate.padded(np.asarray(rates_Nx3, np.float64), size)
-    dt = np.where(np.arange(size) < n, integrate.padded(np.diff(seq.t).astype(np.float64), size), 0.0)
+    real periods ``dt_n = t_{n+1} - t_n`` (SPEC.md section 1)."""
     with jax.enable_x64(True):
-        return np.asarray(integrate.integrate(rates, dt, start_attitude(seq)))[: n + 1]
+        rates = jnp.asarray(rates_Nx3, jnp.float64)
+        return np.asarray(integrate.integrate(rates, jnp.asarray(np.diff(seq.t)), jnp.asarray(start_attitude(seq))))
 
 
 class Reference(typing.NamedTuple):
@@ -330,16 +323,15 @@ class Reference(typing.NamedTuple):
 
 
 def reference(seq: Sequence) -> Reference:
-    size = integrate.bucket(seq.n)  # a few compiled programs for any number of samples
     with jax.enable_x64(True):
-        rots = np.asarray(_matrices(integrate.padded(np.asarray(seq.q_gt_wxyz, np.float64), size)))[: seq.n]
+        rots = np.asarray(_matrices(jnp.asarray(seq.q_gt_wxyz, jnp.float64)))
     ends, keep = metrics.distance_ends(seq.p_gt, metrics.ROE_DISTANCES_M, seq.gt_valid)
     return Reference(rots, seq.gt_valid, ends, keep)
 
 
 @jax.jit
 def _score(rots_Np1x3x3, ref: Reference):
-    """(AOE, yaw RMS, [D] ROE) in degrees: one compile per padded length (``score``), shared by the methods."""
+    """(AOE, yaw RMS, [D] ROE) in degrees: one compile per sequence length, shared by the methods."""
     return (
         metrics.aoe_deg(rots_Np1x3x3, ref.rots, ref.valid),
         metrics.yaw_error_deg(rots_Np1x3x3, ref.rots, ref.valid),
@@ -350,12 +342,8 @@ def _score(rots_Np1x3x3, ref: Reference):
 def score(ref: Reference, rots_Np1x3x3) -> dict:
     """``{"aoe_deg", "yaw_rms_deg", "roe_deg": {"7": ..., ..., "35": ...}}`` of one estimate, over
     ``gt_valid`` samples (SPEC.md section 5; relative pairs as in ``metrics.distance_ends``)."""
-    n = len(rots_Np1x3x3)
-    size = integrate.bucket(n)  # padded: the metrics are means over the valid samples and pairs, the padding none
-    grow = lambda x_NxK: integrate.padded(np.asarray(x_NxK), size)
-    padded_ref = Reference(grow(ref.rots), grow(ref.valid) & (np.arange(size) < n), grow(ref.ends.T).T, grow(ref.keep.T).T & (np.arange(size) < n))
     with jax.enable_x64(True):
-        aoe, yaw, roe = _score(grow(np.asarray(rots_Np1x3x3, np.float64)), padded_ref)
+        aoe, yaw, roe = _score(jnp.asarray(rots_Np1x3x3, jnp.float64), ref)
     return {
         "aoe_deg": float(aoe),
         "yaw_rms_deg": float(yaw),

@@ -392,36 +392,3 @@ def test_rest_seconds_count_the_blocks_that_rest(data_dir):
     seconds = float(seq.t[1000] - seq.t[0])
     assert evaluate.rest_seconds(still, config, expected) == pytest.approx(seconds, abs=1e-9)
     assert evaluate.rest_seconds(shaken, config, expected) == pytest.approx(float(seq.t[1000] - seq.t[400]), abs=1e-9)
-
-
-
-def test_windows_of_other_lengths_share_the_scoring_programs_and_score_as_unpadded(data_dir):
-    """``attitude``, ``reference``, ``score`` and ``fitted_bias`` pad a window to its ``integrate.bucket``: three
-    lengths of one bucket compile their programs once (each length compiled anew, one LOSO network's scoring spent
-    57 % of its time compiling), the AOE is that of a plain sequential integration of the unpadded rates (numpy,
-    scipy), and the fit is the unpadded one."""
-    seq = data.load_sequences("euroc", [CLI_SEQUENCE], data_dir)[0]
-    windows = [evaluate.evaluation_window(seq.slice(0, n)) for n in (9025, 9633, 10241)]  # all in the bucket of 12,288
-    rates = [evaluate.raw_gyro(w) - np.array([-0.002, 0.021, 0.077]) for w in windows]  # about EuRoC's bias: degrees of error
-    compiles, counts, scored = [], [], []
-    listen = lambda event, seconds, **_: compiles.append(event) if event == "/jax/core/compile/backend_compile_duration" else None
-    jax.monitoring.register_event_duration_secs_listener(listen)
-    try:
-        for w, r in zip(windows, rates):
-            scored.append((evaluate.score(evaluate.reference(w), evaluate.attitude(w, r))["aoe_deg"], evaluate.fitted_bias(w, r)))
-            counts.append(len(compiles))
-    finally:
-        jax.monitoring.unregister_event_duration_listener(listen)
-    assert counts[2] == counts[0], counts  # the second and third lengths compiled nothing
-    for w, r, (aoe, _) in zip(windows, rates, scored):
-        steps = Rotation.from_rotvec(r * np.diff(w.t)[:, None]).as_matrix()
-        rots = [Rotation.from_quat(np.roll(w.q_gt_wxyz[0], -1)).as_matrix()]
-        for step in steps:
-            rots.append(rots[-1] @ step)
-        gt = Rotation.from_quat(np.roll(w.q_gt_wxyz, -1, axis=1))
-        errors = (gt.inv() * Rotation.from_matrix(np.array(rots))).magnitude()
-        assert aoe == pytest.approx(np.degrees(np.sqrt(np.mean(errors[w.gt_valid] ** 2))), rel=1e-6)
-    with jax.enable_x64(True):
-        ref = evaluate.reference(windows[0])
-        unpadded = jax.jit(bias.best_constant_bias)(rates[0], np.diff(windows[0].t), ref.rots, ref.valid)
-    np.testing.assert_allclose(scored[0][1], np.asarray(unpadded), rtol=0, atol=1e-9)
