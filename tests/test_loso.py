@@ -303,6 +303,8 @@ def test_an_earlier_reports_network_rows_give_way_to_the_new_networks():
     result = loso.with_networks(earlier, {"networks": {"lgc_net": {"a": [2.0]}}}, cfg, "euroc")
     assert result["networks"] == {"lgc_net": {"a": [2.0]}} and result["aoe"] == earlier["aoe"]
     assert list(result["rows"]) == ["raw", *loso.network_rows(cfg, "euroc")] and "lgc_net+composite" not in result["rows"]
+    debiased = dataclasses.replace(cfg, loss=dataclasses.replace(cfg.loss, debias=True))
+    assert all("blind to each window's constant" in what for what in loso.network_rows(debiased, "euroc").values())
 
 
 def test_the_report_gives_mean_and_spread_over_sequences_and_seeds():

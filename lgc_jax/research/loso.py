@@ -239,6 +239,8 @@ def network_rows(cfg: config.ExperimentConfig, dataset: str) -> dict[str, str]:
     """The network rows ``network_scores`` writes (the forms of ``tuning.network_estimator``), described."""
     start = " (started as the gyro less the prior fitted on its fold)" if any(cfg.model.start_bias_rad_s) else " (started as the identity)"
     what = f"the {cfg.model.variant} network{start if cfg.model.zero_output else ''}, {cfg.train.epochs} epochs, trained on the other sequences"
+    if cfg.loss.debias:
+        what += ", its loss blind to each window's constant"
     if cfg.loss.through_filter:
         what += f", its loss after the {cfg.loss.through_filter} estimator's {cfg.loss.through_form} filter"
         then = "that estimator, its own prior" if cfg.loss.through_prior else "that estimator, zero prior"
