@@ -8,12 +8,14 @@ import sys
 
 import numpy as np
 
-from lgc_jax import bias, data, evaluate
+from lgc_jax import bias, config, data, evaluate
 from lgc_jax.research import loso, tuning
 
 dataset, split = sys.argv[1], (sys.argv[2:] or ["all"])[0]
-recipe = loso.recipe_of({"tumvi": "reports/loso-residual-control.json",
-                         "euroc": "reports/end_to_end/loso-euroc-attitude-residual-prior-control.json"}[dataset])
+# Where the tails begin: as for the kept LOSO networks this is compared with (a run of each, its config).
+KEPT = {"tumvi": "reports/loso-residual-control/room1-seed0",
+        "euroc": "reports/end_to_end/loso-euroc-attitude-residual-prior-control/MH_01_easy-seed0"}
+recipe = config.load(config.ExperimentConfig, f"{KEPT[dataset]}/config.yaml")
 fold_list = loso.folds(dataset, split)
 windows = {s.name: evaluate.evaluation_window(s) for s in data.load_sequences(dataset, "all")}
 base = bias.dataset_estimator(dataset)
