@@ -143,6 +143,10 @@ class OfflineConfig:
     # rad/s; > 0: a block that looks at rest but whose mean gyro is further than this from the median of those
     # blocks' means on an axis is taken for motion (a slow turn; one log's rests share one bias)
     rest_agree: float = 0.0
+    # rad; > 0: a log with rest is fitted a second time, from the first fit's solution, with this gravity_std. Its
+    # rests hold the bias's vertical part, which gravity cannot see, so gravity may be trusted more for the rest
+    # (in a log that never rests, a tight gravity turns the heading: docs/accuracy.md, session 19).
+    gravity_std_rest: float = 0.0
     rest: RestConfig = RestConfig()
 
 
@@ -255,9 +259,17 @@ def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prio
     in_log = (jnp.arange(first.shape[0]) <= n)[:, None]
     rot_init = tilt_from_acc(jnp.where(in_log, first, 0.0).sum(axis=0) / in_log.sum())
     window_valid = jnp.arange(acc_Np1x3.shape[0] // config.window) < (n + 1) // config.window
-    residuals = _offline_residuals(config, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prior_chol, rot_init, rest_mean, rest_seconds,
-                                   window_valid)
-    p, cost = _levenberg_marquardt(residuals, jnp.concatenate([prior_3, jnp.zeros(2, gyro_Nx3.dtype)]), config.iterations)
+    passes = 1 + ((n_rest > 0) & (config.gravity_std_rest > 0))  # the second from the first's solution
+
+    def one_pass(carry):  # a loop, not two calls: one copy of the fit in the program (its compile time)
+        done, p, _ = carry
+        gravity_std = jnp.where(done == 0, config.gravity_std, config.gravity_std_rest)
+        residuals = _offline_residuals(dataclasses.replace(config, gravity_std=gravity_std), gyro_Nx3, acc_Np1x3, dt_N, prior_3,
+                                       prior_chol, rot_init, rest_mean, rest_seconds, window_valid)
+        return done + 1, *_levenberg_marquardt(residuals, p, config.iterations)
+
+    p0 = jnp.concatenate([prior_3, jnp.zeros(2, gyro_Nx3.dtype)])
+    _, p, cost = jax.lax.while_loop(lambda carry: carry[0] < passes, one_pass, (0, p0, jnp.zeros((), gyro_Nx3.dtype)))
     return p[:3], {"rest_s": rest_seconds, "tilt0": p[3:], "cost": cost}
 
 
@@ -898,6 +910,7 @@ class GenericSettings:
     offline_gravity_std: float = 0.1  # rad
     offline_prior_std: float = 0.05  # rad/s: the offline fit's prior_std
     offline_rest_agree: float = 0.0  # rad/s: the offline fit's rests must agree with their median (OfflineConfig.rest_agree); 0: any
+    offline_gravity_std_rest: float = 0.0  # rad: the offline fit's second pass where the log rests (OfflineConfig.gravity_std_rest); 0: none
     steer: str = "tilt"
     wide_std: float = 0.0  # rad/s: the online forms' wide-prior twin until the first rest (OnlineConfig.wide_std); 0: none
     handover_odds: float = 5.0
@@ -952,7 +965,7 @@ def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings:
                           rest_gate=settings.rest_gate, heading_trust=settings.heading_trust, rest=online_rest)  # fmt: skip
     offline = OfflineConfig(window=samples(settings.window_s), gravity_std=settings.offline_gravity_std,
                             prior_std=settings.offline_prior_std, tilt_samples=samples(settings.tilt_s),
-                            rest_agree=settings.offline_rest_agree, rest=rest)
+                            rest_agree=settings.offline_rest_agree, gravity_std_rest=settings.offline_gravity_std_rest, rest=rest)
     # The smoother's backward pass assumes no reset of the covariance, nor a handover: it keeps the prior.
     return BiasEstimator(online=online, offline=offline, smoother=dataclasses.replace(online, anchor_std=0.0, wide_std=0.0), attitude=online,
                          steer=settings.steer)

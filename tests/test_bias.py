@@ -99,6 +99,20 @@ def test_prior_std_no_rest_applies_only_to_a_log_that_never_rests(x64):
             assert np.abs(fitted[0.001] - fitted[0.03]).max() > 1e-5
 
 
+def test_gravity_std_rest_refits_only_a_log_that_rests(x64):
+    """``OfflineConfig.gravity_std_rest``: a log with rest is fitted a second time, to the minimum of the fit with
+    that gravity (on this log the fit from the start reaches the same); a log with no rest is fitted once, as
+    without it."""
+    loose, tight = bias.OfflineConfig(gravity_std=0.3), bias.OfflineConfig(gravity_std=0.003)
+    both = dataclasses.replace(loose, gravity_std_rest=tight.gravity_std)
+    fit = lambda cfg, log: bias.BiasEstimator(offline=cfg).offline_rates(*log[:3])  # the prior: zero
+    resting = synthetic(60.0, tilting=True, rest_seconds=10.0, speed=0.5)
+    assert np.abs(fit(loose, resting) - fit(tight, resting)).max() > 1e-5  # the gravity weight matters on this log
+    np.testing.assert_allclose(fit(both, resting), fit(tight, resting), rtol=0, atol=1e-8)
+    moving = synthetic(60.0, tilting=True, speed=0.5)
+    np.testing.assert_allclose(fit(both, moving), fit(loose, moving), rtol=0, atol=1e-12)
+
+
 REST_OFFSET = np.array([0.3e-3, -0.6e-3, 1.2e-3])  # rad/s: the gyro at rest reads BIAS + this (EuRoC's size)
 
 

@@ -272,16 +272,16 @@ def test_a_slow_turn_that_looks_at_rest_is_not_taken_for_a_bias(x64):
     assert min(error[False]) > 5e-3  # 0.013, 0.0085
 
 
-def test_shipping_a_new_grid_choice_keeps_the_rest_checks_chosen_at_five_rates():
-    """``experiments.generic --ship`` writes what its grids chose; the rest checks, chosen at five rates and not
-    by those grids (at 200 Hz they change nothing), keep the values shipped."""
+def test_shipping_a_new_grid_choice_keeps_the_settings_its_grids_do_not_search():
+    """``experiments.generic --ship`` writes what its grids chose; the settings chosen by their own screens (the
+    rest checks at five rates, the offline fit's second pass where a log rests) keep the values shipped."""
     from lgc_jax.research import generic
 
     online = dataclasses.replace(bias.DEFAULT_GENERIC, prior_std=0.004)
     offline = dataclasses.replace(bias.DEFAULT_GENERIC, offline_prior_std=0.03, window_s=20.0)
     ship = generic.shipped({("both", "online"): online, ("both", "offline"): offline})
     assert (ship.prior_std, ship.offline_prior_std, ship.window_s) == (0.004, 0.03, 20.0)
-    assert all(getattr(ship, k) == getattr(bias.generic_settings(), k) > 0 for k in generic.REST_CHECKS)
+    assert all(getattr(ship, k) == getattr(bias.generic_settings(), k) > 0 for k in generic.KEPT)
 
 
 def test_a_kalman_update_with_a_share_of_its_gain_against_the_joseph_form(x64):

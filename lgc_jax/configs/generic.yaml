@@ -1,4 +1,4 @@
-# Generic estimator settings, chosen on the EuRoC and TUM-VI training sequences together: `python -m experiments.generic --ship` (reports/generic/results.md); rest_gate and offline_rest_agree chosen at five rates (reports/generic/rest-gate.txt) and kept
+# Generic estimator settings, chosen on the EuRoC and TUM-VI training sequences together: `python -m experiments.generic --ship` (reports/generic/results.md); rest_gate and offline_rest_agree chosen at five rates (reports/generic/rest-gate.txt), offline_gravity_std_rest on the training sequences (reports/generic/offline-gravity-at-rest.txt), and kept
 block_s: 0.5
 window_s: 10.0
 tilt_s: 1.0
@@ -16,6 +16,7 @@ velocity_time: 3.0
 offline_gravity_std: 0.1
 offline_prior_std: 0.02
 offline_rest_agree: 0.01
+offline_gravity_std_rest: 0.03
 steer: attitude
 wide_std: 0.2
 handover_odds: 5.0

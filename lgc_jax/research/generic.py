@@ -35,9 +35,10 @@ MOTION_GRID = {"motion_noise": (0.0, 1.0, 2.0, 4.0)}
 # (1: fully, as before; 0: not at all), the old behaviour first so that a tie keeps it.
 HEADING_GRID = {"heading_trust": (1.0, 0.3, 0.1, 0.0)}
 STAGES = {"twin": TWIN_GRID, "motion": MOTION_GRID, "heading": HEADING_GRID}  # the online searches after GRIDS, in order
-# Chosen at five sample rates (reports/generic/rest-gate.py), not by these grids (at 200 Hz they change nothing):
-# --ship keeps the values shipped.
-REST_CHECKS = ("rest_gate", "offline_rest_agree")
+# Chosen by their own screens, not by these grids, and kept by --ship: the rest checks at five sample rates
+# (reports/generic/rest-gate.py; at 200 Hz they change nothing), the offline fit's second pass where a log rests
+# (reports/generic/offline-gravity-at-rest.py).
+KEPT = ("rest_gate", "offline_rest_agree", "offline_gravity_std_rest")
 FORMS = {"online": "attitude", "offline": "offline"}  # the row's mode -> the estimator form it uses
 PEERS = ("vqf", "vqf_offline", "vqf_wide_bias", "fusion_offset")  # the classical filters a user would pick (baselines)
 
@@ -114,10 +115,10 @@ def study(data_dir=None, log=print, grid_from: dict | None = None) -> dict:
 
 def shipped(choices: dict) -> bias.GenericSettings:
     """The settings to ship: the online form's chosen on both IMUs, the offline fit's own (those its grids search),
-    and the shipped ``REST_CHECKS``."""
+    and the shipped ``KEPT``."""
     offline = choices["both", "offline"]
     keys = [k for key in GRIDS["offline"] for k in key.split(",")]
-    kept = {k: getattr(bias.generic_settings(), k) for k in REST_CHECKS}
+    kept = {k: getattr(bias.generic_settings(), k) for k in KEPT}
     return dataclasses.replace(choices["both", "online"], **{k: getattr(offline, k) for k in keys}, **kept)
 
 
