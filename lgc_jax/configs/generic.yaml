@@ -1,4 +1,4 @@
-# Generic estimator settings, chosen on the EuRoC and TUM-VI training sequences together: `python -m experiments.generic --ship` (reports/generic/results.md); rest_gate and offline_rest_agree chosen at five rates (reports/generic/rest-gate.txt), offline_gravity_std_rest on the training sequences (reports/generic/offline-gravity-at-rest.txt), and kept
+# Generic estimator settings, chosen on the EuRoC and TUM-VI training sequences together: `python -m experiments.generic --ship` (reports/generic/results.md); rest_gate and offline_rest_agree chosen at five rates (reports/generic/rest-gate.txt), offline_gravity_std_rest on the training sequences (reports/generic/gravity-at-rest-offline.txt), and kept
 block_s: 0.5
 window_s: 10.0
 tilt_s: 1.0

@@ -37,7 +37,7 @@ HEADING_GRID = {"heading_trust": (1.0, 0.3, 0.1, 0.0)}
 STAGES = {"twin": TWIN_GRID, "motion": MOTION_GRID, "heading": HEADING_GRID}  # the online searches after GRIDS, in order
 # Chosen by their own screens, not by these grids, and kept by --ship: the rest checks at five sample rates
 # (reports/generic/rest-gate.py; at 200 Hz they change nothing), the offline fit's second pass where a log rests
-# (reports/generic/offline-gravity-at-rest.py).
+# (reports/generic/gravity-at-rest.py).
 KEPT = ("rest_gate", "offline_rest_agree", "offline_gravity_std_rest")
 FORMS = {"online": "attitude", "offline": "offline"}  # the row's mode -> the estimator form it uses
 PEERS = ("vqf", "vqf_offline", "vqf_wide_bias", "fusion_offset")  # the classical filters a user would pick (baselines)
