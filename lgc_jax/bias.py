@@ -352,9 +352,6 @@ class OnlineConfig:
     # velocity model's accelerations, which a MAV's sustained flight breaks (EuRoC MH_03: 10 deg of heading taken
     # between 25 and 35 s); the first rest gave the vertical bias. 0: the heading is a consider state.
     heading_trust: float = 1.0
-    # rad; > 0: gravity_std once the first rest has replaced the prior (anchor_std > 0): a rest holds the bias's
-    # vertical part, so gravity may be trusted more for the rest (OfflineConfig.gravity_std_rest, offline)
-    gravity_std_rest: float = 0.0
     rest: RestConfig = RestConfig()
 
 
@@ -677,8 +674,7 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
     # Gravity: the horizontal direction of the mean world specific force, noisier the further |a| is from g;
     # its rows of H are -e_1 and e_0 of the tilt (_TILT_JACOBIAN_2x3).
     g_norm = jnp.linalg.norm(mean_force)
-    gravity_std = jnp.where(s.anchored & (c.gravity_std_rest > 0), c.gravity_std_rest, c.gravity_std)
-    sigma_g = gravity_std * (1.0 + jnp.abs(g_norm - GRAVITY) / c.gravity_gate + acc_Mx3.std(axis=0).max() / c.gravity_gate)
+    sigma_g = c.gravity_std * (1.0 + jnp.abs(g_norm - GRAVITY) / c.gravity_gate + acc_Mx3.std(axis=0).max() / c.gravity_gate)
     dx, loglik = jnp.zeros(9, dtype), s.loglik
     trust = jnp.ones(9, dtype).at[2].set(jnp.where(s.anchored, c.heading_trust, 1.0))  # per state: the gain's share
     for row, z in zip(_TILT_JACOBIAN_2x3, mean_force[:2] / g_norm):
@@ -921,7 +917,6 @@ class GenericSettings:
     motion_noise: float = 0.0  # the online forms' gyro noise in motion from each block's own (OnlineConfig.motion_noise)
     rest_gate: float = 0.0  # sigmas: the online forms' later rests must agree with the bias (OnlineConfig.rest_gate); 0: any
     heading_trust: float = 1.0  # the online forms' heading corrections after the first rest (OnlineConfig.heading_trust)
-    gravity_std_rest: float = 0.0  # rad: the online forms' gravity_std after the first rest (OnlineConfig.gravity_std_rest); 0: gravity_std
 
 
 # s: a datasheet's bias instability (the Allan deviation's floor, rad/s) read as the spread the bias walks in this
@@ -967,8 +962,7 @@ def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings:
                           prior_std=settings.prior_std, gravity_std=settings.gravity_std, gravity_gate=settings.gravity_gate,
                           velocity_std=settings.velocity_std, velocity_time=settings.velocity_time, anchor_std=settings.bias_range,
                           wide_std=settings.wide_std, handover_odds=settings.handover_odds, motion_noise=settings.motion_noise,
-                          rest_gate=settings.rest_gate, heading_trust=settings.heading_trust,
-                          gravity_std_rest=settings.gravity_std_rest, rest=online_rest)  # fmt: skip
+                          rest_gate=settings.rest_gate, heading_trust=settings.heading_trust, rest=online_rest)  # fmt: skip
     offline = OfflineConfig(window=samples(settings.window_s), gravity_std=settings.offline_gravity_std,
                             prior_std=settings.offline_prior_std, tilt_samples=samples(settings.tilt_s),
                             rest_agree=settings.offline_rest_agree, gravity_std_rest=settings.offline_gravity_std_rest, rest=rest)

@@ -201,22 +201,6 @@ def test_the_first_rest_replaces_the_guess_and_turns_the_heading_it_cost(x64):
     assert end_error[estimator.attitude.anchor_std] < 0.04 < end_error[0.0]  # measured 0.029, 0.062
 
 
-def test_gravity_std_rest_tightens_gravity_only_after_the_first_rest(x64):
-    """``OnlineConfig.gravity_std_rest``: until its first rest has replaced the prior, the filter is the plain one
-    to the bit; after it, the tighter gravity changes the bias; a filter that never anchors (``anchor_std`` 0)
-    ignores the setting."""
-    t, gyro, acc, dt, _ = moving_then_rest(LARGE_BIAS)
-    plain = dataclasses.replace(bias.generic_estimator(200.0, DENSITY, bias.generic_settings()).attitude, wide_std=0.0, gravity_std_rest=0.0)
-    tight = dataclasses.replace(plain, gravity_std_rest=plain.gravity_std / 10)
-    rates = lambda c: np.asarray(bias.OnlineFilter(c).rates(gyro, acc, dt, np.zeros(3), rot0_3x3=np.eye(3)))
-    anchored = int(np.searchsorted(t, 21.0))  # the first rest block, 20.0-20.5 s, anchors; the next one uses it
-    before, after = rates(plain), rates(tight)
-    np.testing.assert_array_equal(after[:anchored], before[:anchored])
-    assert np.abs(after[anchored:] - before[anchored:]).max() > 1e-6
-    never = lambda c: dataclasses.replace(c, anchor_std=0.0)
-    np.testing.assert_array_equal(rates(never(tight)), rates(never(plain)))
-
-
 def test_the_wide_twin_takes_over_a_bias_the_prior_rules_out_and_leaves_one_it_allows(x64):
     """``wide_std``: moving from the start with a bias far outside the tight prior, the twin's innovations win
     within seconds and its state is taken, so the attitude is held before any rest; with a bias the prior allows,

@@ -2,7 +2,7 @@
 rest holds the bias's vertical part, which gravity cannot see. ``offline``: the fit refitted, where the log rests,
 with a tighter gravity (``GenericSettings.offline_gravity_std_rest``, ``OfflineConfig.gravity_std_rest``);
 ``online``: the attitude form's gravity tighter after its first rest (``GenericSettings.gravity_std_rest``,
-``OnlineConfig.gravity_std_rest``). Session 19 found a tight gravity good for EuRoC's offline fit (its logs rest)
+``OnlineConfig.gravity_std_rest``; not adopted, and run at commit 180ea5d, which had them). Session 19 found a tight gravity good for EuRoC's offline fit (its logs rest)
 and bad for TUM-VI (its rooms never rest: the prior and gravity alone hold the vertical bias). A hand-held IMU
 that starts at rest (issue #27's third IMU) is both: TUM-VI's rooms with a synthetic rest put before their first
 sample stand in for it (the gyro its best constant bias plus white noise at TUM-VI's datasheet density, the
