@@ -234,7 +234,8 @@ def offline_bias(config: OfflineConfig, gyro_Nx3, acc_Np1x3, dt_N, prior_3, prio
     ``gyro_Nx3`` are the rates of the ``N`` sample periods (raw, or already corrected by a network),
     ``acc_Np1x3`` the specific force at the ``N + 1`` samples, ``dt_N`` the periods (s); the prior is
     ``N(prior_3, prior_covariance(config.prior_std, prior_cov_3x3))`` (``prior_std_no_rest`` instead of
-    ``prior_std`` when it is set and no block rests). Jit-able; float64 advised (the residuals are ~1e-4 rad).
+    ``prior_std`` when it is set and no block rests; where one does, with ``gravity_std_rest`` set, a second fit with
+    that gravity from the first's solution). Jit-able; float64 advised (the residuals are ~1e-4 rad).
     ``n_valid`` (traced): only the first ``n_valid`` periods are the log, the rest padding (``bucket``) that
     changes nothing; None: all ``N``.
     """
