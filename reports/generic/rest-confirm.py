@@ -1,0 +1,45 @@
+"""The generic online estimator's rest taken a block late (session 36, ``GenericSettings.rest_confirm``): a block
+that looks at rest counts only once the next block looks at rest too, so the last block of each rest, in which
+the motion may begin under the rest bound, is left out. Chosen on the training sequences of EuRoC and TUM-VI
+at five rates (100, 120, 200, 300, 400 Hz, ``research.rate_study.at_rate``), each IMU weighed alike, and then
+scored on both test splits. Each row: the mean AOE (deg) of the attitude form over the nine training (eight
+test) sequences and five rates, each IMU's mean, the mean per rate, the worst four (AOE, sequence, rate factor),
+and every sequence at 100 and 200 Hz.
+
+    python reports/generic/rest-confirm.py > reports/generic/rest-confirm.txt      (~10 min on two cores)
+"""
+
+import dataclasses
+
+import jax
+import numpy as np
+
+from lgc_jax import bias, data, evaluate
+from lgc_jax.research import generic, rate_study
+
+jax.config.update("jax_enable_x64", True)
+shipped = bias.generic_settings()
+
+
+def logs(split: str) -> dict[str, dict[float, list]]:
+    return {ds: {f: [evaluate.evaluation_window(rate_study.at_rate(s, f)) for s in data.load_sequences(ds, split)]
+                 for f in rate_study.GENERIC_FACTORS.values()} for ds in ("euroc", "tumvi")}
+
+
+def row(windows: dict[str, dict[float, list]], settings: bias.GenericSettings) -> str:
+    method = generic.generic_method(settings, "attitude")
+    scores = {ds: {f: generic._aoe(w, method) for f, w in by_rate.items()} for ds, by_rate in windows.items()}
+    per_ds = {ds: np.mean([a for s in by_rate.values() for a in s.values()]) for ds, by_rate in scores.items()}
+    rates = {f: np.mean([a for by_rate in scores.values() for a in by_rate[f].values()]) for f in rate_study.GENERIC_FACTORS.values()}
+    worst = sorted(((a, n, f) for by_rate in scores.values() for f, s in by_rate.items() for n, a in s.items()), reverse=True)[:4]
+    each = " ".join(f"{n.split('_')[0] + '_' + n.split('_')[1] if '_' in n else n}@{f * 200:.0f} {a:.2f}"
+                    for by_rate in scores.values() for f in (0.5, 1.0) for n, a in by_rate[f].items())
+    return (f"each IMU alike {np.mean(list(per_ds.values())):.3f} | " + " ".join(f"{ds} {m:.3f}" for ds, m in per_ds.items())
+            + " | " + " ".join(f"{f * 200:.0f} Hz {m:.3f}" for f, m in rates.items())
+            + " | worst " + ", ".join(f"{a:.1f} {n} x{f}" for a, n, f in worst) + f"\n    {each}")
+
+
+for split in ("train", "test"):
+    windows = logs(split)
+    for value in (False, True):
+        print(f"{split} rest_confirm={value}: {row(windows, dataclasses.replace(shipped, rest_confirm=value))}", flush=True)
