@@ -353,10 +353,6 @@ class OnlineConfig:
     # velocity model's accelerations, which a MAV's sustained flight breaks (EuRoC MH_03: 10 deg of heading taken
     # between 25 and 35 s); the first rest gave the vertical bias. 0: the heading is a consider state.
     heading_trust: float = 1.0
-    # True: a block that looks at rest is taken for one only when the block after it looks at rest too, its rest
-    # update a block late: the last block of each rest, in which the motion may already begin under the rest
-    # bound, is left out (EuRoC V1_01 at 100 Hz: the block as its MAV starts to move reads z 0.004 rad/s off)
-    rest_confirm: bool = False
     rest: RestConfig = RestConfig()
 
 
@@ -373,8 +369,6 @@ class FilterCore(typing.NamedTuple):
     anchored: jax.Array  # bool: a rest block has replaced the prior (OnlineConfig.anchor_std)
     drift: jax.Array  # [3, 3] until then, d(world attitude error) / d(bias error): the sum of R dt since the start
     loglik: jax.Array  # log-likelihood of the gravity and velocity innovations since the start
-    held_mean: jax.Array  # [3] rad/s: the last block's mean gyro (OnlineConfig.rest_confirm)
-    held_rest: jax.Array  # bool: the last block looked at rest
     twin: typing.Any = None  # FilterCore: the wide-prior twin (OnlineConfig.wide_std), else None
 
 
@@ -459,7 +453,7 @@ def _initial_core(c: OnlineConfig, prior_3, prior_cov_3x3, rot0_3x3, known_start
                                           c.velocity_std**2 * jnp.eye(3, dtype=dtype))
         rot = jnp.asarray(rot0_3x3, dtype)
         return FilterCore(rot, jnp.asarray(prior_3, dtype), jnp.zeros(3, dtype), cov, jnp.array(known_start), rot, jnp.zeros(3, dtype),
-                          jnp.array(False), jnp.zeros((3, 3), dtype), jnp.zeros((), dtype), jnp.zeros(3, dtype), jnp.array(False))
+                          jnp.array(False), jnp.zeros((3, 3), dtype), jnp.zeros((), dtype))
 
     return core(c.prior_std)._replace(twin=core(c.wide_std) if twin else None)
 
@@ -705,13 +699,9 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
     rot = _matmul(so3.exp(dx[:3]), rot)
     # Rest: the mean gyro less the rest offset measures the bias, one axis at a time. The first rest of a filter
     # with anchor_std replaces the prior: the bias's covariance is reset first (no correlations left).
-    looks_now = rest_blocks(c.rest, gyro_Mx3[None], acc_Mx3[None], bias)[0]
-    mean_gyro = gyro_Mx3.mean(axis=0)
-    confirming = c.rest_confirm & s.anchored  # the first rest is taken at once (a single block may be all there is)
-    looks_at_rest = jnp.where(confirming, s.held_rest & looks_now, looks_now)  # the last block's, confirmed
-    rest_mean = jnp.where(confirming, s.held_mean, mean_gyro)
+    looks_at_rest = rest_blocks(c.rest, gyro_Mx3[None], acc_Mx3[None], bias)[0]
     anchoring = looks_at_rest & ~s.anchored & (c.anchor_std > 0)
-    innovation = rest_mean - jnp.asarray(c.rest.offset, dtype) - bias
+    innovation = gyro_Mx3.mean(axis=0) - jnp.asarray(c.rest.offset, dtype) - bias
     spread2 = jnp.diagonal(cov)[3:6] + c.rest_std**2
     agrees = (innovation**2 <= c.rest_gate**2 * spread2).all() | (c.rest_gate <= 0)
     rest = looks_at_rest & (anchoring | agrees)
@@ -735,8 +725,6 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
         anchored=s.anchored | anchoring,
         drift=drift,
         loglik=loglik,
-        held_mean=mean_gyro,
-        held_rest=looks_now & ~anchoring,  # a block taken at once is not held for later
         twin=s.twin,
     )
     return core, BlockStep(f, predicted_cov, jnp.where(rest, dx + dx_r, dx))
@@ -930,7 +918,6 @@ class GenericSettings:
     motion_noise: float = 0.0  # the online forms' gyro noise in motion from each block's own (OnlineConfig.motion_noise)
     rest_gate: float = 0.0  # sigmas: the online forms' later rests must agree with the bias (OnlineConfig.rest_gate); 0: any
     heading_trust: float = 1.0  # the online forms' heading corrections after the first rest (OnlineConfig.heading_trust)
-    rest_confirm: bool = False  # the online forms' rest taken a block late, once the next block rests too (OnlineConfig.rest_confirm)
 
 
 # s: a datasheet's bias instability (the Allan deviation's floor, rad/s) read as the spread the bias walks in this
@@ -976,8 +963,7 @@ def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings:
                           prior_std=settings.prior_std, gravity_std=settings.gravity_std, gravity_gate=settings.gravity_gate,
                           velocity_std=settings.velocity_std, velocity_time=settings.velocity_time, anchor_std=settings.bias_range,
                           wide_std=settings.wide_std, handover_odds=settings.handover_odds, motion_noise=settings.motion_noise,
-                          rest_gate=settings.rest_gate, heading_trust=settings.heading_trust, rest_confirm=settings.rest_confirm,
-                          rest=online_rest)  # fmt: skip
+                          rest_gate=settings.rest_gate, heading_trust=settings.heading_trust, rest=online_rest)  # fmt: skip
     offline = OfflineConfig(window=samples(settings.window_s), gravity_std=settings.offline_gravity_std,
                             prior_std=settings.offline_prior_std, tilt_samples=samples(settings.tilt_s),
                             rest_agree=settings.offline_rest_agree, gravity_std_rest=settings.offline_gravity_std_rest, rest=rest)

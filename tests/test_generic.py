@@ -321,26 +321,3 @@ def test_after_the_first_rest_the_flight_does_not_turn_the_heading(data_dir, x64
         ends = np.asarray(integrate.integrate(rates, dt, np.asarray(start)))[[7000, 8000, -1]]
         heading[trust] = np.abs(np.degrees((Rotation.from_matrix(ends) * truth.inv()).as_rotvec()[:, 2])).max()
     assert heading[bias.generic_settings().heading_trust] < 4.0 < 8.0 < heading[1.0]  # deg: measured 3.0, 10.6
-
-
-def test_the_block_in_which_the_motion_begins_is_not_taken_for_rest(x64):
-    """Rest 2 s, then 0.5 s of a slow, steady 0.008 rad/s turn about the vertical (as quiet as the rest: the start
-    of the motion under the rest bound, EuRoC V1_01's at 100 Hz), then motion. Each rest taken as it comes, the
-    turn's block moves the bias; with ``rest_confirm`` a rest counts once the next block rests too, and the turn,
-    followed by motion, is left out."""
-    rng, rate_hz, density = np.random.default_rng(6), 200.0, DENSITY / 10
-    t = np.arange(int(6 * rate_hz)) / rate_hz
-    rate = np.where((t >= 2.5)[:, None], 0.5 * np.stack([np.sin(t), np.cos(2 * t), np.sin(3 * t)], 1), 0.0)
-    rate[(t >= 2.0) & (t < 2.5), 2] = 0.008
-    truth = [Rotation.identity()]
-    for step in Rotation.from_rotvec(rate[:-1] / rate_hz):
-        truth.append(truth[-1] * step)
-    gyro = rate + LARGE_BIAS + rng.normal(0, density * np.sqrt(rate_hz), rate.shape)
-    acc = Rotation.concatenate(truth).inv().apply([0.0, 0.0, 9.80665]) + rng.normal(0, 0.02, rate.shape)
-    dt, next_block = np.diff(t), (t[:-1] >= 2.5) & (t[:-1] < 3.0)  # the bias the turn's block left
-    error = {}
-    for confirm in (True, False):
-        settings = dataclasses.replace(bias.generic_settings(), rest_confirm=confirm)
-        out = bias.generic_estimator(rate_hz, density, settings).online_rates(gyro[:-1], acc[:-1], dt)
-        error[confirm] = abs((gyro[:-1] - out)[next_block, 2].mean() - LARGE_BIAS[2])
-    assert error[True] < 4e-4 < 1e-3 < error[False]  # rad/s: measured 2.0e-5, 1.6e-3

@@ -6,7 +6,12 @@ scored on both test splits. Each row: the mean AOE (deg) of the attitude form ov
 test) sequences and five rates, each IMU's mean, the mean per rate, the worst four (AOE, sequence, rate factor),
 and every sequence at 100 and 200 Hz.
 
-    python reports/generic/rest-confirm.py > reports/generic/rest-confirm.txt      (~10 min on two cores)
+    python reports/generic/rest-confirm.py > reports/generic/rest-confirm.txt      (~3 min on two cores)
+
+The setting was not shipped (training 1.912 -> 2.017) and was removed in the next commit: this script and
+rest-confirm.txt ran at commit 3a550db, which has ``OnlineConfig.rest_confirm`` (a first rest taken at once, later
+ones confirmed) and its test. An earlier form that confirmed the first rest too never anchored on V2_01, whose
+first rests are single blocks (200 Hz: 2.23 -> 48.49 deg; training 1.912 -> 4.615).
 """
 
 import dataclasses
