@@ -284,6 +284,16 @@ def test_shipping_a_new_grid_choice_keeps_the_settings_its_grids_do_not_search()
     assert all(getattr(ship, k) == getattr(bias.generic_settings(), k) > 0 for k in generic.KEPT)
 
 
+def test_a_choice_between_equal_scores_keeps_the_first_whatever_the_round_off():
+    """TUM-VI's rooms never rest, so the wide twin changes their scores by round-off alone (1e-13 deg): the first
+    point is kept, as between exact equals, and a real gain still wins."""
+    from lgc_jax.research import generic
+
+    scores = [({"wide_std": 0.0}, {"room1": 1.3843768295822172}), ({"wide_std": 0.05}, {"room1": 1.3843768295822159})]
+    assert generic.choose(scores, ["room1"]).wide_std == 0.0
+    assert generic.choose(scores + [({"wide_std": 0.2}, {"room1": 1.38})], ["room1"]).wide_std == 0.2
+
+
 def test_a_kalman_update_with_a_share_of_its_gain_against_the_joseph_form(x64):
     """``bias._kalman_scalar`` with ``trust_S``: the state estimate moves by that share of the optimal gain, and the
     covariance is the Joseph form's ``(I - K h^T) P (I - K h^T)^T + r K K^T`` for that gain (numpy, float64); all

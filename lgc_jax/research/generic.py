@@ -39,6 +39,7 @@ STAGES = {"twin": TWIN_GRID, "motion": MOTION_GRID, "heading": HEADING_GRID}  # 
 # (reports/generic/rest-gate.py; at 200 Hz they change nothing), the offline fit's second pass where a log rests
 # (reports/generic/gravity-at-rest.py).
 KEPT = ("rest_gate", "offline_rest_agree", "offline_gravity_std_rest")
+TIE_DEG = 1e-9  # deg: mean AOEs closer than this are equal (choose)
 FORMS = {"online": "attitude", "offline": "offline"}  # the row's mode -> the estimator form it uses
 PEERS = ("vqf", "vqf_offline", "vqf_wide_bias", "fusion_offset")  # the classical filters a user would pick (baselines)
 
@@ -75,8 +76,11 @@ def grid_scores(windows: typing.Sequence[Sequence], mode: str, log=print, grid=N
 
 def choose(scores: list[tuple[dict, dict[str, float]]], names: typing.Collection[str],
            base: bias.GenericSettings = bias.DEFAULT_GENERIC) -> bias.GenericSettings:
-    """The grid point of lowest mean AOE over the windows ``names`` (the first of equals), about ``base``."""
-    best = min(scores, key=lambda row: np.mean([row[1][n] for n in names]))[0]
+    """The grid point of lowest mean AOE over the windows ``names`` (the first of equals), about ``base``. Equal
+    means within ``TIE_DEG``: a setting that changes nothing on those windows (the twin on logs that never rest)
+    still changes the program, and its round-off must not decide."""
+    means = [np.mean([aoe[n] for n in names]) for _, aoe in scores]
+    best = next(point for (point, _), mean in zip(scores, means) if mean <= min(means) + TIE_DEG)
     return dataclasses.replace(base, **best)
 
 
@@ -104,6 +108,8 @@ def study(data_dir=None, log=print, grid_from: dict | None = None) -> dict:
     for ds in ("euroc", "tumvi"):
         rows = {f"generic defaults +{mode}": generic_method(bias.GenericSettings(), form) for mode, form in FORMS.items()}
         rows |= {f"generic tuned on {name} +{mode}": generic_method(choices[name, mode], FORMS[mode]) for name, mode in choices}
+        # What lgc_jax/configs/generic.yaml holds when the study runs: the grids' choice on both IMUs and the KEPT.
+        rows |= {f"generic as shipped +{mode}": generic_method(bias.generic_settings(), form) for mode, form in FORMS.items()}
         test[ds] = {row: _aoe(windows[ds, "test"], method) for row, method in (rows | peers).items()}
         log(f"{ds}: " + ", ".join(f"{row} {np.mean(list(v.values())):.2f}" for row, v in test[ds].items()))
     return {"choices": {f"{n} {m}": dataclasses.asdict(c) for (n, m), c in choices.items()},
@@ -128,6 +134,8 @@ def markdown(result: dict) -> str:
              "dataset prior), its settings chosen on the training sequences of EuRoC, TUM-VI or both (the grid",
              f"`research.generic.GRIDS`: {GRIDS}; then about each online choice the wide-prior twin, the gyro noise in",
              f"motion and the heading's trust after the first rest, `STAGES`: {STAGES}), beside VQF with its defaults and the static-start bias.",
+             "The rows `as shipped` are `lgc_jax/configs/generic.yaml` as the study ran: the choice on both IMUs with the",
+             f"settings chosen by their own screens, `KEPT`: {KEPT} (the grids search about their defaults, off).",
              "Made by `python -m experiments.generic`.", ""]  # fmt: skip
     for ds, rows in result["test"].items():
         names = list(next(iter(rows.values())))
