@@ -16,7 +16,7 @@ import typing
 
 import numpy as np
 
-from lgc_jax import baselines, bias, data, evaluate
+from lgc_jax import baselines, bias, data, evaluate, so3
 from lgc_jax.data import Sequence
 
 # The settings searched (all combinations) for each mode's form; the offline fit uses the prior alone. A key
@@ -47,6 +47,31 @@ PEERS = ("vqf", "vqf_offline", "vqf_wide_bias", "fusion_offset")  # the classica
 def generic_for(seq: Sequence, settings: bias.GenericSettings) -> bias.BiasEstimator:
     """The generic estimator of one log: its own rate, and its own noise where it rests."""
     return bias.generic_for_log(seq.t, seq.gyro, seq.acc, settings)[0]
+
+
+# TUM-VI's IMU (BMI160) datasheet noise densities, rad/s/sqrt(Hz) and m/s^2/sqrt(Hz): with_rest_before's defaults
+BMI160_GYRO_NOISE, BMI160_ACC_NOISE = 1.6e-4, 2.8e-3
+
+
+def with_rest_before(seq: Sequence, seconds: float, rng, gyro_noise: float = BMI160_GYRO_NOISE,
+                     acc_noise: float = BMI160_ACC_NOISE) -> Sequence:
+    """``seq`` with ``seconds`` of synthetic rest before its first sample, at its own rate: the gyro its best
+    constant bias (against the ground truth) plus white noise of ``gyro_noise``, the accelerometer gravity at the
+    first attitude plus white noise of ``acc_noise``, the ground truth still. TUM-VI's rooms, which never rest,
+    so made into a hand-held IMU that starts at rest (issue #27's third IMU, which the project does not have)."""
+    dt = float(np.median(np.diff(seq.t)))
+    k = int(round(seconds / dt))
+    rots_gt = so3.quat_to_matrix_wxyz(np.asarray(seq.q_gt_wxyz, np.float64))
+    bias_3 = np.asarray(bias.best_constant_bias(seq.gyro[:-1].astype(np.float64), np.diff(seq.t), rots_gt, seq.gt_valid))
+    up = np.asarray(rots_gt[0]).T @ np.array([0.0, 0.0, bias.GRAVITY])
+    gyro = bias_3 + rng.normal(0.0, gyro_noise / np.sqrt(dt), (k, 3))
+    acc = up + rng.normal(0.0, acc_noise / np.sqrt(dt), (k, 3))
+    still = lambda x: np.repeat(np.asarray(x)[:1], k, axis=0)
+    return Sequence(f"{seq.name}+rest{seconds:g}s", np.concatenate([seq.t[0] - dt * np.arange(k, 0, -1), seq.t]),
+                    np.concatenate([gyro, seq.gyro]).astype(np.float32), np.concatenate([acc, seq.acc]).astype(np.float32),
+                    np.concatenate([still(seq.q_gt_wxyz), seq.q_gt_wxyz]), np.concatenate([still(seq.p_gt), seq.p_gt]),
+                    np.concatenate([np.zeros((k, 3), np.float32), seq.v_gt]), np.concatenate([np.ones(k, bool), seq.gt_valid]),
+                    seq.dataset)
 
 
 def generic_method(settings: bias.GenericSettings, form: str) -> evaluate.Method:
