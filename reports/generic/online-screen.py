@@ -1,23 +1,26 @@
-"""The generic online estimator's rest taken a block late (session 36, ``GenericSettings.rest_confirm``): a block
-that looks at rest counts only once the next block looks at rest too, so the last block of each rest, in which
-the motion may begin under the rest bound, is left out. Chosen on the training sequences of EuRoC and TUM-VI
-at five rates (100, 120, 200, 300, 400 Hz, ``research.rate_study.at_rate``), each IMU weighed alike, and then
-scored on both test splits. Each row: the mean AOE (deg) of the attitude form over the nine training (eight
-test) sequences and five rates, each IMU's mean, the mean per rate, the worst four (AOE, sequence, rate factor),
-and every sequence at 100 and 200 Hz.
+"""A screen of one setting of the generic online estimator (its attitude form) at five rates, as the rest rules of
+sessions 21 and 36 were chosen: on the training sequences of EuRoC and TUM-VI at 100, 120, 200, 300 and 400 Hz
+(``research.rate_study.at_rate``), each IMU weighed alike, then scored on both test splits. Each row: the mean AOE
+(deg) over the nine training (eight test) sequences and five rates, each IMU's mean, the mean per rate, the worst
+four (AOE, sequence, rate factor), and every sequence at 100 and 200 Hz.
 
-    python reports/generic/rest-confirm.py > reports/generic/rest-confirm.txt      (~3 min on two cores)
+    python reports/generic/online-screen.py KEY VALUE [VALUE ...] > OUT.txt      (~1.5 min a value on two cores)
 
-The setting was not shipped (training 1.912 -> 2.017) and was removed in the next commit: this script and
-rest-confirm.txt ran at commit 3a550db, which has ``OnlineConfig.rest_confirm`` (a first rest taken at once, later
-ones confirmed) and its test. An earlier form that confirmed the first rest too never anchored on V2_01, whose
-first rests are single blocks (200 Hz: 2.23 -> 48.49 deg; training 1.912 -> 4.615).
+KEY a ``GenericSettings`` field, each VALUE read as YAML (``false``, ``2.0``). The outputs (each "not shipped"):
+- rest-confirm.txt, ``rest_confirm false true`` (session 36: a rest taken a block late, once the next block rests
+  too): made at commit 3a550db, which had ``OnlineConfig.rest_confirm`` (this script was rest-confirm.py there).
+  An earlier form that confirmed the first rest too never anchored on V2_01, whose first rests are single blocks
+  (200 Hz: 2.23 -> 48.49 deg; training 1.912 -> 4.615).
+- rest-spread.txt, ``rest_spread 0 1 2`` (session 36: each rest block trusted as its own spread allows), made at
+  the commit that adds it, which had ``OnlineConfig.rest_spread``.
 """
 
 import dataclasses
+import sys
 
 import jax
 import numpy as np
+import yaml
 
 from lgc_jax import bias, data, evaluate
 from lgc_jax.research import generic, rate_study
@@ -44,7 +47,8 @@ def row(windows: dict[str, dict[float, list]], settings: bias.GenericSettings) -
             + " | worst " + ", ".join(f"{a:.1f} {n} x{f}" for a, n, f in worst) + f"\n    {each}")
 
 
+key, values = sys.argv[1], [yaml.safe_load(v) for v in sys.argv[2:]]
 for split in ("train", "test"):
     windows = logs(split)
-    for value in (False, True):
-        print(f"{split} rest_confirm={value}: {row(windows, dataclasses.replace(shipped, rest_confirm=value))}", flush=True)
+    for value in values:
+        print(f"{split} {key}={value}: {row(windows, dataclasses.replace(shipped, **{key: value}))}", flush=True)
