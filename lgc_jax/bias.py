@@ -353,10 +353,6 @@ class OnlineConfig:
     # velocity model's accelerations, which a MAV's sustained flight breaks (EuRoC MH_03: 10 deg of heading taken
     # between 25 and 35 s); the first rest gave the vertical bias. 0: the heading is a consider state.
     heading_trust: float = 1.0
-    # > 0: a rest block's mean gyro is trusted as its own spread allows: the rest update's noise at least this
-    # times the block's per-axis spread over sqrt(samples), so that a block in which the motion begins under the
-    # rest bound (EuRoC V1_01 at 100 Hz) weighs less than a still one
-    rest_spread: float = 0.0
     rest: RestConfig = RestConfig()
 
 
@@ -712,9 +708,8 @@ def _filter_block(c: OnlineConfig, s: FilterCore, gyro_Mx3, acc_Mx3, dt_M) -> tu
     is_bias = jnp.arange(9) // 3 == 1
     reset = jnp.where(is_bias[:, None] | is_bias[None, :], jnp.diag(jnp.where(is_bias, c.anchor_std**2, 0.0)), cov)
     dx_r, cov_r = jnp.zeros(9, dtype), jnp.where(anchoring, reset, cov)
-    rest_var = jnp.maximum(c.rest_std**2, (c.rest_spread * gyro_Mx3.std(axis=0)) ** 2 / gyro_Mx3.shape[0])  # [3]
     for axis, z in enumerate(innovation):
-        dx_r, cov_r, _ = _kalman_scalar(dx_r, cov_r, jnp.zeros(9, dtype).at[3 + axis].set(1.0), z, rest_var[axis])
+        dx_r, cov_r, _ = _kalman_scalar(dx_r, cov_r, jnp.zeros(9, dtype).at[3 + axis].set(1.0), z, c.rest_std**2)
     drift = s.drift + transition
     # The heading error the replaced guess built up: -drift @ (bias change), its world-vertical part (gravity
     # has been correcting the rest).
@@ -923,7 +918,6 @@ class GenericSettings:
     motion_noise: float = 0.0  # the online forms' gyro noise in motion from each block's own (OnlineConfig.motion_noise)
     rest_gate: float = 0.0  # sigmas: the online forms' later rests must agree with the bias (OnlineConfig.rest_gate); 0: any
     heading_trust: float = 1.0  # the online forms' heading corrections after the first rest (OnlineConfig.heading_trust)
-    rest_spread: float = 0.0  # the online forms' rest update trusting each block as its own spread allows (OnlineConfig.rest_spread)
 
 
 # s: a datasheet's bias instability (the Allan deviation's floor, rad/s) read as the spread the bias walks in this
@@ -969,8 +963,7 @@ def generic_estimator(rate_hz: float, gyro_noise: float | None = None, settings:
                           prior_std=settings.prior_std, gravity_std=settings.gravity_std, gravity_gate=settings.gravity_gate,
                           velocity_std=settings.velocity_std, velocity_time=settings.velocity_time, anchor_std=settings.bias_range,
                           wide_std=settings.wide_std, handover_odds=settings.handover_odds, motion_noise=settings.motion_noise,
-                          rest_gate=settings.rest_gate, heading_trust=settings.heading_trust, rest_spread=settings.rest_spread,
-                          rest=online_rest)  # fmt: skip
+                          rest_gate=settings.rest_gate, heading_trust=settings.heading_trust, rest=online_rest)  # fmt: skip
     offline = OfflineConfig(window=samples(settings.window_s), gravity_std=settings.offline_gravity_std,
                             prior_std=settings.offline_prior_std, tilt_samples=samples(settings.tilt_s),
                             rest_agree=settings.offline_rest_agree, gravity_std_rest=settings.offline_gravity_std_rest, rest=rest)

@@ -11,8 +11,9 @@ KEY a ``GenericSettings`` field, each VALUE read as YAML (``false``, ``2.0``). T
   too): made at commit 3a550db, which had ``OnlineConfig.rest_confirm`` (this script was rest-confirm.py there).
   An earlier form that confirmed the first rest too never anchored on V2_01, whose first rests are single blocks
   (200 Hz: 2.23 -> 48.49 deg; training 1.912 -> 4.615).
-- rest-spread.txt, ``rest_spread 0 1 2`` (session 36: each rest block trusted as its own spread allows), made at
-  the commit that adds it, which had ``OnlineConfig.rest_spread``.
+- rest-spread.txt, ``rest_spread 0.0 1.0 2.0`` (session 36: each rest block trusted as its own spread allows):
+  made at commit 2dd48cf, which had ``OnlineConfig.rest_spread``.
+So neither runs at a later commit, whose settings have neither field; a new screen names one that exists.
 """
 
 import dataclasses
