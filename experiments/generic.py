@@ -37,7 +37,8 @@ def main(argv: list[str] | None = None) -> int:
         config.dump(bias.GenericSettings(**result["shipped"]), bias.GENERIC_CONFIG, "Generic estimator settings, chosen on the "
                     "EuRoC and TUM-VI training sequences together: `python -m experiments.generic --ship` "
                     "(reports/generic/results.md); rest_gate and offline_rest_agree chosen at five rates "
-                    "(reports/generic/rest-gate.txt) and kept")
+                    "(reports/generic/rest-gate.txt), offline_gravity_std_rest on the training sequences "
+                    "(reports/generic/gravity-at-rest-offline.txt), and kept")
     print((args.out / "results.md").read_text())
     return 0
 
